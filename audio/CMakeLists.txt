@@ -1,0 +1,1 @@
+# audio library: see audio/audio.h

@@ -1,0 +1,1 @@
+# fitting library: see fitting/fitting.h

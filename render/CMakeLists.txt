@@ -1,0 +1,1 @@
+# render library: see render/render.h

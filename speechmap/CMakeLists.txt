@@ -1,0 +1,1 @@
+# speechmap library: see speechmap/speechmap.h
