@@ -1,0 +1,8 @@
+# The face model (SPEC 2): mesh, rig, muscles, jaw, Bezier-patch lips, teeth, eyes,
+# mouth measurements. No rendering and no video I/O here.
+find_package(OpenMesh REQUIRED)
+file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_library(phonoscope_face STATIC ${_sources})
+target_include_directories(phonoscope_face PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(phonoscope_face PUBLIC Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json
+  PRIVATE OpenMeshCore)

@@ -1,0 +1,41 @@
+// The face model: a rest head (skin mesh with a mouth hole, eyes, teeth, mouth cavity) and
+// the rig that moves it. Posing evaluates the rig on the lip patches' control points and
+// on the head's vertices (SPEC 2.5 order: jaw, muscles, protrusion), then tessellates the
+// lips and stitches them into the skin so the seam is closed at every resolution.
+#pragma once
+
+#include "face/mesh.h"
+#include "face/pose.h"
+#include "face/rig.h"
+
+#include <glm/vec3.hpp>
+
+namespace phonoscope::face {
+
+struct PoseOptions {
+  int lip_samples = 8;               // n: each lip patch is evaluated on an n x n grid
+  glm::vec3 focus{0.f, 60.f, 600.f}; // point both eyes converge on (mm, face frame)
+};
+
+// The head without the lips: skin with a mouth-hole ring, eyes, teeth, cavity.
+struct Head {
+  TriangleMesh skin;                 // rest positions; the mouth ring is open
+  std::vector<unsigned> mouth_ring;  // skin vertex indices around the hole, in order
+  TriangleMesh upper_teeth, lower_teeth, cavity;
+  glm::vec3 eye_centre_l{}, eye_centre_r{};
+  float eye_radius = 12.f;
+};
+
+struct FaceModel {
+  Head head;
+  Rig rig;
+};
+
+// The project's own procedural head with the default rig (SPEC 10 proportions).
+FaceModel defaultFace();
+
+// The posed face as one mesh for rendering or export. Throws on an unknown parameter
+// name or a value outside 0..1 (or not finite).
+TriangleMesh poseMesh(const FaceModel& face, const Pose& pose, const PoseOptions& options = {});
+
+}  // namespace phonoscope::face
