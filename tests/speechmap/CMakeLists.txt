@@ -1,0 +1,4 @@
+# Speech map tests: timelines, phoneme files, visemes, phonetic keys, alignment, sync CLI.
+phonoscope_test(test_speechmap
+  SOURCES test_timeline.cpp
+  LIBS phonoscope_speechmap)
