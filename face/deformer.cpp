@@ -1,0 +1,64 @@
+#include "face/deformer.h"
+
+#include <algorithm>
+#include <map>
+
+namespace phonoscope::face {
+
+namespace {
+
+double smoothstep(double edge0, double edge1, double x) {
+  double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
+  return t * t * (3 - 2 * t);
+}
+
+}  // namespace
+
+double jawWeight(const Rig& rig, const Vec3& p) {
+  const Jaw& jaw = rig.jaw;
+  const Vec3& joint = p.x() >= 0 ? jaw.joint_l : jaw.joint_r;
+  const Vec3& corner = rig.lips.control[p.x() >= 0 ? rig.corner_l : rig.corner_r];
+  // Height of the jaw line at the point's depth: the lip line in front of the corner,
+  // rising linearly to the joint behind it.
+  double t = std::clamp((corner.z() - p.z()) / (corner.z() - joint.z()), 0.0, 1.0);
+  double lineY = corner.y() + t * (joint.y() - corner.y());
+  double below = lineY - p.y();
+  double w = smoothstep(-jaw.blend_mm, jaw.blend_mm, below);
+  w *= 1 - smoothstep(jaw.chin_y - 12, jaw.chin_y - 35, p.y());   // the neck stays
+  w *= smoothstep(joint.z() - 5, joint.z() + 10, p.z());           // behind the joints
+  return w;
+}
+
+double protrusionWeight(const Rig& rig, const Vec3& p) {
+  const Protrusion& pr = rig.protrusion;
+  double dx = (p.x() - pr.centre.x()) / pr.radius_x, dy = (p.y() - pr.centre.y()) / pr.radius_y;
+  double front = smoothstep(pr.centre.z() - 30, pr.centre.z() - 10, p.z());
+  return std::exp(-(dx * dx + dy * dy)) * front;
+}
+
+Deformer::Deformer(const Rig& rig, std::vector<Vec3> rest, std::vector<double> jaw_weight,
+                   std::vector<double> protrusion_weight)
+    : rest_(std::move(rest)),
+      jaw_weight_(std::move(jaw_weight)),
+      protrusion_weight_(std::move(protrusion_weight)) {
+  std::vector<std::string> names = rig.parameters();
+  std::map<std::string, int> index;
+  for (int i = 0; i < static_cast<int>(names.size()); ++i) index[names[i]] = i;
+  auto add = [&](const std::string& parameter, auto influenceOf, const auto& muscle) {
+    int k = index.at(parameter);
+    for (int i = 0; i < size(); ++i) {
+      Influence f = influenceOf(muscle, rest_[i]);
+      if (f.gain > 0) entries_.push_back({i, k, f});
+    }
+  };
+  for (const auto& m : rig.linear) add(m.parameter, linearInfluence, m);
+  for (const auto& m : rig.sphincters) add(m.parameter, sphincterInfluence, m);
+  for (const auto& m : rig.sheets) add(m.parameter, sheetInfluence, m);
+  std::stable_sort(entries_.begin(), entries_.end(),
+                   [](const Entry& a, const Entry& b) { return a.point < b.point; });
+  pivot_ = rig.jaw.joint_r;
+  axis_ = (rig.jaw.joint_l - rig.jaw.joint_r).normalized();
+  max_rad_ = rig.jaw.max_deg * M_PI / 180;
+}
+
+}  // namespace phonoscope::face

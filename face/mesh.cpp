@@ -1,0 +1,104 @@
+#include "face/mesh.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <glm/geometric.hpp>
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace phonoscope::face {
+
+namespace {
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+// Vertex colours that stand for the materials in PLY files.
+constexpr unsigned char kMaterialColour[kMaterialCount][3] = {
+    {224, 172, 150}, {190, 90, 95}, {240, 236, 222}, {40, 12, 14},
+    {250, 250, 248}, {70, 110, 150}, {10, 10, 12},   {90, 60, 40}};
+}  // namespace
+
+const char* materialName(Material m) {
+  static const char* names[kMaterialCount] = {"skin",   "lip",  "teeth", "cavity",
+                                              "sclera", "iris", "pupil", "brow"};
+  return names[static_cast<int>(m)];
+}
+
+void computeNormals(TriangleMesh& mesh) {
+  mesh.normals.assign(mesh.positions.size(), glm::vec3(0.f));
+  for (const auto& t : mesh.triangles) {
+    const auto &a = mesh.positions[t.x], &b = mesh.positions[t.y], &c = mesh.positions[t.z];
+    glm::vec3 n = glm::cross(b - a, c - a);  // length = twice the area: area weighting
+    mesh.normals[t.x] += n, mesh.normals[t.y] += n, mesh.normals[t.z] += n;
+  }
+  for (auto& n : mesh.normals) {
+    float l = glm::length(n);
+    n = l > 0 ? n / l : glm::vec3(0, 0, 1);
+  }
+}
+
+void append(TriangleMesh& mesh, const TriangleMesh& part) {
+  unsigned offset = static_cast<unsigned>(mesh.positions.size());
+  mesh.positions.insert(mesh.positions.end(), part.positions.begin(), part.positions.end());
+  mesh.normals.insert(mesh.normals.end(), part.normals.begin(), part.normals.end());
+  mesh.materials.insert(mesh.materials.end(), part.materials.begin(), part.materials.end());
+  for (const auto& t : part.triangles) mesh.triangles.push_back(t + glm::uvec3(offset));
+}
+
+void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi) {
+  lo = glm::vec3(1e30f), hi = glm::vec3(-1e30f);
+  for (const auto& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+}
+
+void writeMesh(const TriangleMesh& mesh, const std::string& path) {
+  OMesh om;
+  om.request_vertex_colors();
+  std::vector<OMesh::VertexHandle> v;
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const auto& p = mesh.positions[i];
+    v.push_back(om.add_vertex(OMesh::Point(p.x, p.y, p.z)));
+    const auto* c = kMaterialColour[static_cast<int>(mesh.materials[i])];
+    om.set_color(v.back(), OMesh::Color(c[0], c[1], c[2]));
+  }
+  for (const auto& t : mesh.triangles) om.add_face(v[t.x], v[t.y], v[t.z]);
+  OpenMesh::IO::Options options;
+  if (std::filesystem::path(path).extension() == ".ply") options += OpenMesh::IO::Options::VertexColor;
+  if (!OpenMesh::IO::write_mesh(om, path, options))
+    throw std::runtime_error(path + ": cannot write the mesh (OBJ or PLY by extension)");
+}
+
+TriangleMesh readMesh(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": mesh file not found");
+  OMesh om;
+  om.request_vertex_colors();
+  OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexColor;
+  if (!OpenMesh::IO::read_mesh(om, path, options) || om.n_vertices() == 0)
+    throw std::runtime_error(path + ": not a readable OBJ/PLY mesh");
+  TriangleMesh mesh;
+  om.triangulate();
+  for (auto vh : om.vertices()) {
+    auto p = om.point(vh);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw std::runtime_error(path + ": vertex " + std::to_string(vh.idx()) + " is not finite");
+    mesh.positions.emplace_back(p[0], p[1], p[2]);
+    Material m = Material::Skin;
+    if (options.vertex_has_color()) {
+      auto c = om.color(vh);
+      for (int k = 0; k < kMaterialCount; ++k)
+        if (c[0] == kMaterialColour[k][0] && c[1] == kMaterialColour[k][1] && c[2] == kMaterialColour[k][2])
+          m = static_cast<Material>(k);
+    }
+    mesh.materials.push_back(m);
+  }
+  for (auto fh : om.faces()) {
+    glm::uvec3 t;
+    int k = 0;
+    for (auto vh : om.fv_range(fh)) t[k++] = static_cast<unsigned>(vh.idx());
+    mesh.triangles.push_back(t);
+  }
+  computeNormals(mesh);
+  return mesh;
+}
+
+}  // namespace phonoscope::face

@@ -1,0 +1,77 @@
+#include "face/mouth_model.h"
+
+#include <algorithm>
+#include <map>
+
+namespace phonoscope::face {
+
+namespace {
+
+struct PointDef {
+  const char* name;
+  int patch;
+  double u, v;
+};
+
+// dlib's lip order: the outer contour from the subject's right corner over the upper lip
+// to the left corner and back along the lower lip; then the inner contour likewise.
+const PointDef kLipPoints[] = {
+    {"outer_0", kUpperRight, 1, 0},    {"outer_1", kUpperRight, 2. / 3, 0},
+    {"outer_2", kUpperRight, 1. / 3, 0}, {"outer_3", kUpperRight, 0, 0},
+    {"outer_4", kUpperLeft, 1. / 3, 0},  {"outer_5", kUpperLeft, 2. / 3, 0},
+    {"outer_6", kUpperLeft, 1, 0},       {"outer_7", kLowerLeft, 2. / 3, 0},
+    {"outer_8", kLowerLeft, 1. / 3, 0},  {"outer_9", kLowerLeft, 0, 0},
+    {"outer_10", kLowerRight, 1. / 3, 0}, {"outer_11", kLowerRight, 2. / 3, 0},
+    {"inner_0", kUpperRight, 1, 1},      {"inner_1", kUpperRight, 0.5, 1},
+    {"inner_2", kUpperRight, 0, 1},      {"inner_3", kUpperLeft, 0.5, 1},
+    {"inner_4", kUpperLeft, 1, 1},       {"inner_5", kLowerLeft, 0.5, 1},
+    {"inner_6", kLowerLeft, 0, 1},       {"inner_7", kLowerRight, 0.5, 1},
+    {"corner_l", kUpperLeft, 1, 0},      {"corner_r", kUpperRight, 1, 0},
+    {"upper_outer_mid", kUpperLeft, 0, 0}, {"lower_outer_mid", kLowerLeft, 0, 0},
+    {"upper_inner_mid", kUpperLeft, 0, 1}, {"lower_inner_mid", kLowerLeft, 0, 1},
+    // Brooke & Summerfield (thesis 5.5.2), left side; bs_1 is a skin point, below.
+    {"bs_2", kUpperLeft, 0, 0},          {"bs_3", kUpperLeft, 0.2, 0},
+    {"bs_4", kUpperLeft, 0.55, 0},       {"bs_5", kUpperLeft, 1, 0},
+    {"bs_6", kLowerLeft, 0, 0},          {"bs_7", kLowerLeft, 0.5, 0},
+    {"bs_8", kLowerLeft, 1, 0},          {"bs_9", kUpperLeft, 0, 1},
+    {"bs_10", kLowerLeft, 0, 1},         {"bs_11", kUpperLeft, 0.85, 1},
+    {"bs_12", kLowerLeft, 0.85, 1},
+};
+
+std::vector<Vec3> skinPoints(const Rig& rig) {
+  auto it = rig.landmarks.find("chin");
+  return {it != rig.landmarks.end() ? it->second : Vec3{0, -36, -2}};
+}
+
+std::vector<double> skinJaw(const Rig& rig) {
+  std::vector<double> w;
+  for (const Vec3& p : skinPoints(rig)) w.push_back(jawWeight(rig, p));
+  return w;
+}
+
+}  // namespace
+
+MouthModel::MouthModel(const Rig& rig)
+    : rig_(rig),
+      parameters_(rig.parameters()),
+      lips_(rig, rig.lips.control, rig.lip_jaw_weight, rig.lip_protrusion_weight),
+      skin_(rig, skinPoints(rig), skinJaw(rig), std::vector<double>(skinPoints(rig).size(), 0.0)),
+      rest_width_((rig.lips.control[rig.corner_l] - rig.lips.control[rig.corner_r]).norm()) {
+  for (const PointDef& d : kLipPoints) {
+    point_names_.push_back(d.name);
+    auto bu = bernstein(d.u), bv = bernstein(d.v);
+    std::map<int, double> sum;
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i)
+        if (bu[i] * bv[j] != 0) sum[controlIndex(rig.lips, d.patch, j, i)] += bu[i] * bv[j];
+    blends_.emplace_back(sum.begin(), sum.end());
+  }
+  point_names_.push_back("bs_1");
+}
+
+int MouthModel::pointIndex(const std::string& name) const {
+  auto it = std::find(point_names_.begin(), point_names_.end(), name);
+  return it == point_names_.end() ? -1 : static_cast<int>(it - point_names_.begin());
+}
+
+}  // namespace phonoscope::face

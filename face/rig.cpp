@@ -1,0 +1,311 @@
+#include "face/rig.h"
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace phonoscope::face {
+
+using nlohmann::json;
+
+std::vector<std::string> Rig::parameters() const {
+  std::vector<std::string> names = {"jaw"};
+  auto use = [&](const std::string& p) {
+    if (std::find(names.begin(), names.end(), p) == names.end()) names.push_back(p);
+  };
+  for (const auto& m : linear) use(m.parameter);
+  for (const auto& m : sphincters) use(m.parameter);
+  for (const auto& m : sheets) use(m.parameter);
+  use("blink");
+  use("pupil");
+  return names;
+}
+
+std::vector<double> parameterVector(const Rig& rig, const std::map<std::string, double>& pose) {
+  std::vector<std::string> names = rig.parameters();
+  std::vector<double> values(names.size(), 0.0);
+  for (const auto& [name, value] : pose) {
+    auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) throw std::runtime_error("unknown parameter '" + name + "'");
+    if (!std::isfinite(value) || value < 0 || value > 1)
+      throw std::runtime_error("parameter '" + name + "' = " + std::to_string(value) +
+                               " is outside 0..1");
+    values[it - names.begin()] = value;
+  }
+  return values;
+}
+
+// ---- JSON ----------------------------------------------------------------------------
+
+namespace {
+
+json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+// Reads fields with the path of the field in error messages.
+struct Reader {
+  std::string source;
+  Vec3 vec(const json& j, const std::string& where) const {
+    if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() ||
+        !j[2].is_number())
+      fail(where, "expected [x, y, z]");
+    Vec3 v{j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+    if (!v.allFinite()) fail(where, "not finite");
+    return v;
+  }
+  double number(const json& j, const char* key, const std::string& where, double lo,
+                double hi) const {
+    if (!j.contains(key) || !j[key].is_number()) fail(where + "." + key, "missing number");
+    double x = j[key].get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi)
+      fail(where + "." + key, "value " + std::to_string(x) + " out of range");
+    return x;
+  }
+  std::string text(const json& j, const char* key, const std::string& where) const {
+    if (!j.contains(key) || !j[key].is_string()) fail(where + "." + key, "missing string");
+    return j[key].get<std::string>();
+  }
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw std::runtime_error(source + ": " + where + ": " + what);
+  }
+};
+
+}  // namespace
+
+std::string rigToJson(const Rig& rig) {
+  json j;
+  for (const auto& m : rig.linear)
+    j["linear"].push_back({{"name", m.name}, {"parameter", m.parameter},
+                           {"attachment", vec(m.attachment)}, {"insertion", vec(m.insertion)},
+                           {"zone_deg", m.zone_deg}, {"fall_start", m.fall_start},
+                           {"fall_finish", m.fall_finish}, {"spring", m.spring},
+                           {"elasticity", m.elasticity}, {"max_contraction", m.max_contraction}});
+  for (const auto& m : rig.sphincters)
+    j["sphincter"].push_back({{"name", m.name}, {"parameter", m.parameter},
+                              {"centre", vec(m.centre)}, {"axis_x", vec(m.axis_x)},
+                              {"axis_y", vec(m.axis_y)}, {"semi_x", m.semi_x},
+                              {"semi_y", m.semi_y}, {"spring", m.spring}});
+  for (const auto& m : rig.sheets)
+    j["sheet"].push_back({{"name", m.name}, {"parameter", m.parameter},
+                          {"attachment", vec(m.attachment)}, {"insertion", vec(m.insertion)},
+                          {"half_width", m.half_width}, {"end_extension", m.end_extension},
+                          {"spring", m.spring}, {"max_contraction", m.max_contraction}});
+  j["jaw"] = {{"joint_l", vec(rig.jaw.joint_l)}, {"joint_r", vec(rig.jaw.joint_r)},
+              {"max_deg", rig.jaw.max_deg}, {"blend_mm", rig.jaw.blend_mm},
+              {"chin_y", rig.jaw.chin_y}};
+  j["protrusion"] = {{"gain", rig.protrusion.gain}, {"centre", vec(rig.protrusion.centre)},
+                     {"radius_x", rig.protrusion.radius_x}, {"radius_y", rig.protrusion.radius_y}};
+  json lips;
+  for (size_t i = 0; i < rig.lips.control.size(); ++i)
+    lips["control"].push_back({{"position", vec(rig.lips.control[i])},
+                               {"jaw_weight", rig.lip_jaw_weight[i]},
+                               {"protrusion_weight", rig.lip_protrusion_weight[i]}});
+  for (const auto& p : rig.lips.patches) lips["patches"].push_back(p);
+  lips["corner_l"] = rig.corner_l;
+  lips["corner_r"] = rig.corner_r;
+  j["lips"] = lips;
+  for (const auto& [name, p] : rig.landmarks) j["landmarks"][name] = vec(p);
+  return j.dump(1);
+}
+
+Rig rigFromJson(const std::string& text, const std::string& source) {
+  Reader r{source};
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    r.fail("json", e.what());
+  }
+  if (!j.is_object()) r.fail("json", "expected an object");
+  Rig rig;
+  auto items = [&](const char* key) {
+    return j.contains(key) && j[key].is_array() ? j[key] : json::array();
+  };
+  int n = 0;
+  for (const auto& m : items("linear")) {
+    std::string w = "linear[" + std::to_string(n++) + "]";
+    LinearMuscle x;
+    x.name = r.text(m, "name", w);
+    x.parameter = m.value("parameter", x.name);
+    x.attachment = r.vec(m.value("attachment", json()), w + ".attachment");
+    x.insertion = r.vec(m.value("insertion", json()), w + ".insertion");
+    x.zone_deg = r.number(m, "zone_deg", w, 1e-6, 180);
+    x.fall_start = r.number(m, "fall_start", w, 1e-6, 1e4);
+    x.fall_finish = r.number(m, "fall_finish", w, x.fall_start + 1e-6, 1e4);
+    x.spring = r.number(m, "spring", w, 0, 1);
+    x.elasticity = r.number(m, "elasticity", w, 1, 100);
+    x.max_contraction = r.number(m, "max_contraction", w, 0, 1e3);
+    rig.linear.push_back(x);
+  }
+  n = 0;
+  for (const auto& m : items("sphincter")) {
+    std::string w = "sphincter[" + std::to_string(n++) + "]";
+    SphincterMuscle x;
+    x.name = r.text(m, "name", w);
+    x.parameter = m.value("parameter", x.name);
+    x.centre = r.vec(m.value("centre", json()), w + ".centre");
+    x.axis_x = r.vec(m.value("axis_x", json()), w + ".axis_x").normalized();
+    x.axis_y = r.vec(m.value("axis_y", json()), w + ".axis_y").normalized();
+    x.semi_x = r.number(m, "semi_x", w, 1e-6, 1e4);
+    x.semi_y = r.number(m, "semi_y", w, 1e-6, 1e4);
+    x.spring = r.number(m, "spring", w, 0, 1);
+    rig.sphincters.push_back(x);
+  }
+  n = 0;
+  for (const auto& m : items("sheet")) {
+    std::string w = "sheet[" + std::to_string(n++) + "]";
+    SheetMuscle x;
+    x.name = r.text(m, "name", w);
+    x.parameter = m.value("parameter", x.name);
+    x.attachment = r.vec(m.value("attachment", json()), w + ".attachment");
+    x.insertion = r.vec(m.value("insertion", json()), w + ".insertion");
+    x.half_width = r.number(m, "half_width", w, 1e-6, 1e4);
+    x.end_extension = r.number(m, "end_extension", w, 1e-6, 1e4);
+    x.spring = r.number(m, "spring", w, 0, 1);
+    x.max_contraction = r.number(m, "max_contraction", w, 0, 1e3);
+    rig.sheets.push_back(x);
+  }
+  if (!j.contains("jaw") || !j["jaw"].is_object()) r.fail("jaw", "missing");
+  const json& jaw = j["jaw"];
+  rig.jaw.joint_l = r.vec(jaw.value("joint_l", json()), "jaw.joint_l");
+  rig.jaw.joint_r = r.vec(jaw.value("joint_r", json()), "jaw.joint_r");
+  if ((rig.jaw.joint_l - rig.jaw.joint_r).norm() < 1e-6) r.fail("jaw", "joints coincide");
+  rig.jaw.max_deg = r.number(jaw, "max_deg", "jaw", 0, 60);
+  rig.jaw.blend_mm = r.number(jaw, "blend_mm", "jaw", 1e-3, 1e3);
+  rig.jaw.chin_y = r.number(jaw, "chin_y", "jaw", -1e4, 1e4);
+  if (j.contains("protrusion")) {
+    const json& p = j["protrusion"];
+    rig.protrusion.gain = r.number(p, "gain", "protrusion", 0, 10);
+    rig.protrusion.centre = r.vec(p.value("centre", json()), "protrusion.centre");
+    rig.protrusion.radius_x = r.number(p, "radius_x", "protrusion", 1e-3, 1e4);
+    rig.protrusion.radius_y = r.number(p, "radius_y", "protrusion", 1e-3, 1e4);
+  }
+  if (!j.contains("lips") || !j["lips"].is_object()) r.fail("lips", "missing");
+  const json& lips = j["lips"];
+  n = 0;
+  for (const auto& c : lips.value("control", json::array())) {
+    std::string w = "lips.control[" + std::to_string(n++) + "]";
+    rig.lips.control.push_back(r.vec(c.value("position", json()), w + ".position"));
+    rig.lip_jaw_weight.push_back(r.number(c, "jaw_weight", w, 0, 1));
+    rig.lip_protrusion_weight.push_back(r.number(c, "protrusion_weight", w, 0, 1));
+  }
+  const int count = static_cast<int>(rig.lips.control.size());
+  const json patches = lips.value("patches", json::array());
+  if (patches.size() != 4) r.fail("lips.patches", "expected 4 patches of 16 control indices");
+  for (int p = 0; p < 4; ++p) {
+    if (!patches[p].is_array() || patches[p].size() != 16)
+      r.fail("lips.patches[" + std::to_string(p) + "]", "expected 16 control indices");
+    for (int k = 0; k < 16; ++k) {
+      const json& e = patches[p][k];
+      if (!e.is_number_integer() || e.get<int>() < 0 || e.get<int>() >= count)
+        r.fail("lips.patches[" + std::to_string(p) + "]", "control index out of range");
+      rig.lips.patches[p][k] = e.get<int>();
+    }
+  }
+  for (const char* key : {"corner_l", "corner_r"}) {
+    if (!lips.contains(key) || !lips[key].is_number_integer() || lips[key].get<int>() < 0 ||
+        lips[key].get<int>() >= count)
+      r.fail(std::string("lips.") + key, "missing or out of range");
+  }
+  rig.corner_l = lips["corner_l"].get<int>();
+  rig.corner_r = lips["corner_r"].get<int>();
+  if (j.contains("landmarks") && j["landmarks"].is_object())
+    for (const auto& [name, p] : j["landmarks"].items())
+      rig.landmarks[name] = r.vec(p, "landmarks." + name);
+  return rig;
+}
+
+Rig readRig(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot read the rig file");
+  std::stringstream text;
+  text << f.rdbuf();
+  return rigFromJson(text.str(), path);
+}
+
+// ---- Placing the rig on another face -------------------------------------------------
+
+namespace {
+
+// Thin-plate spline in 3D: f(p) = A p + b + sum_i w_i |p - c_i|.
+struct Warp {
+  std::vector<Vec3> centres;
+  Eigen::MatrixXd weights;  // (n + 4) x 3
+  double scale = 1;
+  Vec3 operator()(const Vec3& p) const {
+    const int n = static_cast<int>(centres.size());
+    Vec3 out = weights.row(n).transpose();
+    for (int k = 0; k < 3; ++k) out += weights.row(n + 1 + k).transpose() * p[k];
+    for (int i = 0; i < n; ++i) out += weights.row(i).transpose() * (p - centres[i]).norm();
+    return out;
+  }
+};
+
+Warp fitWarp(const std::vector<Vec3>& from, const std::vector<Vec3>& to) {
+  const int n = static_cast<int>(from.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n + 4, n + 4), b = Eigen::MatrixXd::Zero(n + 4, 3);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k) a(i, k) = (from[i] - from[k]).norm();
+    a(i, n) = a(n, i) = 1;
+    for (int d = 0; d < 3; ++d) a(i, n + 1 + d) = a(n + 1 + d, i) = from[i][d];
+    b.row(i) = to[i].transpose();
+  }
+  Warp w;
+  w.centres = from;
+  w.weights = a.colPivHouseholderQr().solve(b);
+  // Mean scale: ratio of the spreads of the two landmark sets.
+  Vec3 cf = Vec3::Zero(), ct = Vec3::Zero();
+  for (int i = 0; i < n; ++i) cf += from[i] / n, ct += to[i] / n;
+  double sf = 0, st = 0;
+  for (int i = 0; i < n; ++i) sf += (from[i] - cf).norm(), st += (to[i] - ct).norm();
+  w.scale = st / sf;
+  return w;
+}
+
+}  // namespace
+
+Rig placeRig(const Rig& rig, const std::map<std::string, Vec3>& target) {
+  std::vector<Vec3> from, to;
+  for (const auto& [name, p] : target) {
+    auto it = rig.landmarks.find(name);
+    if (it == rig.landmarks.end()) throw std::runtime_error("landmark '" + name + "' is not in the rig");
+    if (!p.allFinite()) throw std::runtime_error("landmark '" + name + "' is not finite");
+    from.push_back(it->second);
+    to.push_back(p);
+  }
+  if (from.size() < 5)
+    throw std::runtime_error("placing a rig needs at least 5 landmarks, got " +
+                             std::to_string(from.size()));
+  Warp warp = fitWarp(from, to);
+  const double s = warp.scale;
+  Rig out = rig;
+  for (auto& m : out.linear) {
+    m.attachment = warp(m.attachment);
+    m.insertion = warp(m.insertion);
+    m.fall_start *= s, m.fall_finish *= s, m.max_contraction *= s;
+  }
+  for (auto& m : out.sphincters) {
+    m.centre = warp(m.centre);
+    m.semi_x *= s, m.semi_y *= s;
+  }
+  for (auto& m : out.sheets) {
+    m.attachment = warp(m.attachment);
+    m.insertion = warp(m.insertion);
+    m.half_width *= s, m.end_extension *= s, m.max_contraction *= s;
+  }
+  out.jaw.joint_l = warp(out.jaw.joint_l);
+  out.jaw.joint_r = warp(out.jaw.joint_r);
+  out.jaw.blend_mm *= s;
+  out.jaw.chin_y = warp(Vec3{0, rig.jaw.chin_y, rig.landmarks.count("menton") ? rig.landmarks.at("menton").z() : 0}).y();
+  out.protrusion.centre = warp(out.protrusion.centre);
+  out.protrusion.radius_x *= s, out.protrusion.radius_y *= s;
+  for (auto& c : out.lips.control) c = warp(c);
+  for (auto& [name, p] : out.landmarks) p = warp(p);
+  return out;
+}
+
+}  // namespace phonoscope::face
