@@ -7,6 +7,8 @@
 #include "face/muscles.h"
 #include "face/rig.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <vector>
 
