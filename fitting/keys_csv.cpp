@@ -1,0 +1,208 @@
+// The plain CSV form of keys: "# name: value" metadata lines, a header row, one row a key.
+#include "fitting/keys.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace phonoscope::fitting {
+
+namespace {
+
+std::string trim(const std::string& s) {
+  size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, ',')) out.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// What one point column pair holds: a name in this format, or nothing (a dropped dlib point).
+struct PointColumns {
+  std::string name;
+  bool reference = false;
+  int x = -1, y = -1;
+};
+
+std::string formatName(const std::string& column, Side side, const std::string& where) {
+  try {
+    if (column.rfind("dlib_", 0) == 0) return dlib68PointName(std::stoi(column.substr(5)));
+    if (column.rfind("bs_ref_", 0) == 0) return brookeSummerfieldReferenceName(column.substr(7), side);
+    if (column.rfind("bs_", 0) == 0) return brookeSummerfieldPointName(std::stoi(column.substr(3)), side);
+  } catch (const std::logic_error&) {  // stoi: not a number
+    throw std::runtime_error(where + "column " + column + ": no such point");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(where + "column " + column + ": " + e.what());
+  }
+  return column;
+}
+
+double parseNumber(const std::string& cell, const std::string& where) {
+  char* end = nullptr;
+  double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0') throw std::runtime_error(where + "'" + cell + "' is not a number");
+  return v;  // non-finite values are reported by validation, naming the key
+}
+
+}  // namespace
+
+KeySet keysFromCsv(const std::string& text, const std::string& origin, const CsvOptions& options) {
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  std::map<std::string, std::string> meta;
+  std::vector<std::string> header;
+  auto at = [&](int n) { return origin + ": line " + std::to_string(n) + ": "; };
+  while (std::getline(in, line)) {
+    ++line_no;
+    std::string t = trim(line);
+    if (t.empty()) continue;
+    if (t[0] == '#') {
+      size_t colon = t.find(':');
+      if (colon != std::string::npos) meta[trim(t.substr(1, colon - 1))] = trim(t.substr(colon + 1));
+      continue;
+    }
+    header = cells(t);
+    break;
+  }
+  if (std::find(header.begin(), header.end(), "frame") == header.end())
+    throw std::runtime_error(origin + ": not a keys file: expected JSON, or CSV with a 'frame' column");
+
+  KeySet set;
+  set.source = meta.count("source") ? meta["source"] : "";
+  auto metaNumber = [&](const char* name, double fallback) {
+    if (!meta.count(name)) return fallback;
+    return parseNumber(meta[name], origin + ": # " + name + ": ");
+  };
+  set.fps = options.fps > 0 ? options.fps : metaNumber("fps", 0.0);
+  if (set.fps <= 0) throw std::runtime_error(origin + ": no frame rate (add a line \"# fps: 25\")");
+  set.image_width = options.image_width > 0 ? options.image_width : int(metaNumber("image_width", 0));
+  set.image_height = options.image_height > 0 ? options.image_height : int(metaNumber("image_height", 0));
+  std::string units = !options.units.empty() ? options.units : meta.count("units") ? meta["units"] : "";
+  Side side = Side::kRight;
+  if (meta.count("bs_side")) {
+    if (meta["bs_side"] != "right" && meta["bs_side"] != "left")
+      throw std::runtime_error(origin + ": # bs_side must be right or left");
+    side = meta["bs_side"] == "left" ? Side::kLeft : Side::kRight;
+  }
+
+  // Columns: frame, time_s, measures, then NAME_x / NAME_y pairs.
+  int frame_col = -1, time_col = -1, width_col = -1, height_col = -1;
+  std::map<std::string, PointColumns> points;
+  std::string header_at = origin + ": header: ";
+  auto measureUnits = [&](const std::string& u) {
+    if (!units.empty() && units != u)
+      throw std::runtime_error(header_at + "measure columns in " + u + " but units are " + units);
+    units = u;
+  };
+  for (int c = 0; c < int(header.size()); ++c) {
+    const std::string& h = header[c];
+    std::string base = h.size() > 2 ? h.substr(0, h.size() - 2) : "";
+    if (h == "frame") frame_col = c;
+    else if (h == "time_s") time_col = c;
+    else if (h == "width" || h == "width_mm" || h == "width_px") {
+      width_col = c;
+      if (h != "width") measureUnits(h.substr(6));
+    } else if (h == "height" || h == "height_mm" || h == "height_px") {
+      height_col = c;
+      if (h != "height") measureUnits(h.substr(7));
+    } else if (h.size() > 2 && (h.compare(h.size() - 2, 2, "_x") == 0 || h.compare(h.size() - 2, 2, "_y") == 0)) {
+      PointColumns& p = points[base];
+      int& slot = h.back() == 'x' ? p.x : p.y;
+      if (slot >= 0) throw std::runtime_error(header_at + "column " + h + " appears twice");
+      slot = c;
+      p.name = formatName(base, side, header_at);
+      p.reference = p.name.rfind("ref_", 0) == 0;
+    } else {
+      throw std::runtime_error(header_at + "unknown column '" + h + "'");
+    }
+  }
+  for (const auto& [base, p] : points)
+    if (p.x < 0 || p.y < 0)
+      throw std::runtime_error(header_at + "point " + base + " needs both " + base + "_x and " + base + "_y");
+  set.units = units.empty() ? "px" : units;
+
+  while (std::getline(in, line)) {
+    ++line_no;
+    std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    std::vector<std::string> row = cells(t);
+    if (row.size() != header.size())
+      throw std::runtime_error(at(line_no) + std::to_string(row.size()) + " cells, the header has " +
+                               std::to_string(header.size()));
+    std::string where = at(line_no);
+    double frame = parseNumber(row[frame_col], where + "frame ");
+    if (!(std::abs(frame) < 1e9) || frame != std::floor(frame)) throw std::runtime_error(where + "frame '" + row[frame_col] + "' is not an integer");
+    MouthKey key;
+    key.frame = int(frame);
+    key.time_s = time_col >= 0 && !row[time_col].empty() ? parseNumber(row[time_col], where + "time_s ")
+                                                         : key.frame / set.fps;
+    if (width_col >= 0 && !row[width_col].empty()) key.width = parseNumber(row[width_col], where + "width ");
+    if (height_col >= 0 && !row[height_col].empty()) key.height = parseNumber(row[height_col], where + "height ");
+    for (const auto& [base, p] : points) {
+      bool has_x = !row[p.x].empty(), has_y = !row[p.y].empty();
+      if (has_x != has_y) throw std::runtime_error(where + "point " + base + " has only one coordinate");
+      if (!has_x || p.name.empty()) continue;
+      Eigen::Vector2d v(parseNumber(row[p.x], where + base + "_x "), parseNumber(row[p.y], where + base + "_y "));
+      NamedPoints& group = p.reference ? key.reference : key.points;
+      if (group.count(p.name) && (group[p.name] - v).norm() > 1e-6)
+        throw std::runtime_error(where + "columns give two different positions for point " + p.name);
+      group[p.name] = v;
+    }
+    deriveAliases(key);
+    set.keys.push_back(std::move(key));
+  }
+  validateKeys(set, origin);
+  return set;
+}
+
+std::string keysCsvText(const KeySet& set) {
+  validateKeys(set, set.source.empty() ? "keys" : set.source);
+  auto number = [](double v, double step) { return nlohmann::json(std::round(v / step) * step).dump(); };
+  std::set<std::string, decltype(&naturalLess)> point_names(&naturalLess), ref_names(&naturalLess);
+  bool width = false, height = false;
+  for (const MouthKey& key : set.keys) {
+    for (const auto& [name, p] : key.points)
+      if (!pointAliases().count(name) || !key.points.count(pointAliases().at(name))) point_names.insert(name);
+    for (const auto& [name, p] : key.reference) ref_names.insert(name);
+    width |= bool(key.width);
+    height |= bool(key.height);
+  }
+  std::ostringstream out;
+  out << "# fps: " << nlohmann::json(set.fps).dump() << "\n";
+  if (set.image_width > 0) out << "# image_width: " << set.image_width << "\n# image_height: " << set.image_height << "\n";
+  out << "# units: " << set.units << "\n";
+  if (!set.source.empty()) out << "# source: " << set.source << "\n";
+  out << "frame,time_s";
+  if (width) out << ",width";
+  if (height) out << ",height";
+  for (const auto* names : {&point_names, &ref_names})
+    for (const std::string& n : *names) out << "," << n << "_x," << n << "_y";
+  out << "\n";
+  for (const MouthKey& key : set.keys) {
+    out << key.frame << "," << number(key.time_s, 1e-6);
+    if (width) out << "," << (key.width ? number(*key.width, 1e-3) : "");
+    if (height) out << "," << (key.height ? number(*key.height, 1e-3) : "");
+    for (auto [names, group] : {std::pair{&point_names, &key.points}, std::pair{&ref_names, &key.reference}})
+      for (const std::string& n : *names) {
+        auto it = group->find(n);
+        if (it == group->end()) out << ",,";
+        else out << "," << number(it->second.x(), 1e-3) << "," << number(it->second.y(), 1e-3);
+      }
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace phonoscope::fitting
