@@ -29,13 +29,10 @@ const PointDef kLipPoints[] = {
     {"corner_l", kUpperLeft, 1, 0},      {"corner_r", kUpperRight, 1, 0},
     {"upper_outer_mid", kUpperLeft, 0, 0}, {"lower_outer_mid", kLowerLeft, 0, 0},
     {"upper_inner_mid", kUpperLeft, 0, 1}, {"lower_inner_mid", kLowerLeft, 0, 1},
-    // Brooke & Summerfield (thesis 5.5.2), left side; bs_1 is a skin point, below.
-    {"bs_2", kUpperLeft, 0, 0},          {"bs_3", kUpperLeft, 0.2, 0},
-    {"bs_4", kUpperLeft, 0.55, 0},       {"bs_5", kUpperLeft, 1, 0},
-    {"bs_6", kLowerLeft, 0, 0},          {"bs_7", kLowerLeft, 0.5, 0},
-    {"bs_8", kLowerLeft, 1, 0},          {"bs_9", kUpperLeft, 0, 1},
-    {"bs_10", kLowerLeft, 0, 1},         {"bs_11", kUpperLeft, 0.85, 1},
-    {"bs_12", kLowerLeft, 0.85, 1},
+    // Brooke & Summerfield's lower-margin corners (thesis 5.5.2): the lips meet at the
+    // corner, so they are the corner itself; their point 1, the jaw, is a skin point.
+    {"outer_lower_corner_l", kLowerLeft, 1, 0}, {"outer_lower_corner_r", kLowerRight, 1, 0},
+    {"inner_lower_corner_l", kLowerLeft, 1, 1}, {"inner_lower_corner_r", kLowerRight, 1, 1},
 };
 
 std::vector<Vec3> skinPoints(const Rig& rig) {
@@ -66,7 +63,7 @@ MouthModel::MouthModel(const Rig& rig)
         if (bu[i] * bv[j] != 0) sum[controlIndex(rig.lips, d.patch, j, i)] += bu[i] * bv[j];
     blends_.emplace_back(sum.begin(), sum.end());
   }
-  point_names_.push_back("bs_1");
+  point_names_.push_back("jaw");
 }
 
 int MouthModel::pointIndex(const std::string& name) const {

@@ -16,8 +16,9 @@ namespace phonoscope::face {
 // Named points: outer_0..outer_11 and inner_0..inner_7 follow dlib's 68-point lip order
 // (48-59, 60-67: outer_0 is the subject's right corner, the upper lip first); the aliases
 // corner_l, corner_r, upper_outer_mid, lower_outer_mid, upper_inner_mid, lower_inner_mid;
-// and the Brooke & Summerfield set bs_1..bs_12 on the left side (thesis 5.5.2; bs_1 the
-// jaw's extremity, carried by the jaw).
+// the Brooke & Summerfield lower-margin corners outer_lower_corner_{l,r},
+// inner_lower_corner_{l,r}; and `jaw`, the chin point carried by the mandible (their
+// point 1). These are the names of the traced-keys format (fitting/keys.h).
 class MouthModel {
  public:
   explicit MouthModel(const Rig& rig);
