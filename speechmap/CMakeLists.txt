@@ -1,6 +1,15 @@
-# The speech map (SPEC 6): timelines, exposure sheet, per-frame tracks.
-# Public header: speechmap/speechmap.h.
+# The speech map (SPEC 6): timelines, exposure sheet, per-frame tracks, phoneme timings,
+# visemes. Public header: speechmap/speechmap.h.
+
+# The editable phone -> viseme -> tension table, embedded so the binary needs no data path.
+set(_visemes "${CMAKE_SOURCE_DIR}/corpora/visemes.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_visemes}")
+file(READ "${_visemes}" PHONOSCOPE_VISEMES_JSON)
+configure_file(visemes_embedded.h.in
+  "${CMAKE_CURRENT_BINARY_DIR}/generated/speechmap/visemes_embedded.h" @ONLY)
+
 file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(phonoscope_speechmap STATIC ${_sources})
-target_include_directories(phonoscope_speechmap PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(phonoscope_speechmap PUBLIC ${CMAKE_SOURCE_DIR}
+  PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(phonoscope_speechmap PUBLIC nlohmann_json::nlohmann_json)
