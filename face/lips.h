@@ -54,8 +54,23 @@ struct LipSurface {
                                                    // (2n-1 each; the corners are shared)
 };
 
-// Tessellates posed control points (one per lips.control entry) at n >= 2 samples per
-// patch side. Normals are computed from the triangles.
+// The lips' tessellation at n >= 2 samples per patch side: the topology and each sample's
+// blend of control points are fixed at construction (triangles oriented outward at rest),
+// so evaluating a pose is a weighted sum per vertex.
+class LipTessellation {
+ public:
+  LipTessellation(const LipPatches& lips, int n);
+  int samples() const { return n_; }
+  // The surface for posed control points (one per lips.control entry), with normals.
+  LipSurface evaluate(const std::vector<Eigen::Vector3d>& control) const;
+
+ private:
+  int n_;
+  std::vector<std::vector<std::pair<int, double>>> blends_;  // per vertex
+  LipSurface topology_;                                      // no positions yet
+};
+
+// One-off convenience: LipTessellation(lips, n).evaluate(control).
 LipSurface tessellateLips(const LipPatches& lips, const std::vector<Eigen::Vector3d>& control, int n);
 
 }  // namespace phonoscope::face
