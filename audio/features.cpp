@@ -1,0 +1,188 @@
+// Short-time analysis with FFTW: one zero-padded real FFT per hop gives the band levels and
+// the flux; an inverse FFT of the power spectrum gives the autocorrelation for periodicity.
+#include "audio/features.h"
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+namespace phonoscope::audio {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kFluxBands = 24;          // mel-spaced bands across the speech band
+constexpr double kPowerFloor = 1e-12;   // -120 dB: digital silence
+
+// The FFTW planner is not thread-safe; execution of distinct plans is.
+std::mutex& plannerMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// A forward real FFT and an inverse of a power spectrum, planned once, executed per frame.
+class FftPair {
+ public:
+  explicit FftPair(int n) : n_(n) {
+    time_ = fftwf_alloc_real(n);
+    spectrum_ = fftwf_alloc_complex(n / 2 + 1);
+    std::lock_guard<std::mutex> lock(plannerMutex());
+    forward_ = fftwf_plan_dft_r2c_1d(n, time_, spectrum_, FFTW_ESTIMATE);
+    inverse_ = fftwf_plan_dft_c2r_1d(n, spectrum_, time_, FFTW_ESTIMATE);
+  }
+  ~FftPair() {
+    std::lock_guard<std::mutex> lock(plannerMutex());
+    fftwf_destroy_plan(forward_);
+    fftwf_destroy_plan(inverse_);
+    fftwf_free(time_);
+    fftwf_free(spectrum_);
+  }
+  FftPair(const FftPair&) = delete;
+  FftPair& operator=(const FftPair&) = delete;
+
+  float* time() { return time_; }
+  fftwf_complex* spectrum() { return spectrum_; }
+  void forward() { fftwf_execute(forward_); }
+  void inverse() { fftwf_execute(inverse_); }
+  int size() const { return n_; }
+
+ private:
+  int n_;
+  float* time_;
+  fftwf_complex* spectrum_;
+  fftwf_plan forward_, inverse_;
+};
+
+double hzToMel(double hz) { return 2595 * std::log10(1 + hz / 700); }
+double melToHz(double mel) { return 700 * (std::pow(10, mel / 2595) - 1); }
+
+struct BinRange {
+  int first, last;  // inclusive
+};
+
+BinRange bins(double low_hz, double high_hz, double rate_hz, int fft_size) {
+  int top = fft_size / 2;
+  int first = std::clamp(static_cast<int>(std::ceil(low_hz * fft_size / rate_hz)), 1, top);
+  int last = std::clamp(static_cast<int>(std::floor(high_hz * fft_size / rate_hz)), 0, top);
+  return {first, std::max(first, last)};
+}
+
+// Power in a bin range, scaled so a full-scale sine reads 0.5 (Parseval, one-sided).
+double bandPower(const std::vector<float>& power, BinRange r, double scale) {
+  double sum = 0;
+  for (int k = r.first; k <= r.last; ++k) sum += power[k];
+  return sum * scale;
+}
+
+float decibels(double power) { return static_cast<float>(10 * std::log10(power + kPowerFloor)); }
+
+// Highest normalised cross-correlation between the frame's start and its copy delayed by a
+// lag in [lag_min, lag_max]: r(tau) / sqrt(E(x[0..N-tau)) E(x[tau..N))), with r(tau) from the
+// inverse FFT of the power spectrum of the unwindowed, zero-padded, mean-removed frame.
+// 1 for a periodic frame, near 0 for noise.
+double periodicity(FftPair& fft, const std::vector<float>& samples, long start, int window,
+                   int lag_min, int lag_max, std::vector<double>& head, std::vector<double>& tail) {
+  float* x = fft.time();
+  double mean = 0;
+  for (int n = 0; n < window; ++n) {
+    long s = start + n;
+    x[n] = (s >= 0 && s < static_cast<long>(samples.size())) ? samples[s] : 0.0f;
+    mean += x[n];
+  }
+  mean /= window;
+  head[0] = 0;
+  for (int n = 0; n < window; ++n) {
+    x[n] -= static_cast<float>(mean);
+    head[n + 1] = head[n] + double(x[n]) * x[n];
+  }
+  const double energy = head[window];
+  if (energy <= kPowerFloor * window) return 0;
+  for (int m = 0; m <= window; ++m) tail[m] = energy - head[m];
+  std::fill(x + window, x + fft.size(), 0.0f);
+  fft.forward();
+  fftwf_complex* X = fft.spectrum();
+  for (int k = 0; k <= fft.size() / 2; ++k) {
+    X[k][0] = X[k][0] * X[k][0] + X[k][1] * X[k][1];
+    X[k][1] = 0;
+  }
+  fft.inverse();  // x[tau] = fft_size * r(tau)
+  double best = 0;
+  for (int lag = lag_min; lag <= lag_max; ++lag) {
+    double norm = std::sqrt(head[window - lag] * tail[lag]);
+    if (norm > 0) best = std::max(best, x[lag] / (fft.size() * norm));
+  }
+  return std::min(best, 1.0);
+}
+
+}  // namespace
+
+Features shortTimeFeatures(const Audio& audio, const AnalysisOptions& o) {
+  const double rate = audio.rate_hz;
+  const int window = std::max(16, static_cast<int>(std::lround(o.window_s * rate)));
+  const int hop = std::max(1, static_cast<int>(std::lround(o.hop_s * rate)));
+  int fft_size = 1;
+  while (fft_size < 2 * window) fft_size *= 2;  // room for a linear (not circular) autocorrelation
+
+  std::vector<float> hann(window);
+  double window_energy = 0;
+  for (int n = 0; n < window; ++n) {
+    hann[n] = static_cast<float>(0.5 - 0.5 * std::cos(2 * kPi * (n + 0.5) / window));
+    window_energy += hann[n] * hann[n];
+  }
+
+  const double scale = 2.0 / (static_cast<double>(fft_size) * window_energy);
+  const BinRange speech = bins(o.speech_low_hz, o.speech_high_hz, rate, fft_size);
+  const BinRange vowel = bins(o.vowel_low_hz, o.vowel_high_hz, rate, fft_size);
+  const int lag_min = std::max(1, static_cast<int>(std::floor(rate / o.pitch_max_hz)));
+  const int lag_max = std::min(window / 2, static_cast<int>(std::ceil(rate / o.pitch_min_hz)));
+  std::vector<double> head(window + 1), tail(window + 1);  // energy of x[0..m) and x[m..N)
+  std::vector<BinRange> flux_bands;
+  const double mel_low = hzToMel(o.speech_low_hz), mel_high = hzToMel(o.speech_high_hz);
+  for (int b = 0; b < kFluxBands; ++b)
+    flux_bands.push_back(bins(melToHz(mel_low + (mel_high - mel_low) * b / kFluxBands),
+                              melToHz(mel_low + (mel_high - mel_low) * (b + 1) / kFluxBands),
+                              rate, fft_size));
+
+  const size_t length = audio.samples.size();
+  const size_t frames = length / hop + 1;
+  Features f;
+  f.hop_s = hop / rate;
+  f.speech_db.resize(frames);
+  f.vowel_db.resize(frames);
+  f.flux.resize(frames);
+  f.periodicity.resize(frames);
+
+  FftPair fft(fft_size), acf(fft_size);
+  std::vector<float> power(fft_size / 2 + 1);
+  std::vector<float> band_db(kFluxBands), previous_db(kFluxBands, decibels(0));
+  for (size_t i = 0; i < frames; ++i) {
+    const long start = static_cast<long>(i * hop) - window / 2;
+    float* x = fft.time();
+    for (int n = 0; n < window; ++n) {
+      long s = start + n;
+      x[n] = (s >= 0 && s < static_cast<long>(length)) ? audio.samples[s] * hann[n] : 0.0f;
+    }
+    std::fill(x + window, x + fft_size, 0.0f);
+    fft.forward();
+    fftwf_complex* X = fft.spectrum();
+    for (int k = 0; k <= fft_size / 2; ++k) power[k] = X[k][0] * X[k][0] + X[k][1] * X[k][1];
+
+    f.speech_db[i] = decibels(bandPower(power, speech, scale));
+    f.vowel_db[i] = decibels(bandPower(power, vowel, scale));
+    double rise = 0;
+    for (int b = 0; b < kFluxBands; ++b) {
+      band_db[b] = decibels(bandPower(power, flux_bands[b], scale));
+      rise += std::max(0.0f, band_db[b] - previous_db[b]);
+    }
+    f.flux[i] = static_cast<float>(rise / kFluxBands);
+    previous_db.swap(band_db);
+
+    f.periodicity[i] = static_cast<float>(periodicity(acf, audio.samples, start, window, lag_min,
+                                                      lag_max, head, tail));
+  }
+  return f;
+}
+
+}  // namespace phonoscope::audio
