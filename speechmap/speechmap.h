@@ -3,8 +3,13 @@
 // per-frame tracks file that the renderer and exporters read, plus the parts below.
 #pragma once
 
+#include "speechmap/align.h"
 #include "speechmap/exposure.h"
+#include "speechmap/fitted.h"
+#include "speechmap/phonemes.h"
+#include "speechmap/phonetic.h"
 #include "speechmap/timeline.h"
+#include "speechmap/visemes.h"
 
 #include <map>
 #include <string>

@@ -1,4 +1,5 @@
 # Speech map tests: timelines, phoneme files, visemes, phonetic keys, alignment, sync CLI.
 phonoscope_test(test_speechmap
   SOURCES test_timeline.cpp test_phonemes.cpp test_visemes.cpp test_phonetic.cpp test_align.cpp
+    test_fitted.cpp
   LIBS phonoscope_speechmap phonoscope_audio)
