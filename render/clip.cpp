@@ -1,0 +1,254 @@
+// Clips: frames rendered on the caller's thread (two in flight), written on a writer
+// thread to the ffmpeg program's standard input as raw RGB (ffmpeg muxes the sound in the
+// same run) or to numbered PNG files.
+#include "render/process.h"
+#include "render/render.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+namespace phonoscope::render {
+namespace {
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", x);
+  return text;
+}
+
+// ffmpeg's atempo takes factors in 0.5..100: slower speeds are chained.
+std::string atempoChain(double speed) {
+  std::string chain;
+  while (speed < 0.5) {
+    chain += "atempo=0.5,";
+    speed /= 0.5;
+  }
+  return chain + "atempo=" + number(speed);
+}
+
+bool withSound(const ClipOptions& o) {
+  return !o.audio.empty() && !o.silent && (o.speed == 1.0 || o.slowed_sound);
+}
+
+std::vector<std::string> ffmpegArguments(const ClipOptions& o, const std::string& path) {
+  const RenderOptions& r = o.render;
+  std::vector<std::string> a{"ffmpeg", "-hide_banner", "-loglevel", "error", "-y",
+                             "-f", "rawvideo", "-pix_fmt", "rgb24",
+                             "-s", std::to_string(r.width) + "x" + std::to_string(r.height),
+                             "-framerate", number(o.fps), "-i", "-"};
+  bool sound = withSound(o);
+  if (sound) a.insert(a.end(), {"-i", o.audio, "-map", "0:v:0", "-map", "1:a:0"});
+  a.insert(a.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p"});
+  if (sound) {
+    a.insert(a.end(), {"-c:a", "aac", "-b:a", "160k"});
+    if (o.speed != 1.0) a.insert(a.end(), {"-filter:a", atempoChain(o.speed)});
+  }
+  std::string ext = fs::path(path).extension().string();
+  if (ext == ".mp4" || ext == ".mov" || ext == ".m4v") a.insert(a.end(), {"-movflags", "+faststart"});
+  a.push_back(path);
+  return a;
+}
+
+// A frame to write, `repeat` times in a row (slow motion holds frames).
+struct Job {
+  Image image;
+  int repeat = 1;
+};
+
+// Writes jobs on its own thread, in order; a bounded queue keeps memory flat.
+class FrameWriter {
+ public:
+  FrameWriter(const ClipOptions& options, const std::string& path) : options_(options), path_(path) {
+    if (options.format == ClipFormat::Video) ffmpeg_ = std::make_unique<PipedProgram>(ffmpegArguments(options, path));
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~FrameWriter() {
+    close();
+    if (thread_.joinable()) thread_.join();
+  }
+
+  void push(Job job) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    space_.wait(lock, [this] { return queue_.size() < 3 || failure_; });
+    rethrowLocked();
+    queue_.push_back(std::move(job));
+    ready_.notify_one();
+  }
+
+  // Waits for every frame to be written, then for ffmpeg; throws on any failure.
+  void finish() {
+    close();
+    thread_.join();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      rethrowLocked();
+    }
+    if (ffmpeg_) {
+      int status = ffmpeg_->finish();
+      if (status != 0) throw std::runtime_error(path_ + ": ffmpeg failed: " + ffmpegMessage());
+    }
+  }
+
+ private:
+  void close() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closed_ = true;
+    ready_.notify_one();
+  }
+
+  void rethrowLocked() {
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+  std::string ffmpegMessage() const {
+    std::string tail = ffmpeg_->errorTail();
+    return tail.empty() ? "no message" : tail;
+  }
+
+  void loop() {
+    try {
+      for (;;) {
+        Job job;
+        {
+          std::unique_lock<std::mutex> lock(mutex_);
+          ready_.wait(lock, [this] { return !queue_.empty() || closed_; });
+          if (queue_.empty()) return;
+          job = std::move(queue_.front());
+          queue_.pop_front();
+          space_.notify_one();
+        }
+        drawCaption(job.image, options_.caption);
+        for (int k = 0; k < job.repeat; ++k) write(job.image, k > 0);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      failure_ = std::current_exception();
+      space_.notify_all();
+    }
+  }
+
+  void write(const Image& image, bool again) {
+    if (ffmpeg_) {
+      if (!ffmpeg_->write(image.rgb.data(), image.rgb.size())) {
+        ffmpeg_->finish();
+        throw std::runtime_error(path_ + ": ffmpeg stopped: " + ffmpegMessage());
+      }
+    } else {
+      char name[32];
+      std::snprintf(name, sizeof name, "%06d.png", written_);
+      fs::path file = fs::path(path_) / name;
+      if (again)
+        fs::copy_file(lastFile_, file);
+      else
+        writePng(image, file.string());
+      lastFile_ = file;
+    }
+    ++written_;
+  }
+
+  const ClipOptions& options_;
+  std::string path_;
+  std::unique_ptr<PipedProgram> ffmpeg_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable ready_, space_;
+  std::deque<Job> queue_;
+  bool closed_ = false;
+  std::exception_ptr failure_;
+  int written_ = 0;
+  fs::path lastFile_;
+};
+
+// Output frame j shows source frame floor(j * speed): held 1/speed times at speed < 1.
+int sourceOf(int outputFrame, double speed) { return int(std::floor(outputFrame * speed + 1e-9)); }
+
+}  // namespace
+
+ClipFormat clipFormatFor(const std::string& path) {
+  return !path.empty() && path.back() == '/' ? ClipFormat::PngFrames : ClipFormat::Video;
+}
+
+ClipFrames clipFrames(const ClipOptions& o) {
+  if (!(o.fps > 0 && o.fps <= 1000)) throw std::runtime_error("frame rate must be in (0, 1000] fps");
+  if (!(o.speed >= 0.05 && o.speed <= 20)) throw std::runtime_error("speed must be in 0.05..20");
+  validate(o.render);
+  if (o.format == ClipFormat::Video && (o.render.width % 2 || o.render.height % 2))
+    throw std::runtime_error("video needs an even width and height (H.264 4:2:0)");
+  ClipFrames f;
+  if (!o.audio.empty()) {
+    double duration_s = audioDuration_s(o.audio);
+    f.source = int(std::ceil(duration_s * o.fps - 1e-6));
+    f.output = int(std::ceil(duration_s * o.fps / o.speed - 1e-6));
+  } else {
+    f.source = o.frame_count;
+    f.output = int(std::ceil(o.frame_count / o.speed - 1e-9));
+  }
+  if (f.source < 1 || f.output < 1) throw std::runtime_error("the clip has no frames");
+  return f;
+}
+
+void writeClip(const FrameSource& source, const ClipOptions& options, const std::string& path) {
+  ClipFrames frames = clipFrames(options);
+  if (options.format == ClipFormat::PngFrames && !fs::is_directory(path))
+    throw std::runtime_error(path + ": folder for the frames does not exist");
+  Renderer renderer(options.render);
+  FrameWriter writer(options, path);
+  int lastSource = options.frame_count > 0 ? options.frame_count - 1 : frames.source - 1;
+  std::deque<int> repeats;  // output frames per submitted render, in order
+  int done = 0;
+  auto collectOne = [&] {
+    Job job{renderer.collect(), repeats.front()};
+    repeats.pop_front();
+    done += job.repeat;
+    writer.push(std::move(job));
+    if (options.progress) options.progress(double(done) / frames.output);
+  };
+  for (int j = 0; j < frames.output;) {
+    int s = sourceOf(j, options.speed);
+    int end = j + 1;
+    while (end < frames.output && sourceOf(end, options.speed) == s) ++end;
+    if (renderer.pending() == 2) collectOne();
+    renderer.submit(source(std::min(s, lastSource)));
+    repeats.push_back(end - j);
+    j = end;
+  }
+  while (renderer.pending() > 0) collectOne();
+  writer.finish();
+}
+
+double audioDuration_s(const std::string& path) {
+  if (!fs::exists(path)) throw std::runtime_error(path + ": audio file not found");
+  if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": audio file is not a file");
+  ProgramResult probe = runProgram({"ffprobe", "-v", "error", "-select_streams", "a:0", "-show_entries",
+                                    "stream=duration:format=duration", "-of", "json", path});
+  if (probe.status != 0) {
+    std::string message = probe.err.substr(0, probe.err.find('\n'));
+    throw std::runtime_error(path + ": not a sound file ffmpeg reads" +
+                             (message.empty() ? "" : " (" + message + ")"));
+  }
+  nlohmann::json doc = nlohmann::json::parse(probe.out, nullptr, false);
+  auto seconds = [](const nlohmann::json& field) {
+    return field.is_string() ? std::strtod(field.get<std::string>().c_str(), nullptr) : 0.0;
+  };
+  if (doc.is_discarded() || !doc.contains("streams") || doc["streams"].empty())
+    throw std::runtime_error(path + ": has no audio stream");
+  double duration_s = seconds(doc["streams"][0].value("duration", nlohmann::json()));
+  if (!(duration_s > 0) && doc.contains("format"))
+    duration_s = seconds(doc["format"].value("duration", nlohmann::json()));
+  if (!(duration_s > 0) || !std::isfinite(duration_s))
+    throw std::runtime_error(path + ": audio has no duration");
+  return duration_s;
+}
+
+}  // namespace phonoscope::render

@@ -1,0 +1,161 @@
+// Rendering the face for animators and lip-reading teachers: shaded frames drawn offscreen
+// with OpenGL 3.3 core (EGL on Mesa's surfaceless platform, llvmpipe when there is no GPU;
+// OSMesa as the fallback), with no window and no display. Stills go to PNG; clips go
+// through the ffmpeg program (H.264 with the sound as AAC) or to numbered PNG frames.
+// Coordinates are the face frame of face/mesh.h (mm, mouth centre at the origin, +x the
+// face's left, +y up, +z toward a frontal camera).
+#pragma once
+
+#include "face/mesh.h"
+#include "face/pose.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phonoscope::render {
+
+// front; side (the face's left profile, lateral); three-quarter; split (front and side
+// next to each other, as the thesis' mirror set-up recorded them); mouth (lips close-up).
+enum class View { Front, Side, ThreeQuarter, Split, Mouth };
+View parseView(const std::string& name);  // throws listing the view names
+const char* viewName(View view);
+const std::vector<std::string>& viewNames();
+
+enum class Shading { Phong, Gouraud };  // per-fragment or per-vertex lighting (thesis used both)
+enum class Backend { Auto, Egl, OSMesa };  // Auto: EGL surfaceless, else OSMesa
+
+struct RenderOptions {
+  int width = 640, height = 480;              // pixels, 1..8192 each
+  View view = View::Front;
+  Shading shading = Shading::Phong;
+  int samples = 4;                            // multisample anti-aliasing: 1 (off), 2, 4 or 8
+  glm::vec3 background{0.78f, 0.80f, 0.83f};  // RGB in 0..1
+  Backend backend = Backend::Auto;
+};
+
+// Throws std::runtime_error naming the bad field (size zero or too big, bad sample count,
+// background outside 0..1).
+void validate(const RenderOptions& options);
+
+// 8-bit RGB, rows top to bottom.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;
+  const std::uint8_t* pixel(int x, int y) const { return &rgb[(std::size_t(y) * width + x) * 3]; }
+  std::uint8_t* pixel(int x, int y) { return &rgb[(std::size_t(y) * width + x) * 3]; }
+};
+
+// One camera of a view: a viewport of the image (pixels, top-left origin) and the
+// world-to-clip transform. The split view has two (front left, side right).
+struct ViewCamera {
+  int x = 0, y = 0, width = 0, height = 0;
+  glm::mat4 view{1.f}, projection{1.f};
+};
+std::vector<ViewCamera> viewCameras(const RenderOptions& options);
+
+// Pixel position (x right, y down, top-left origin) of a face-frame point seen by `camera`.
+glm::vec2 projectToImage(const ViewCamera& camera, const glm::vec3& point_mm);
+
+// Draws meshes into an offscreen multisampled framebuffer and reads the pixels back. Its
+// GL context is current on the thread that made it; use it from that thread. The same
+// mesh and options give the same pixels on the same machine.
+class Renderer {
+ public:
+  explicit Renderer(const RenderOptions& options);  // throws on a bad option or no context
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  Image render(const face::TriangleMesh& mesh);  // submit + collect
+
+  // Pipelined use, to overlap the CPU's work on the next mesh with the drawing:
+  // submit() queues a frame (at most two in flight: collect() before a third),
+  // collect() returns the oldest submitted frame. render() wants none pending.
+  void submit(const face::TriangleMesh& mesh);
+  Image collect();
+  int pending() const;
+
+  const RenderOptions& options() const;
+  const std::string& description() const;  // back end and GL renderer, e.g. "EGL surfaceless, llvmpipe ..."
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// PNG files through OpenCV; errors throw "path: problem".
+void writePng(const Image& image, const std::string& path);
+Image readPng(const std::string& path);
+
+// Burns `text` in at the bottom centre: white with a dark outline, sized to the image.
+void drawCaption(Image& image, const std::string& text);
+
+// Renders one still (with an optional caption) to a PNG file.
+void renderStill(const face::TriangleMesh& mesh, const RenderOptions& options,
+                 const std::string& png_path, const std::string& caption = "");
+
+// ---- Clips ----------------------------------------------------------------------------
+
+// The mesh of source frame i (at time i / fps); i runs over the source frames.
+using FrameSource = std::function<face::TriangleMesh(int frame)>;
+
+enum class ClipFormat { Video, PngFrames };
+// PngFrames when `path` ends in '/', else Video (the container follows the extension).
+ClipFormat clipFormatFor(const std::string& path);
+
+struct ClipOptions {
+  RenderOptions render;
+  double fps = 25;                 // source and output frame rate (24, 25, 30 or any > 0)
+  int frame_count = 0;             // source frames; with audio, ceil(duration * fps) instead,
+                                   // the source holding its last frame if it has fewer
+  std::string audio;               // sound track to mux (any file ffmpeg reads); empty: none
+  bool silent = false;             // leave the sound out (the frame count still follows it)
+  std::string caption;             // burned-in text; empty: none
+  double speed = 1;                // < 1 slow motion: every source frame held 1/speed as long
+  bool slowed_sound = false;       // with speed != 1, keep the sound, stretched to match
+                                   // (ffmpeg atempo, pitch kept); otherwise it is dropped
+  ClipFormat format = ClipFormat::Video;
+  std::function<void(double)> progress;  // 0..1, called on the caller's thread
+};
+
+// Source frames and output frames of a clip (audio probed when given). Throws on bad
+// options (fps, speed, no frames).
+struct ClipFrames {
+  int source = 0, output = 0;
+};
+ClipFrames clipFrames(const ClipOptions& options);
+
+// Renders every output frame and writes the clip to `path` (a video file, or a folder of
+// 000000.png, 000001.png, ... that must exist). The sound is muxed in the same ffmpeg run.
+// Throws "path: problem" (ffmpeg missing or failing, unreadable audio, source errors); the
+// caller owns the path (write to a temporary name and rename: app::AtomicOutput).
+void writeClip(const FrameSource& source, const ClipOptions& options, const std::string& path);
+
+// Duration of the first audio stream's file, by ffprobe. Throws "path: problem" when the
+// file is missing or has no sound ffmpeg can read.
+double audioDuration_s(const std::string& path);
+
+// ---- Tension tracks -------------------------------------------------------------------
+
+// Per-frame poses read from either JSON shape: {"fps":25,"frames":[{"jaw":0.3,...},...]}
+// or the speech map's {"fps":..,"frame_count":..,"tracks":{"jaw":[...],...}}. Names are not
+// checked here (posing does that); values must be finite numbers.
+struct PoseFrames {
+  double fps = 25;
+  std::vector<face::Pose> frames;
+};
+PoseFrames parsePoseFrames(const std::string& text, const std::string& source);  // source names the file
+PoseFrames readPoseFrames(const std::string& path);
+
+// The pose at `time_s`: linear between neighbouring frames (a name missing from one
+// frame counts as 0 there), held at the ends. For rendering at another frame rate.
+face::Pose poseAt(const PoseFrames& tracks, double time_s);
+
+}  // namespace phonoscope::render

@@ -1,0 +1,98 @@
+// The views' cameras: perspective at a long (1 m) distance, each framing a fixed box of
+// the face frame so that the framing does not jitter as the face moves.
+#include "render/render.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace phonoscope::render {
+namespace {
+
+constexpr float kDistance_mm = 1000.f;
+
+// What a camera looks at: its direction (azimuth toward +x, elevation up), the centre of
+// the framed box and the box's half width and half height across the view.
+struct Framing {
+  float azimuth_deg, elevation_deg;
+  glm::vec3 centre;
+  float half_width, half_height;
+};
+
+// The head spans about y -60..+170, x +-75, z -120..+25; the mouth x +-25, y -10..+8
+// (the lower lip drops ~30 mm with the jaw fully open).
+constexpr Framing kFront{0.f, 0.f, {0.f, 55.f, 0.f}, 95.f, 125.f};
+constexpr Framing kSide{90.f, 0.f, {0.f, 55.f, -45.f}, 100.f, 125.f};
+constexpr Framing kThreeQuarter{35.f, 8.f, {0.f, 55.f, -30.f}, 100.f, 125.f};
+constexpr Framing kMouth{0.f, 0.f, {0.f, -9.f, 0.f}, 44.f, 30.f};
+
+ViewCamera frame(const Framing& f, int x, int y, int width, int height) {
+  ViewCamera c;
+  c.x = x, c.y = y, c.width = width, c.height = height;
+  float az = glm::radians(f.azimuth_deg), el = glm::radians(f.elevation_deg);
+  glm::vec3 toEye(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
+  c.view = glm::lookAt(f.centre + kDistance_mm * toEye, f.centre, glm::vec3(0.f, 1.f, 0.f));
+  float aspect = float(width) / float(height);
+  float halfHeight = std::max(f.half_height, f.half_width / aspect);
+  float fovy = 2.f * std::atan(halfHeight / kDistance_mm);
+  c.projection = glm::perspective(fovy, aspect, kDistance_mm - 400.f, kDistance_mm + 400.f);
+  return c;
+}
+
+}  // namespace
+
+const std::vector<std::string>& viewNames() {
+  static const std::vector<std::string> names{"front", "side", "three-quarter", "split", "mouth"};
+  return names;
+}
+
+const char* viewName(View view) { return viewNames()[static_cast<int>(view)].c_str(); }
+
+View parseView(const std::string& name) {
+  const auto& names = viewNames();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<View>(i);
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw std::runtime_error("unknown view '" + name + "' (views: " + list + ")");
+}
+
+void validate(const RenderOptions& o) {
+  if (o.width < 1 || o.height < 1 || o.width > 8192 || o.height > 8192)
+    throw std::runtime_error("image size " + std::to_string(o.width) + "x" +
+                             std::to_string(o.height) + " must be 1..8192 on each side");
+  if (o.view == View::Split && o.width < 2)
+    throw std::runtime_error("the split view needs an image at least 2 pixels wide");
+  if (o.samples != 1 && o.samples != 2 && o.samples != 4 && o.samples != 8)
+    throw std::runtime_error("multisample count " + std::to_string(o.samples) +
+                             " must be 1, 2, 4 or 8");
+  for (int i = 0; i < 3; ++i)
+    if (!(o.background[i] >= 0.f && o.background[i] <= 1.f))
+      throw std::runtime_error("background colour components must be in 0..1");
+}
+
+std::vector<ViewCamera> viewCameras(const RenderOptions& o) {
+  validate(o);
+  switch (o.view) {
+    case View::Front: return {frame(kFront, 0, 0, o.width, o.height)};
+    case View::Side: return {frame(kSide, 0, 0, o.width, o.height)};
+    case View::ThreeQuarter: return {frame(kThreeQuarter, 0, 0, o.width, o.height)};
+    case View::Mouth: return {frame(kMouth, 0, 0, o.width, o.height)};
+    case View::Split: {
+      int left = o.width / 2;
+      return {frame(kFront, 0, 0, left, o.height),
+              frame(kSide, left, 0, o.width - left, o.height)};
+    }
+  }
+  throw std::logic_error("unhandled view");
+}
+
+glm::vec2 projectToImage(const ViewCamera& c, const glm::vec3& p) {
+  glm::vec4 clip = c.projection * c.view * glm::vec4(p, 1.f);
+  glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);
+  return {c.x + (ndc.x * 0.5f + 0.5f) * c.width, c.y + (0.5f - ndc.y * 0.5f) * c.height};
+}
+
+}  // namespace phonoscope::render
