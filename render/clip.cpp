@@ -21,6 +21,12 @@ namespace fs = std::filesystem;
 namespace phonoscope::render {
 namespace {
 
+// ffmpeg's message, without the "path: " it starts with when it names our file.
+std::string withoutPath(const std::string& message, const std::string& path) {
+  if (message.empty()) return "no message";
+  return message.rfind(path + ": ", 0) == 0 ? message.substr(path.size() + 2) : message;
+}
+
 std::string number(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.10g", x);
@@ -111,10 +117,7 @@ class FrameWriter {
     if (failure_) std::rethrow_exception(failure_);
   }
 
-  std::string ffmpegMessage() const {
-    std::string tail = ffmpeg_->errorTail();
-    return tail.empty() ? "no message" : tail;
-  }
+  std::string ffmpegMessage() const { return withoutPath(ffmpeg_->errorTail(), path_); }
 
   void loop() {
     try {
@@ -233,9 +236,8 @@ double audioDuration_s(const std::string& path) {
   ProgramResult probe = runProgram({"ffprobe", "-v", "error", "-select_streams", "a:0", "-show_entries",
                                     "stream=duration:format=duration", "-of", "json", path});
   if (probe.status != 0) {
-    std::string message = probe.err.substr(0, probe.err.find('\n'));
-    throw std::runtime_error(path + ": not a sound file ffmpeg reads" +
-                             (message.empty() ? "" : " (" + message + ")"));
+    std::string message = withoutPath(probe.err.substr(0, probe.err.find('\n')), path);
+    throw std::runtime_error(path + ": not a sound file ffmpeg reads (" + message + ")");
   }
   nlohmann::json doc = nlohmann::json::parse(probe.out, nullptr, false);
   auto seconds = [](const nlohmann::json& field) {
