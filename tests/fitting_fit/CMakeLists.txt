@@ -1,0 +1,5 @@
+# Tests of the fit of muscle tensions to traced keys (fitting/fit.h, fitting/model_space.h).
+find_package(Ceres REQUIRED)
+phonoscope_test(fitting_fit_tests
+  SOURCES synthetic.cpp roundtrip_test.cpp
+  LIBS phonoscope_fitting phonoscope_face Ceres::ceres)
