@@ -3,10 +3,11 @@
 # keys. Public header: fitting/fitting.h. Every fitting/*.cpp belongs to the library.
 find_package(dlib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(Ceres REQUIRED)
 
 file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(phonoscope_fitting STATIC ${_sources})
 target_include_directories(phonoscope_fitting PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(phonoscope_fitting
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE phonoscope_audio dlib::dlib ${OpenCV_LIBS})
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json phonoscope_face
+  PRIVATE phonoscope_audio dlib::dlib ${OpenCV_LIBS} Ceres::ceres)

@@ -45,6 +45,15 @@ namespace {
 
 using Points68 = std::array<Eigen::Vector2d, 68>;
 
+// dlib point i of a face is point kMirror68[i] of its mirror image.
+constexpr std::array<int, 68> kMirror68 = {
+    16, 15, 14, 13, 12, 11, 10, 9,  8,  7,  6,  5,  4,  3,  2,  1,  0,   // jaw line
+    26, 25, 24, 23, 22, 21, 20, 19, 18, 17,                              // brows
+    27, 28, 29, 30, 35, 34, 33, 32, 31,                                  // nose
+    45, 44, 43, 42, 47, 46, 39, 38, 37, 36, 41, 40,                      // eyes
+    54, 53, 52, 51, 50, 49, 48, 59, 58, 57, 56, 55,                      // outer lip
+    64, 63, 62, 61, 60, 67, 66, 65};                                     // inner lip
+
 // Where the face is, from the points that do not move with speech (nose, eyes 27-47):
 // their centroid and RMS spread. Mouth and jaw movement leave it unchanged.
 struct Anchor {
@@ -80,10 +89,12 @@ Box boxOf(const dlib::rectangle& r, double scale) {
           r.width() / scale, r.height() / scale};
 }
 
-// Follows one face from frame to frame. The detector's box is carried by the anchor
-// (nose and eyes) of the last frame's points, so the predictor sees the kind of box it
-// was trained on; a local detection around it confirms every frame that the face is
-// still there, and a fresh detection on the whole frame runs only when it is not.
+// Follows one face from frame to frame. The predictor's face box rides on the last
+// frame's anchor (nose and eyes), which is steady, so the points do not inherit the
+// detector's box jitter; its place relative to the anchor is learnt from the detector
+// and follows the detector's boxes slowly (box_follow per frame). The detector runs every
+// frame on a small crop around the face to confirm it is still there, and on the whole
+// frame only when it is not (the first frame, or tracking lost).
 class FaceTracker {
  public:
   FaceTracker(const LandmarkModel& model, const TraceOptions& options)
@@ -92,33 +103,34 @@ class FaceTracker {
   TracedFrame track(const cv::Mat& grey, int frame) {
     TracedFrame out;
     out.frame = frame;
-    if (tracking_) {
-      Box box = boxFromAnchor(last_anchor_);
-      if (stillThere(grey, box)) {
-        out.points = predict(grey, box);
-        Anchor a = anchorOf(out.points);
-        if (std::abs(a.scale / last_anchor_.scale - 1) < 0.2) {
-          last_anchor_ = a;
-          out.found = true;
-          return out;
-        }
-      }
-      tracking_ = false;
+    std::optional<Box> seen;
+    if (anchor_) seen = detectNear(grey, boxFromAnchor(*anchor_));
+    if (seen) {
+      learnBox(*seen, *anchor_, options_.box_follow);
+    } else {
+      anchor_.reset();
+      seen = detect(grey);
+      if (!seen) return out;
+      out.detected = true;
     }
-    std::optional<Box> box = detect(grey);
-    if (!box) return out;
-    out.points = predict(grey, *box);
-    out.found = out.detected = true;
-    last_anchor_ = anchorOf(out.points);
-    box_offset_ = (box->centre - last_anchor_.centre) / last_anchor_.scale;
-    box_size_ = Eigen::Vector2d(box->width, box->height) / last_anchor_.scale;
-    tracking_ = true;
+    Box box = anchor_ ? boxFromAnchor(*anchor_) : *seen;
+    out.points = predict(grey, box);
+    out.found = true;
+    bool fresh = !anchor_;
+    anchor_ = anchorOf(out.points);
+    if (fresh) learnBox(*seen, *anchor_, 1.0);
     return out;
   }
 
  private:
   Box boxFromAnchor(const Anchor& a) const {
     return {a.centre + box_offset_ * a.scale, box_size_.x() * a.scale, box_size_.y() * a.scale};
+  }
+
+  // Moves the box's place relative to the anchor the fraction `rate` toward `box`.
+  void learnBox(const Box& box, const Anchor& a, double rate) {
+    box_offset_ += rate * ((box.centre - a.centre) / a.scale - box_offset_);
+    box_size_ += rate * (Eigen::Vector2d(box.width, box.height) / a.scale - box_size_);
   }
 
   // The largest face on the whole frame (scaled down for speed), if any.
@@ -135,51 +147,71 @@ class FaceTracker {
     return best;
   }
 
-  // A detection near the tracked box, on a crop around it scaled so the face is about
-  // 100 px wide (the detector's window is 80): cheap, and it fails when the face is gone.
-  bool stillThere(const cv::Mat& grey, const Box& box) {
-    double scale = 100.0 / box.width;
-    cv::Rect2d area(box.centre.x() - box.width, box.centre.y() - box.height, 2 * box.width, 2 * box.height);
+  // The face near a box: a detection on a crop around it, scaled so the face is about
+  // 100 px wide (the detector's window is 80). Cheap; none when the face is gone.
+  std::optional<Box> detectNear(const cv::Mat& grey, const Box& last) {
+    double scale = 100.0 / last.width;
+    cv::Rect2d area(last.centre.x() - 0.8 * last.width, last.centre.y() - 0.8 * last.height, 1.6 * last.width,
+                    1.6 * last.height);
     cv::Rect crop = cv::Rect(area) & cv::Rect(0, 0, grey.cols, grey.rows);
-    if (crop.width < box.width / 2 || crop.height < box.height / 2) return false;
+    if (crop.width < last.width / 2 || crop.height < last.height / 2) return std::nullopt;
     cv::Mat patch;
     cv::resize(grey(crop), patch, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
-    std::vector<dlib::rectangle> faces = detector_(dlib::cv_image<unsigned char>(patch));
-    Box local = box;
-    local.centre -= Eigen::Vector2d(crop.x, crop.y);
-    for (const dlib::rectangle& r : faces)
-      if (overlap(boxOf(r, scale), local) > 0.3) return true;
-    return false;
+    std::optional<Box> best;
+    double best_overlap = 0.3;
+    for (const dlib::rectangle& r : detector_(dlib::cv_image<unsigned char>(patch))) {
+      Box b = boxOf(r, scale);
+      b.centre += Eigen::Vector2d(crop.x, crop.y);
+      if (double o = overlap(b, last); o > best_overlap) best_overlap = o, best = b;
+    }
+    return best;
   }
 
-  // The 68 points in the box, predicted on the face crop enlarged predict_upscale times
-  // (bilinear), so the integer points of dlib are 1/upscale of a pixel apart.
+  // The 68 points in the box: the mean of the predictions on the face crop and on its
+  // mirror image, each with the box nudged a little (options.predict_samples in all).
+  // Averaging cancels much of the predictor's sensitivity to the exact box, which is what
+  // makes its inner-lip points jitter. The crop is enlarged predict_upscale times
+  // (bilinear), so dlib's integer points are 1/upscale of a pixel apart.
   Points68 predict(const cv::Mat& grey, const Box& box) const {
     double u = std::max(1, options_.predict_upscale);
-    cv::Rect2d area(box.centre.x() - 0.75 * box.width, box.centre.y() - 0.75 * box.height,
-                    1.5 * box.width, 1.5 * box.height);
+    cv::Rect2d area(box.centre.x() - 0.8 * box.width, box.centre.y() - 0.8 * box.height,
+                    1.6 * box.width, 1.6 * box.height);
     cv::Rect crop = cv::Rect(area) & cv::Rect(0, 0, grey.cols, grey.rows);
-    cv::Mat patch;
+    cv::Mat patch, mirrored;
     cv::resize(grey(crop), patch, cv::Size(), u, u, cv::INTER_LINEAR);
+    cv::flip(patch, mirrored, 1);
     // OpenCV's resize maps pixel centres: big = (small + 0.5) * u - 0.5.
     auto toPatch = [&](double x, double origin) { return (x - origin + 0.5) * u - 0.5; };
-    dlib::rectangle rect(std::lround(toPatch(box.centre.x() - box.width / 2, crop.x)),
-                         std::lround(toPatch(box.centre.y() - box.height / 2, crop.y)),
-                         std::lround(toPatch(box.centre.x() + box.width / 2, crop.x)),
-                         std::lround(toPatch(box.centre.y() + box.height / 2, crop.y)));
-    dlib::full_object_detection shape = predictor_(dlib::cv_image<unsigned char>(patch), rect);
-    Points68 points;
-    for (int i = 0; i < 68; ++i)
-      points[i] = {(shape.part(i).x() + 0.5) / u - 0.5 + crop.x, (shape.part(i).y() + 0.5) / u - 0.5 + crop.y};
-    return points;
+    auto fromPatch = [&](double x, double origin) { return (x + 0.5) / u - 0.5 + origin; };
+    static const std::array<std::array<double, 3>, 6> nudges = {{  // dx, dy (box widths), scale
+        {0, 0, 1}, {0.03, 0.02, 1.03}, {-0.03, -0.02, 0.97}, {0.03, -0.02, 0.97}, {-0.03, 0.02, 1.03}, {0, 0, 1.05}}};
+    const int samples = std::clamp(options_.predict_samples, 1, 2 * int(nudges.size()));
+    Points68 sum;
+    sum.fill(Eigen::Vector2d::Zero());
+    for (int s = 0; s < samples; ++s) {
+      bool mirror = s % 2 == 1;
+      const auto& [dx, dy, k] = nudges[s / 2];
+      double cx = toPatch(box.centre.x() + dx * box.width, crop.x), cy = toPatch(box.centre.y() + dy * box.height, crop.y);
+      double hw = k * box.width * u / 2, hh = k * box.height * u / 2;
+      if (mirror) cx = patch.cols - 1 - cx;
+      dlib::rectangle rect(std::lround(cx - hw), std::lround(cy - hh), std::lround(cx + hw), std::lround(cy + hh));
+      dlib::full_object_detection shape =
+          predictor_(dlib::cv_image<unsigned char>(mirror ? mirrored : patch), rect);
+      for (int i = 0; i < 68; ++i) {
+        double x = shape.part(i).x(), y = shape.part(i).y();
+        if (mirror) x = patch.cols - 1 - x;
+        sum[mirror ? kMirror68[i] : i] += Eigen::Vector2d(fromPatch(x, crop.x), fromPatch(y, crop.y));
+      }
+    }
+    for (Eigen::Vector2d& p : sum) p /= samples;
+    return sum;
   }
 
   const dlib::shape_predictor& predictor_;
   dlib::frontal_face_detector detector_;  // a copy: detection uses scratch memory
   TraceOptions options_;
-  bool tracking_ = false;
-  Anchor last_anchor_;
-  Eigen::Vector2d box_offset_{0, 0}, box_size_{0, 0};
+  std::optional<Anchor> anchor_;          // the last frame's, while tracking
+  Eigen::Vector2d box_offset_{0, 0}, box_size_{0, 0};  // the box relative to the anchor
 };
 
 void requireVideoFile(const std::string& path) {

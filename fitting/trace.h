@@ -52,7 +52,10 @@ struct StabiliserOptions {
 struct TraceOptions {
   int detect_max_width = 640;       // the detector runs on the grey frame scaled to at most this width
   double min_face_px = 60;          // faces smaller than this (box width in the frame) are ignored
+  double box_follow = 0.1;          // per frame, how far the predictor's box follows the detector's
   int predict_upscale = 3;          // the predictor sees the face crop enlarged so (sub-pixel points)
+  int predict_samples = 4;          // predictions averaged per frame: the face and its mirror image,
+                                    // with the face box nudged (1..12)
   bool stabilise = true;
   StabiliserOptions stabiliser;
 };
