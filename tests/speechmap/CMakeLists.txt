@@ -3,3 +3,9 @@ phonoscope_test(test_speechmap
   SOURCES test_timeline.cpp test_phonemes.cpp test_visemes.cpp test_phonetic.cpp test_align.cpp
     test_fitted.cpp
   LIBS phonoscope_speechmap phonoscope_audio)
+
+# The sync subcommand, run as a program (needs the phonoscope binary built).
+phonoscope_test(test_sync_cli
+  SOURCES test_sync_cli.cpp
+  LIBS phonoscope_speechmap)
+add_dependencies(test_sync_cli phonoscope)
