@@ -4,11 +4,17 @@
 // lips and stitches them into the skin so the seam is closed at every resolution.
 #pragma once
 
+#include "face/head.h"
 #include "face/mesh.h"
 #include "face/pose.h"
 #include "face/rig.h"
 
 #include <glm/vec3.hpp>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
 
 namespace phonoscope::face {
 
@@ -17,6 +23,8 @@ struct PoseOptions {
   glm::vec3 focus{0.f, 60.f, 600.f}; // point both eyes converge on (mm, face frame)
 };
 
+struct HeadRigging;  // the head's parts bound to a rig (face/head_model.h)
+
 // The head without the lips: skin with a mouth-hole ring, eyes, teeth, cavity.
 struct Head {
   TriangleMesh skin;                 // rest positions; the mouth ring is open
@@ -24,6 +32,20 @@ struct Head {
   TriangleMesh upper_teeth, lower_teeth, cavity;
   glm::vec3 eye_centre_l{}, eye_centre_r{};
   float eye_radius = 12.f;
+
+  // mouth_ring and cavity_ring sample the lip boundary and the inner lip lines at this many
+  // points per lip patch side (4(m-1) vertices each, in LipSurface::outer_ring's order).
+  int ring_samples = 8;
+  bool ring_forward = true;           // skin triangles run along mouth_ring in its order
+  std::vector<unsigned> cavity_ring;  // cavity vertices on the inner lip lines
+  bool cavity_ring_forward = true;
+  std::array<EyeOpening, 2> eyes;     // left (+x), right: lid margins and the lids' blink
+  std::vector<double> skin_jaw_weight, skin_protrusion_weight;  // per skin vertex
+  std::vector<unsigned> skin_movable;   // skin vertices the rig can move
+  std::vector<double> cavity_jaw_weight, cavity_protrusion_weight, cavity_muscle_share;
+  std::map<std::string, Vec3> landmarks;  // the head's own, under the rig's names
+  // Deformers and lip tessellation for the rig the head was built with (bindHead).
+  std::shared_ptr<const HeadRigging> rigging;
 };
 
 struct FaceModel {

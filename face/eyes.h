@@ -1,0 +1,36 @@
+// The eyes (SPEC 2.7): eyeballs with sclera, iris and pupil, turned so both look at a focus
+// point; the pupil dilates; the upper lids close over them (blink); and a lining of the
+// socket behind the lid margins, so the skin has no open edge at the eye openings.
+#pragma once
+
+#include "face/head.h"
+#include "face/mesh.h"
+
+#include <Eigen/Core>
+
+namespace phonoscope::face {
+
+struct EyeballOptions {
+  double radius = 12;          // SPEC 10
+  double iris_radius = 6;      // mm on the sphere's front
+  double pupil_min_mm = 1.8;   // pupil radius at pupil = 0
+  double pupil_max_mm = 4.5;   // at pupil = 1
+  int segments = 24;           // around the gaze axis
+};
+
+// An eyeball about `centre` looking at `focus`, the pupil at `pupil` in 0..1. Vertex 0 is
+// the pupil's centre (the front pole); the sphere is closed.
+TriangleMesh eyeball(const Eigen::Vector3d& centre, const Eigen::Vector3d& focus, double pupil,
+                     const EyeballOptions& options = {});
+
+// Closes the upper lid by `blink` in 0..1: the lid turns about the eye's horizontal axis so
+// at 1 the upper margin lies on the lower one. `skin` holds the posed skin positions.
+void closeLid(const EyeOpening& eye, double blink, std::vector<glm::vec3>& skin);
+
+// Appends the socket's lining to `mesh`: from the lid margins (their vertices in `mesh`,
+// `upper` and `lower` inner to outer canthus) back around the eyeball to a pole behind it,
+// at `radius` from the centre; wound so it faces the eyeball, continuing the skin.
+void addSocketLining(const Eigen::Vector3d& centre, const std::vector<unsigned>& upper,
+                     const std::vector<unsigned>& lower, double radius, TriangleMesh& mesh);
+
+}  // namespace phonoscope::face

@@ -1,0 +1,113 @@
+#include "face/head_model.h"
+
+#include "face/cavity.h"
+#include "face/stitch.h"
+#include "face/teeth.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace phonoscope::face {
+
+namespace {
+
+std::vector<Vec3> restOf(const TriangleMesh& mesh, const std::vector<unsigned>* subset = nullptr) {
+  std::vector<Vec3> out;
+  auto add = [&](unsigned v) {
+    const auto& p = mesh.positions[v];
+    out.emplace_back(p.x, p.y, p.z);
+  };
+  if (subset)
+    for (unsigned v : *subset) add(v);
+  else
+    for (unsigned v = 0; v < mesh.positions.size(); ++v) add(v);
+  return out;
+}
+
+template <class T>
+std::vector<T> pick(const std::vector<T>& all, const std::vector<unsigned>& subset) {
+  std::vector<T> out;
+  for (unsigned v : subset) out.push_back(all[v]);
+  return out;
+}
+
+// The rig without muscles: the jaw alone.
+Rig jawOnly(const Rig& rig) {
+  Rig r = rig;
+  r.linear.clear(), r.sphincters.clear(), r.sheets.clear();
+  return r;
+}
+
+int parameterIndex(const Rig& rig, const std::string& name) {
+  auto names = rig.parameters();
+  return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+std::vector<std::vector<std::pair<int, double>>> ringBlends(const Rig& rig, int m, double v) {
+  std::vector<std::vector<std::pair<int, double>>> out;
+  for (int k = 0; k < 4 * (m - 1); ++k) out.push_back(ringBlend(rig.lips, k, m, v));
+  return out;
+}
+
+}  // namespace
+
+HeadRigging::HeadRigging(const Head& head, const Rig& rig)
+    : lips(rig, rig.lips.control, rig.lip_jaw_weight, rig.lip_protrusion_weight),
+      skin(rig, restOf(head.skin, &head.skin_movable), pick(head.skin_jaw_weight, head.skin_movable),
+           pick(head.skin_protrusion_weight, head.skin_movable)),
+      cavity(rig, restOf(head.cavity), head.cavity_jaw_weight, head.cavity_protrusion_weight),
+      cavity_jaw(jawOnly(rig), restOf(head.cavity), head.cavity_jaw_weight, head.cavity_protrusion_weight),
+      lower_teeth(jawOnly(rig), restOf(head.lower_teeth),
+                  std::vector<double>(head.lower_teeth.positions.size(), 1.0),
+                  std::vector<double>(head.lower_teeth.positions.size(), 0.0)),
+      rest_width((rig.lips.control[rig.corner_l] - rig.lips.control[rig.corner_r]).norm()),
+      tessellation(rig.lips, PoseOptions{}.lip_samples),
+      outer_blend(ringBlends(rig, head.ring_samples, 0)),
+      inner_blend(ringBlends(rig, head.ring_samples, 1)),
+      blink(parameterIndex(rig, "blink")),
+      pupil(parameterIndex(rig, "pupil")) {}
+
+void bindHead(Head& head, const Rig& rig) { head.rigging = std::make_shared<const HeadRigging>(head, rig); }
+
+Head buildHead(const HeadOptions& options, const Rig& rig) {
+  HeadShape shape(options.proportions);
+  Skin skin = buildSkin(shape, options, rig);
+  Head head;
+  head.skin = std::move(skin.mesh);
+  head.mouth_ring = std::move(skin.mouth_ring);
+  head.ring_samples = skin.ring_samples;
+  head.ring_forward = skin.ring_forward;
+  head.eyes = std::move(skin.eyes);
+  head.skin_jaw_weight = std::move(skin.jaw_weight);
+  head.skin_protrusion_weight = std::move(skin.protrusion_weight);
+  head.skin_movable = std::move(skin.movable);
+  Teeth teeth = buildTeeth(rig);
+  head.upper_teeth = std::move(teeth.upper);
+  head.lower_teeth = std::move(teeth.lower);
+  Cavity cavity = buildCavity(rig, head.ring_samples);
+  head.cavity = std::move(cavity.mesh);
+  head.cavity_ring = std::move(cavity.ring);
+  head.cavity_ring_forward = cavity.ring_forward;
+  head.cavity_jaw_weight = std::move(cavity.jaw_weight);
+  head.cavity_protrusion_weight = std::move(cavity.protrusion_weight);
+  head.cavity_muscle_share = std::move(cavity.muscle_share);
+  const Vec3 &l = head.eyes[0].centre, &r = head.eyes[1].centre;
+  head.eye_centre_l = glm::vec3(l.x(), l.y(), l.z());
+  head.eye_centre_r = glm::vec3(r.x(), r.y(), r.z());
+  head.eye_radius = static_cast<float>(shape.eyeRadius());
+  head.landmarks = shape.landmarks();
+  bindHead(head, rig);
+  return head;
+}
+
+FaceModel makeFace(const HeadOptions& options) {
+  const HeadProportions standard;
+  const HeadProportions& p = options.proportions;
+  Rig rig = defaultRig();
+  if (p.face_width != standard.face_width || p.face_length != standard.face_length ||
+      p.nose_size != standard.nose_size)
+    rig = placeRig(rig, HeadShape(p).landmarks());
+  return {buildHead(options, rig), rig};
+}
+
+}  // namespace phonoscope::face

@@ -1,0 +1,57 @@
+// The procedural head assembled and rigged: skin (face/head.h), teeth, mouth cavity and eyes
+// bound to a rig by Deformers built once, and posing it into one closed mesh: the lips from
+// the posed control points, zipped into the skin's mouth ring and the cavity's front ring at
+// any lip tessellation, the eye sockets lined behind the lid margins, teeth and eyeballs.
+#pragma once
+
+#include "face/deformer.h"
+#include "face/face_model.h"
+#include "face/lips.h"
+
+#include <array>
+#include <utility>
+#include <vector>
+
+namespace phonoscope::face {
+
+// The head's parts bound to one rig (SPEC 2.5): the lips' control points, the skin, the
+// cavity (all muscles near the lips, the jaw alone deeper in) and the lower teeth (the jaw,
+// weight 1) each move by a Deformer; the upper teeth stay.
+struct HeadRigging {
+  HeadRigging(const Head& head, const Rig& rig);
+  Deformer lips, skin, cavity, cavity_jaw, lower_teeth;
+  double rest_width;                 // corner to corner at rest
+  LipTessellation tessellation;      // at PoseOptions{}.lip_samples
+  // Per ring sample (4(m-1)): its blend of lip control points on the outer boundary (v=0)
+  // and on the inner lip line (v=1).
+  std::vector<std::vector<std::pair<int, double>>> outer_blend, inner_blend;
+  int blink, pupil;                  // indices in rig.parameters()
+};
+
+// The head for `options` with its parts placed for `rig` and bound to it.
+Head buildHead(const HeadOptions& options, const Rig& rig);
+
+// (Re)binds a head's parts to a rig: call after changing the rig a head was built with.
+void bindHead(Head& head, const Rig& rig);
+
+// A procedural head for `options` with the default rig placed on its own landmarks
+// (placeRig); at the default proportions, the default rig itself.
+FaceModel makeFace(const HeadOptions& options);
+
+// A posed face and where its parts lie in the mesh.
+struct PosedFace {
+  struct Part {
+    unsigned first_vertex = 0, end_vertex = 0;
+    size_t first_triangle = 0, end_triangle = 0;
+  };
+  TriangleMesh mesh;
+  // The seams are triangles only: skin to lips (seam), lips to cavity (cavity_seam).
+  Part lips, skin, seam, cavity, cavity_seam, linings, upper_teeth, lower_teeth, eyeballs;
+  std::array<unsigned, 2> pupil{};  // the pupils' centres (left, right eye)
+  std::array<std::vector<unsigned>, 2> upper_margin, lower_margin;  // lid margins, per eye
+};
+
+// poseMesh with the parts' places. Throws as poseMesh does, and on lip_samples < 2.
+PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& options = {});
+
+}  // namespace phonoscope::face

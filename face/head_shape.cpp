@@ -1,0 +1,150 @@
+#include "face/head_shape.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace phonoscope::face {
+
+namespace {
+
+using V = Eigen::Vector3d;
+
+// Ellipsoid, the first-order distance estimate k0 (k0 - 1) / k1.
+double ellipsoid(const V& p, const V& c, const V& r) {
+  V q = (p - c).cwiseQuotient(r);
+  double k0 = q.norm();
+  double k1 = q.cwiseQuotient(r).norm();
+  return k1 > 1e-12 ? k0 * (k0 - 1) / k1 : -r.minCoeff();
+}
+
+// A capsule whose radius runs linearly from ra at a to rb at b.
+double taperedCapsule(const V& p, const V& a, const V& b, double ra, double rb) {
+  V ab = b - a;
+  double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * ab)).norm() - (ra + t * (rb - ra));
+}
+
+// Polynomial smooth minimum and maximum with blend width k.
+double smin(double a, double b, double k) {
+  double h = std::max(k - std::abs(a - b), 0.0) / k;
+  return std::min(a, b) - h * h * k / 4;
+}
+double smax(double a, double b, double k) { return -smin(-a, -b, k); }
+
+// Elliptic cylinder along y from y0 to y1 with semi-axes rx, rz about (cx, cz).
+double neck(const V& p, double cx, double cz, double rx, double rz, double y0, double y1) {
+  Eigen::Vector2d q((p.x() - cx) / rx, (p.z() - cz) / rz);
+  double k0 = q.norm(), k1 = Eigen::Vector2d(q.x() / rx, q.y() / rz).norm();
+  double across = k1 > 1e-12 ? k0 * (k0 - 1) / k1 : -std::min(rx, rz);
+  double along = std::max(y0 - p.y(), p.y() - y1);
+  return std::max(across, along) > 0
+             ? Eigen::Vector2d(std::max(across, 0.0), std::max(along, 0.0)).norm()
+             : std::max(across, along);
+}
+
+// An ellipsoid turned by yaw (about y, toward -z for the ear's back) then pitch (about x).
+double turnedEllipsoid(const V& p, const V& c, const V& r, double yaw_deg, double pitch_deg) {
+  Eigen::Matrix3d turn = (Eigen::AngleAxisd(yaw_deg * M_PI / 180, V::UnitY()) *
+                          Eigen::AngleAxisd(pitch_deg * M_PI / 180, V::UnitX()))
+                             .toRotationMatrix();
+  return ellipsoid(c + turn.transpose() * (p - c), c, r);
+}
+
+// Canonical landmarks (SPEC 10 adult; the default rig's landmarks).
+const V kNoseBase{0, 20, 0};
+const V kNoseTip{0, 26, 22};
+const V kEye{31.5, 66, -12};
+
+// The nose about its base at unit size.
+double nose(const V& q) {
+  double d = taperedCapsule(q, {0, 73, -8}, {0, 34, 10}, 5.0, 7.5);  // bridge
+  d = smin(d, ellipsoid(q, {0, 25.5, 13.5}, {8.5, 8, 8.5}), 6);      // tip
+  for (double s : {-1.0, 1.0}) {
+    d = smin(d, ellipsoid(q, {s * 10.5, 22.5, 4}, {7, 6, 7.5}), 6);  // alae
+  }
+  for (double s : {-1.0, 1.0}) {
+    d = smax(d, -ellipsoid(q, {s * 5.5, 19.0, 9.0}, {3.0, 2.2, 5.0}), 1.5);  // nostrils
+  }
+  return d;
+}
+
+}  // namespace
+
+HeadShape::HeadShape(const HeadProportions& proportions) : p_(proportions) {
+  const std::map<std::string, V> canonical = {
+      {"mouth_corner_l", {25, 0, -7}}, {"mouth_corner_r", {-25, 0, -7}},
+      {"upper_lip", {0, 8, 0}},        {"lower_lip", {0, -10, -1}},
+      {"chin", {0, -36, -2}},          {"menton", {0, -45, -12}},
+      {"nose_tip", kNoseTip},          {"nose_base", kNoseBase},
+      {"nasion", {0, 75, -4}},         {"eye_l", kEye},
+      {"eye_r", {-kEye.x(), kEye.y(), kEye.z()}},
+      {"jaw_joint_l", {55, 27, -85}},  {"jaw_joint_r", {-55, 27, -85}},
+  };
+  for (const auto& [name, q] : canonical) {
+    V c = q;
+    if (name == "nose_tip") c = kNoseBase + (q - kNoseBase) * p_.nose_size;
+    landmarks_[name] = place(c);
+  }
+}
+
+V HeadShape::place(const V& c) const { return {c.x() * p_.face_width, c.y() * p_.face_length, c.z()}; }
+
+V HeadShape::rayOrigin() const { return place({0, 45, -88}); }
+
+double HeadShape::distance(const V& p) const {
+  V q(p.x() / p_.face_width, p.y() / p_.face_length, p.z());
+  return canonicalDistance(q) * std::min({p_.face_width, p_.face_length, 1.0});
+}
+
+double HeadShape::canonicalDistance(const V& q) const {
+  double d = ellipsoid(q, {0, 104, -97}, {74, 78, 96});            // cranium
+  d = smin(d, ellipsoid(q, {0, 42, -58}, {63, 62, 58}), 20);       // face
+  d = smin(d, neck(q, 0, -95, 50, 54, -125, 60), 16);              // neck
+  d = smin(d, ellipsoid(q, {0, -12, -52}, {47, 34, 48}), 14);      // lower face
+  for (double s : {-1.0, 1.0}) {
+    d = smin(d, ellipsoid(q, {s * 22, 82, -12}, {25, 10, 11}), 10);     // brow ridge
+    d = smin(d, ellipsoid(q, {s * 45, 50, -40}, {23, 16, 27}), 14);     // cheekbone
+    d = smin(d, ellipsoid(q, {s * 30, 22, -30}, {24, 24, 23}), 16);     // cheek
+    d = smin(d, taperedCapsule(q, {s * 14, -38, -18}, {s * 44, -26, -70}, 9, 10), 10);  // jaw
+    d = smin(d, taperedCapsule(q, {s * 44, -26, -70}, {s * 49, 20, -84}, 10, 9), 10);   // ramus
+  }
+  d = smin(d, ellipsoid(q, {0, 0, -44}, {40, 55, 45}), 10);        // muzzle
+  d = smin(d, ellipsoid(q, {0, -35, -15}, {17, 11.5, 13}), 8);     // chin
+  d = smax(d, -taperedCapsule(q, {-12, -21, 2.5}, {12, -21, 2.5}, 4, 4), 4);  // mentolabial sulcus
+  d = smax(d, -taperedCapsule(q, {0, 10, 3.2}, {0, 18, 2.2}, 2.5, 2.5), 2);   // philtrum
+  for (double s : {-1.0, 1.0}) {
+    V eye{s * kEye.x(), kEye.y(), kEye.z()};
+    d = smax(d, -ellipsoid(q, eye + V{0, 2, 8}, {19, 13, 12}), 8);   // eye socket
+    d = smin(d, ellipsoid(q, eye, {15.8, 13.4, 13.4}), 3);           // eyelids
+    V ear{s * 72, 53, -100};
+    double e = turnedEllipsoid(q, ear, {8, 30, 17}, s * -15, -10);
+    e = smax(e, -ellipsoid(q, ear + V{s * 7, -5, 2}, {5, 11, 8}), 3);  // concha
+    d = smin(d, e, 5);
+  }
+  const double n = p_.nose_size;
+  d = smin(d, nose(kNoseBase + (q - kNoseBase) / n) * n, 4);
+  return d;
+}
+
+double HeadShape::outermostHit(const V& origin, const V& dir, double reach) const {
+  auto at = [&](double t) { return distance(origin + t * dir); };
+  double t = reach;
+  for (int k = 0; k < 500 && t > 0; ++k) {
+    double d = at(t);
+    if (d < 0.01) break;
+    t -= std::max(0.9 * d, 0.01);
+  }
+  // Bracket the crossing, then bisect.
+  double inside = t, outside = t;
+  while (inside > 0 && at(inside) >= 0) inside -= 0.2;
+  while (outside < reach && at(outside) < 0) outside += 0.2;
+  for (int k = 0; k < 24; ++k) {
+    double mid = 0.5 * (inside + outside);
+    (at(mid) < 0 ? inside : outside) = mid;
+  }
+  return 0.5 * (inside + outside);
+}
+
+}  // namespace phonoscope::face

@@ -1,0 +1,121 @@
+#include "face/teeth.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace phonoscope::face {
+
+namespace {
+
+// One side's teeth from the midline back (mm): width along the arch, crown height, depth.
+struct ToothSize {
+  double width, height, depth;
+};
+const ToothSize kUpper[7] = {{8.5, 10, 6.5}, {6.5, 9, 6},  {7.5, 10, 7.5}, {7, 8, 9},
+                             {6.5, 7.5, 9},  {10, 7, 10.5}, {9, 6.5, 10}};
+const ToothSize kLower[7] = {{5.5, 9, 6}, {6, 9, 6},      {7, 10, 7}, {7, 8, 8},
+                             {7, 8, 8},   {11, 7.5, 10.5}, {10.5, 7, 10}};
+
+// The arch's front (labial) curve: a quarter ellipse from the midline, then straight back.
+struct Arch {
+  double half_width, depth, front_z, edge_y, mid_x, scale, side;
+  glm::dvec3 at(double t) const {
+    double x = t < M_PI / 2 ? half_width * std::sin(t) : half_width + 0.15 * (t - M_PI / 2) * depth;
+    double z = t < M_PI / 2 ? -depth * (1 - std::cos(t)) : -depth - (t - M_PI / 2) * depth;
+    return {mid_x + side * scale * x, edge_y + 1.2 * (1 - std::cos(std::min(t, M_PI / 2))), front_z + z};
+  }
+  // The parameter at arc length s from the midline.
+  double atLength(double s) const {
+    double t = 0, length = 0;
+    const double dt = 0.002;
+    while (length < s) {
+      length += glm::length(at(t + dt) - at(t));
+      t += dt;
+    }
+    return t;
+  }
+};
+
+// A rounded block (superellipsoid, exponent 0.35) about `centre` in the frame (along,
+// up, out); `upper` teeth grow up from their edge, lower teeth down. Incisal edges thinner.
+void addTooth(const glm::dvec3& centre, const glm::dvec3& along, const glm::dvec3& out,
+              const ToothSize& size, double half_width, bool upper, TriangleMesh& mesh) {
+  const int around = 8, rings = 5;
+  const glm::dvec3 up(0, 1, 0);
+  auto shape = [](double c) { return std::copysign(std::pow(std::abs(c), 0.35), c); };
+  const unsigned base = static_cast<unsigned>(mesh.positions.size());
+  auto add = [&](double polar, double azimuth) {
+    double y = std::cos(polar), r = std::sin(polar);
+    double a = shape(r * std::cos(azimuth)), c = shape(r * std::sin(azimuth)), b = shape(y);
+    double edge = upper ? (1 - b) / 2 : (1 + b) / 2;  // 1 at the biting edge
+    double depth = size.depth / 2 * (1 - 0.4 * edge * edge);
+    glm::dvec3 p = centre + along * (a * half_width) + up * (b * size.height / 2) + out * (c * depth);
+    mesh.positions.emplace_back(p);
+    mesh.materials.push_back(Material::Teeth);
+  };
+  add(0, 0);
+  for (int r = 1; r <= rings; ++r)
+    for (int k = 0; k < around; ++k) add(M_PI * r / (rings + 1), 2 * M_PI * k / around);
+  add(M_PI, 0);
+  auto at = [&](int r, int k) { return base + 1 + unsigned((r - 1) * around + (k % around)); };
+  const unsigned top = base, bottom = base + 1 + rings * around;
+  std::vector<glm::uvec3> tris;
+  for (int k = 0; k < around; ++k) {
+    tris.emplace_back(top, at(1, k + 1), at(1, k));
+    for (int r = 1; r < rings; ++r) {
+      tris.emplace_back(at(r, k), at(r, k + 1), at(r + 1, k + 1));
+      tris.emplace_back(at(r, k), at(r + 1, k + 1), at(r + 1, k));
+    }
+    tris.emplace_back(at(rings, k), at(rings, k + 1), bottom);
+  }
+  // Outward winding, judged on the block's side band.
+  glm::vec3 c(centre);
+  const glm::uvec3& t = tris[around + 1];
+  glm::vec3 n = glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]);
+  if (glm::dot(n, mesh.positions[t.x] - c) < 0)
+    for (auto& tri : tris) std::swap(tri.y, tri.z);
+  mesh.triangles.insert(mesh.triangles.end(), tris.begin(), tris.end());
+}
+
+TriangleMesh arch(const Arch& shape, const ToothSize (&sizes)[7], bool upper) {
+  TriangleMesh mesh;
+  const double gap = 0.35;
+  for (double side : {-1.0, 1.0}) {
+    Arch a = shape;
+    a.side = side;
+    double s = 0;
+    for (const ToothSize& size : sizes) {
+      double w = size.width * shape.scale;
+      double t = a.atLength(s + w / 2);
+      glm::dvec3 p = a.at(t), along = glm::normalize(a.at(t + 0.01) - a.at(t - 0.01));
+      along.y = 0;
+      along = glm::normalize(along);
+      glm::dvec3 out = glm::normalize(glm::cross(along, glm::dvec3(0, 1, 0))) * side;
+      glm::dvec3 centre = p - out * (size.depth / 2) +
+                          glm::dvec3(0, upper ? size.height / 2 : -size.height / 2, 0);
+      addTooth(centre, along, out, size, w / 2 - gap / 2, upper, mesh);
+      s += w;
+    }
+  }
+  computeNormals(mesh);
+  return mesh;
+}
+
+}  // namespace
+
+Teeth buildTeeth(const Rig& rig) {
+  const auto& lips = rig.lips;
+  const Vec3 line = lips.control[controlIndex(lips, kUpperRight, 3, 0)];  // inner line centre
+  const Vec3 l = lips.control[rig.corner_l], r = lips.control[rig.corner_r];
+  const double scale = (l - r).norm() / 50;
+  const double midX = 0.5 * (l.x() + r.x());
+  Teeth teeth;
+  teeth.upper = arch({26, 30, line.z() - 5.5, line.y() - 1.5, midX, scale, 1}, kUpper, true);
+  teeth.lower = arch({24, 29, line.z() - 6.8, line.y() - 2.5, midX, scale, 1}, kLower, false);
+  return teeth;
+}
+
+}  // namespace phonoscope::face
