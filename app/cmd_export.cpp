@@ -1,0 +1,74 @@
+// phonoscope export: tension tracks to the tools animators use (app/exporter.h): the
+// tensions as JSON, TSV or CSV; mouth cues for 2D rigs as Rhubarb Lip Sync TSV or JSON
+// and Moho switch data; the animated face for 3D tools as binary glTF.
+#include "app/command.h"
+#include "app/exporter.h"
+#include "app/output.h"
+#include "app/progress.h"
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+namespace phonoscope::app {
+namespace {
+
+struct ExportArgs {
+  std::string tracks, format, output;
+  std::optional<double> fps;  // set: resample to this frame rate first
+  std::string sound_file;
+};
+
+int run(const ExportArgs& args) {
+  const Exporter& exporter = findExporter(args.format);
+  if (args.fps && !(*args.fps > 0 && *args.fps <= 1000))
+    throw UsageError("--fps must be in (0, 1000]");
+  requireReadableFile(args.tracks, "tracks file");
+  // Refuse an existing output before the work, not after it.
+  std::unique_ptr<AtomicOutput> file;
+  if (args.output != "-") file = std::make_unique<AtomicOutput>(args.output, commonOptions().force);
+
+  ExportInput input = readExportInput(args.tracks);
+  if (args.fps) input = resample(input, *args.fps);
+  input.sound_file = args.sound_file;
+  Progress progress("export " + exporter.name());
+  input.progress = [&progress](double f) { progress.update(f); };
+  std::string bytes = exporter.write(input);
+  if (!file) {
+    std::cout.write(bytes.data(), std::streamsize(bytes.size()));
+    std::cout.flush();
+    return 0;
+  }
+  {
+    std::ofstream f(file->temporary(), std::ios::binary);
+    f.write(bytes.data(), std::streamsize(bytes.size()));
+    if (!f.flush()) throw std::runtime_error(args.output + ": cannot write");
+  }
+  file->commit();
+  return 0;
+}
+
+Runner setup(CLI::App& app) {
+  auto args = std::make_shared<ExportArgs>();
+  std::vector<std::string> names;
+  std::string help = "Output format:";
+  for (const auto& [name, exporter] : exporters()) {
+    names.push_back(name);
+    help += "\n  " + name + " (" + exporter->extension() + "): " + exporter->description();
+  }
+  app.add_option("tracks", args->tracks, "Per-frame tension tracks (JSON, from `phonoscope sync`)")
+      ->required();
+  app.add_option("--format", args->format, help)->required()->check(CLI::IsMember(names));
+  app.add_option("-o,--output", args->output, "Output file ('-': standard output)")->required();
+  app.add_option("--fps", args->fps,
+                 "Resample to this frame rate first (e.g. the Moho document's); default: the tracks'");
+  app.add_option("--sound-file", args->sound_file, "Sound file named in Rhubarb JSON metadata");
+  return [args] { return run(*args); };
+}
+
+}  // namespace
+
+PHONOSCOPE_COMMAND("export", "Export tension tracks to animation tools (tracks, Rhubarb, Moho, glTF)", setup);
+
+}  // namespace phonoscope::app

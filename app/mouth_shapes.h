@@ -1,0 +1,58 @@
+// Rhubarb Lip Sync mouth shapes (SPEC 9) from the synced mouth: each frame's tensions are
+// measured through the face model's mouth (width, inner opening, protrusion; SPEC 2.8) and
+// classified into A-F or X; consecutive frames of one shape become a cue. G (f, v) and H
+// (long l) cannot be told from the lip measures, so they come only from a viseme hint in
+// the tracks (a per-frame viseme class or phone); without one they are never produced.
+#pragma once
+
+#include "app/exporter.h"
+#include "face/measurements.h"
+
+#include <string>
+#include <vector>
+
+namespace phonoscope::app {
+
+// Thresholds on the measured mouth. Defaults are set on the default face (rest width
+// 50 mm; jaw 0.2 opens 7.5 mm, jaw 0.35 about 13 mm) so that the presets of the viseme
+// table's Rhubarb classes classify as their own shape.
+struct MouthShapeOptions {
+  double closed_height_mm = 1.0;      // A: inner opening below this
+  double open_height_mm = 8.0;        // C from this opening (B below it: slightly open)
+  double wide_open_height_mm = 12.0;  // D from this opening
+  double rounded_width = 0.8;         // E: width below this fraction of the rest width
+  double puckered_width = 0.6;        // F: width below this fraction
+  // X, the mouth at rest: width within this of the rest width (mm), opening and
+  // protrusion within these of zero (mm).
+  double rest_width_tolerance_mm = 1.0, rest_height_tolerance_mm = 0.5,
+         rest_protrusion_tolerance_mm = 0.5;
+  int min_cue_frames = 2;  // a shorter cue is held into its neighbour (flicker)
+};
+
+// The shape of one measured mouth: X at rest, F puckered, E rounded, A closed, D wide open,
+// C open, else B. `rest_width_mm` is the face's rest width.
+char classifyMouth(const face::MouthMeasures& mouth, double rest_width_mm,
+                   const MouthShapeOptions& options = {});
+
+// The shape a viseme hint forces (G for the table's f/v class, H for its l class), or 0.
+// Throws for a label the viseme table does not know.
+char hintedShape(const std::string& label);
+
+// One shape per frame of the input. Throws "source: problem" for a track that is not a
+// parameter of the default rig.
+std::vector<char> frameShapes(const ExportInput& input, const MouthShapeOptions& options = {});
+
+// A cue: `shape` from frame start (inclusive) to end (exclusive).
+struct MouthCue {
+  int start = 0, end = 0;
+  char shape = 'X';
+};
+
+// Runs of equal shapes; a run shorter than min_cue_frames is held into the cue before it
+// (the first into the one after), and neighbours left equal are merged.
+std::vector<MouthCue> mouthCues(const std::vector<char>& shapes, int min_cue_frames);
+
+// frameShapes then mouthCues.
+std::vector<MouthCue> mouthCues(const ExportInput& input, const MouthShapeOptions& options = {});
+
+}  // namespace phonoscope::app
