@@ -70,7 +70,11 @@ void deriveAliases(MouthKey& key) {
 
 namespace {
 
-std::string number(double v) { return json(v).dump(); }
+std::string number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return json(v).dump();
+}
 
 bool finite(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
@@ -84,12 +88,14 @@ void validateKey(const MouthKey& key, const KeySet& set, const std::string& wher
          " at " + number(set.fps) + " fps (" + number(expected) + " s)");
   for (const auto& [name, p] : key.points) {
     if (!known.count(name)) fail("unknown point name '" + name + "'");
+    auto alias = pointAliases().find(name);
+    if (alias != pointAliases().end() && key.points.count(alias->second)) continue;  // checked by its canonical name
     if (!finite(p)) fail("point " + name + " has a non-finite coordinate");
   }
   for (const auto& [alias, canonical] : pointAliases()) {
     auto a = key.points.find(alias), c = key.points.find(canonical);
     if (a != key.points.end() && c != key.points.end() &&
-        (a->second - c->second).norm() > 1e-6)
+        !((a->second - c->second).norm() <= 1e-6))
       fail("point " + alias + " disagrees with " + canonical + " (the same point)");
   }
   for (const auto& [name, p] : key.reference) {
@@ -291,7 +297,7 @@ KeySet readKeysFile(const std::string& path, const CsvOptions& csv) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // syntax errors; numbers too large to be finite
     throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
   }
   return keysFromJson(j, path);
