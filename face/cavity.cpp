@@ -89,8 +89,13 @@ Cavity buildCavity(const Rig& rig, int m) {
   glm::vec3 n = glm::cross(pos[probe.y] - pos[probe.x], pos[probe.z] - pos[probe.x]);
   if (glm::dot(n, inside - pos[probe.x]) < 0)
     for (auto& t : mesh.triangles) std::swap(t.y, t.z);
-  cavity.ring = rings.front();
+  cavity.ring = rings[0];
   cavity.ring_forward = hasDirectedEdge(mesh.triangles, cavity.ring[0], cavity.ring[1]);
+  cavity.band = rings[1];
+  cavity.front_triangles = 2 * count;
+  cavity.band_forward = hasDirectedEdge(
+      std::vector<glm::uvec3>(mesh.triangles.begin() + count * 2, mesh.triangles.end()), cavity.band[0],
+      cavity.band[1]);
   mesh.materials.assign(mesh.positions.size(), Material::Cavity);
   computeNormals(mesh);
   return cavity;

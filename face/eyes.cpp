@@ -72,9 +72,8 @@ void closeLid(const EyeOpening& eye, double blink, std::vector<glm::vec3>& skin)
   const size_t columns = eye.upper.size();
   std::vector<double> angle(columns, 0);
   std::vector<V> rest(columns, V::Zero());
-  auto turn = [&](const V& p, double a) {
-    V q = p - eye.centre;
-    return eye.centre + Eigen::AngleAxisd(a, V::UnitX()) * q;
+  auto turn = [&](const V& p, double a) -> V {
+    return eye.centre + Eigen::AngleAxisd(a, V::UnitX()) * (p - eye.centre);
   };
   for (size_t j = 0; j < columns; ++j) {
     V u = toEigen(skin[eye.upper[j]]) - eye.centre, l = toEigen(skin[eye.lower[j]]) - eye.centre;
@@ -90,7 +89,8 @@ void closeLid(const EyeOpening& eye, double blink, std::vector<glm::vec3>& skin)
 }
 
 void addSocketLining(const V& centre, const std::vector<unsigned>& upper,
-                     const std::vector<unsigned>& lower, double radius, TriangleMesh& mesh) {
+                     const std::vector<unsigned>& lower, bool skin_forward, double radius,
+                     TriangleMesh& mesh) {
   std::vector<unsigned> loop = upper;
   loop.insert(loop.end(), lower.rbegin() + 1, lower.rend() - 1);
   const int n = static_cast<int>(loop.size()), rings = 4;
@@ -121,10 +121,9 @@ void addSocketLining(const V& centre, const std::vector<unsigned>& upper,
       tris.emplace_back(a, c, d), tris.emplace_back(a, d, b);
     }
   for (int i = 0; i < n; ++i) tris.emplace_back(ring[rings][i], pole, ring[rings][(i + 1) % n]);
-  // Face the eyeball: decided on the first ring behind the margins.
-  const glm::uvec3 probe = tris[2 * n * 1];
-  glm::vec3 a = mesh.positions[probe.x], b = mesh.positions[probe.y], c = mesh.positions[probe.z];
-  if (glm::dot(glm::cross(b - a, c - a), toGlm(centre) - a) < 0)
+  // As wound, the lining runs back along the margin loop, as it must where the skin runs
+  // forward along it.
+  if (!skin_forward)
     for (auto& t : tris) std::swap(t.y, t.z);
   mesh.triangles.insert(mesh.triangles.end(), tris.begin(), tris.end());
 }

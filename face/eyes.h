@@ -29,8 +29,10 @@ void closeLid(const EyeOpening& eye, double blink, std::vector<glm::vec3>& skin)
 
 // Appends the socket's lining to `mesh`: from the lid margins (their vertices in `mesh`,
 // `upper` and `lower` inner to outer canthus) back around the eyeball to a pole behind it,
-// at `radius` from the centre; wound so it faces the eyeball, continuing the skin.
+// at `radius` from the centre; wound to continue the skin, whose triangles run along
+// `upper` in its order when `skin_forward`.
 void addSocketLining(const Eigen::Vector3d& centre, const std::vector<unsigned>& upper,
-                     const std::vector<unsigned>& lower, double radius, TriangleMesh& mesh);
+                     const std::vector<unsigned>& lower, bool skin_forward, double radius,
+                     TriangleMesh& mesh);
 
 }  // namespace phonoscope::face

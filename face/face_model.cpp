@@ -4,6 +4,7 @@
 #include "face/head_model.h"
 #include "face/stitch.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace phonoscope::face {
@@ -11,12 +12,6 @@ namespace phonoscope::face {
 namespace {
 
 glm::vec3 toGlm(const Vec3& v) { return glm::vec3(v.x(), v.y(), v.z()); }
-
-Vec3 blendOf(const std::vector<std::pair<int, double>>& blend, const std::vector<Vec3>& control) {
-  Vec3 p = Vec3::Zero();
-  for (auto [index, w] : blend) p += w * control[index];
-  return p;
-}
 
 // Appends `rest` moved by a deformer (or as it is) and its triangles; returns the part.
 PosedFace::Part appendMoved(TriangleMesh& out, const TriangleMesh& rest, const Deformer* deformer,
@@ -36,27 +31,6 @@ PosedFace::Part appendMoved(TriangleMesh& out, const TriangleMesh& rest, const D
   part.end_vertex = static_cast<unsigned>(out.positions.size());
   part.end_triangle = out.triangles.size();
   return part;
-}
-
-// Output indices of a ring sampled at m per patch side where it meets a lip loop sampled
-// at n: the lip's vertex where the ring positions coincide, otherwise a new vertex on the
-// posed lip curve (`onCurve`, the sample's blend of control points).
-std::vector<unsigned> ringVertices(const std::vector<unsigned>& lipLoop, int n, int m,
-                                   const std::vector<std::vector<std::pair<int, double>>>& blends,
-                                   const std::vector<Vec3>& control, Material material,
-                                   TriangleMesh& out) {
-  std::vector<unsigned> ring;
-  const int count = 4 * (m - 1);
-  for (int k = 0; k < count; ++k) {
-    if ((k * (n - 1)) % (m - 1) == 0) {
-      ring.push_back(lipLoop[k * (n - 1) / (m - 1)]);
-      continue;
-    }
-    ring.push_back(static_cast<unsigned>(out.positions.size()));
-    out.positions.push_back(toGlm(blendOf(blends[k], control)));
-    out.materials.push_back(material);
-  }
-  return ring;
 }
 
 }  // namespace
@@ -105,13 +79,18 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
     for (size_t i = 0; i < moved.size(); ++i) skin[head.skin_movable[i]] = toGlm(moved[i]);
   }
   for (const EyeOpening& eye : head.eyes) closeLid(eye, params[rigging.blink], skin);
+  // At the ring's own rate the ring is the lips' outer ring; at another, the skin's next
+  // loop out is zipped to it.
+  const bool sameRate = n == m;
   const unsigned skinFirst = static_cast<unsigned>(out.positions.size());
-  std::vector<unsigned> ring =
-      ringVertices(lips.outer_ring, n, m, rigging.outer_blend, control, Material::Lip, out);
   std::vector<unsigned> remap(skin.size(), ~0u);
-  for (size_t k = 0; k < ring.size(); ++k) remap[head.mouth_ring[k]] = ring[k];
+  std::vector<bool> skipped(skin.size(), false);
+  for (size_t k = 0; k < head.mouth_ring.size(); ++k) {
+    if (sameRate) remap[head.mouth_ring[k]] = lips.outer_ring[k];
+    skipped[head.mouth_ring[k]] = !sameRate;
+  }
   for (unsigned v = 0; v < skin.size(); ++v) {
-    if (remap[v] != ~0u) continue;
+    if (remap[v] != ~0u || skipped[v]) continue;
     remap[v] = static_cast<unsigned>(out.positions.size());
     out.positions.push_back(skin[v]);
     out.materials.push_back(head.skin.materials[v]);
@@ -119,12 +98,26 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   posed.skin.first_vertex = skinFirst;
   posed.skin.end_vertex = static_cast<unsigned>(out.positions.size());
   posed.skin.first_triangle = out.triangles.size();
-  for (const auto& t : head.skin.triangles) out.triangles.emplace_back(remap[t.x], remap[t.y], remap[t.z]);
+  for (size_t t = 0; t < head.skin.triangles.size(); ++t) {
+    if (!sameRate && head.skin_ring_triangle[t]) continue;
+    const auto& tri = head.skin.triangles[t];
+    out.triangles.emplace_back(remap[tri.x], remap[tri.y], remap[tri.z]);
+  }
   posed.skin.end_triangle = posed.seam.first_triangle = out.triangles.size();
-  zipRings(ring, m, head.ring_forward, lips.outer_ring, n, out.triangles);
+  if (!sameRate) {
+    glm::vec3 centre(0.f);
+    for (unsigned v : lips.outer_ring) centre += out.positions[v] / float(lips.outer_ring.size());
+    std::vector<unsigned> lipLoop = lips.outer_ring, band;
+    for (unsigned v : head.mouth_band) band.push_back(remap[v]);
+    std::vector<double> sl = anglesAround(lipLoop, out.positions, centre, 0);
+    std::vector<double> sb = anglesAround(band, out.positions, centre, sl[0]);
+    const bool forward = head.band_forward;
+    zipLoops(band, sb, forward, lipLoop, sl, 2 * M_PI, out.triangles);
+  }
   posed.seam.end_triangle = out.triangles.size();
 
-  // Cavity: all muscles at its front, the jaw alone behind; its ring on the inner lines.
+  // Cavity: all muscles at its front, the jaw alone behind; its ring on the inner lines (or
+  // at another rate, the ring behind zipped to them).
   {
     std::vector<Vec3> full(rigging.cavity.size()), jaw(rigging.cavity.size());
     rigging.cavity.deform(params.data(), full.data());
@@ -133,21 +126,30 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
       full[i] = jaw[i] + head.cavity_muscle_share[i] * (full[i] - jaw[i]);
     rigging.cavity.protrude(protrusion, full.data());
     const unsigned first = static_cast<unsigned>(out.positions.size());
-    std::vector<unsigned> inner = innerRing(lips);
-    std::vector<unsigned> front =
-        ringVertices(inner, n, m, rigging.inner_blend, control, Material::Cavity, out);
+    const std::vector<unsigned> inner = innerRing(lips);
     std::vector<unsigned> map(full.size(), ~0u);
-    for (size_t k = 0; k < front.size(); ++k) map[head.cavity_ring[k]] = front[k];
+    std::vector<bool> skip(full.size(), false);
+    for (size_t k = 0; k < head.cavity_ring.size(); ++k) {
+      if (sameRate) map[head.cavity_ring[k]] = inner[k];
+      skip[head.cavity_ring[k]] = !sameRate;
+    }
     for (unsigned v = 0; v < full.size(); ++v) {
-      if (map[v] != ~0u) continue;
+      if (map[v] != ~0u || skip[v]) continue;
       map[v] = static_cast<unsigned>(out.positions.size());
       out.positions.push_back(toGlm(full[v]));
       out.materials.push_back(Material::Cavity);
     }
     posed.cavity = {first, unsigned(out.positions.size()), out.triangles.size(), 0};
-    for (const auto& t : head.cavity.triangles) out.triangles.emplace_back(map[t.x], map[t.y], map[t.z]);
+    for (size_t t = sameRate ? 0 : head.cavity_front_triangles; t < head.cavity.triangles.size(); ++t) {
+      const auto& tri = head.cavity.triangles[t];
+      out.triangles.emplace_back(map[tri.x], map[tri.y], map[tri.z]);
+    }
     posed.cavity.end_triangle = posed.cavity_seam.first_triangle = out.triangles.size();
-    zipRings(front, m, head.cavity_ring_forward, inner, n, out.triangles);
+    if (!sameRate) {
+      std::vector<unsigned> band;
+      for (unsigned v : head.cavity_band) band.push_back(map[v]);
+      zipRings(band, m, head.cavity_band_forward, inner, n, out.triangles);
+    }
     posed.cavity_seam.end_triangle = out.triangles.size();
   }
 
@@ -157,7 +159,7 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
     const EyeOpening& eye = head.eyes[e];
     for (unsigned v : eye.upper) posed.upper_margin[e].push_back(remap[v]);
     for (unsigned v : eye.lower) posed.lower_margin[e].push_back(remap[v]);
-    addSocketLining(eye.centre, posed.upper_margin[e], posed.lower_margin[e],
+    addSocketLining(eye.centre, posed.upper_margin[e], posed.lower_margin[e], eye.forward,
                     head.eye_radius + 0.35, out);
   }
   posed.linings.end_vertex = unsigned(out.positions.size());

@@ -39,6 +39,12 @@ struct Head {
   bool ring_forward = true;           // skin triangles run along mouth_ring in its order
   std::vector<unsigned> cavity_ring;  // cavity vertices on the inner lip lines
   bool cavity_ring_forward = true;
+  // Lips at another rate than m are zipped to the next loop out in the skin (and the next
+  // ring back in the cavity), the triangles between that and the ring left out.
+  std::vector<bool> skin_ring_triangle;
+  std::vector<unsigned> mouth_band, cavity_band;
+  bool band_forward = true, cavity_band_forward = true;
+  size_t cavity_front_triangles = 0;
   std::array<EyeOpening, 2> eyes;     // left (+x), right: lid margins and the lids' blink
   std::vector<double> skin_jaw_weight, skin_protrusion_weight;  // per skin vertex
   std::vector<unsigned> skin_movable;   // skin vertices the rig can move

@@ -255,6 +255,49 @@ void GridBuilder::relax(Skin& skin, const std::vector<std::pair<int, int>>& lo,
   }
 }
 
+// The skin's edge around the mouth once the triangles touching the ring are taken away:
+// the removed strip's outer edges, chained in their winding, then put in ring order.
+void findMouthBand(Skin& skin) {
+  const auto& tris = skin.mesh.triangles;
+  std::vector<bool> onRing(skin.mesh.positions.size(), false);
+  for (unsigned v : skin.mouth_ring) onRing[v] = true;
+  skin.ring_triangle.assign(tris.size(), false);
+  std::map<std::pair<unsigned, unsigned>, int> uses;
+  std::vector<std::pair<unsigned, unsigned>> edges;
+  for (size_t t = 0; t < tris.size(); ++t) {
+    if (!onRing[tris[t].x] && !onRing[tris[t].y] && !onRing[tris[t].z]) continue;
+    skin.ring_triangle[t] = true;
+    for (int e = 0; e < 3; ++e) {
+      unsigned a = tris[t][e], b = tris[t][(e + 1) % 3];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+      if (!onRing[a] && !onRing[b]) edges.emplace_back(a, b);
+    }
+  }
+  std::map<unsigned, unsigned> next;
+  for (auto [a, b] : edges)
+    if (uses[{std::min(a, b), std::max(a, b)}] == 1) next[a] = b;
+  std::vector<unsigned>& band = skin.mouth_band;
+  band = {next.begin()->first};
+  while (band.size() <= next.size()) {
+    auto it = next.find(band.back());
+    if (it == next.end()) throw std::runtime_error("head: the skin around the mouth is not a band");
+    if (it->second == band.front()) break;
+    band.push_back(it->second);
+  }
+  if (band.size() != next.size()) throw std::runtime_error("head: the skin around the mouth is not a band");
+  glm::vec3 centre(0.f);
+  for (unsigned v : skin.mouth_ring) centre += skin.mesh.positions[v] / float(skin.mouth_ring.size());
+  std::vector<double> s = anglesAround(band, skin.mesh.positions, centre, 0);
+  if (s.back() < s.front()) {
+    std::reverse(band.begin(), band.end());
+    anglesAround(band, skin.mesh.positions, centre, 0);
+  }
+  std::vector<glm::uvec3> kept;
+  for (size_t t = 0; t < tris.size(); ++t)
+    if (!skin.ring_triangle[t]) kept.push_back(tris[t]);
+  skin.band_forward = hasDirectedEdge(kept, band[0], band[1]);
+}
+
 Skin GridBuilder::build() {
   const int m = options_.mouth_ring_samples;
   Skin skin;
@@ -362,6 +405,9 @@ Skin GridBuilder::build() {
   if (glm::dot(n, pos[probe.x] - o) < 0)
     for (auto& t : skin.mesh.triangles) std::swap(t.y, t.z);
   skin.ring_forward = hasDirectedEdge(skin.mesh.triangles, skin.mouth_ring[0], skin.mouth_ring[1]);
+  for (EyeOpening& eye : skin.eyes)
+    eye.forward = hasDirectedEdge(skin.mesh.triangles, eye.upper[0], eye.upper[1]);
+  findMouthBand(skin);
 
   // Materials: brows over the brow ridges; the rig moves the front of the head.
   skin.mesh.materials.assign(pos.size(), Material::Skin);

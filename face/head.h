@@ -31,6 +31,7 @@ struct EyeOpening {
   std::vector<unsigned> lid;           // upper-lid skin that follows a blink (margin included)
   std::vector<int> lid_column;         // per lid vertex: the index in `upper` it follows
   std::vector<float> lid_weight;       // per lid vertex: share of the lid's closing rotation
+  bool forward = true;                 // skin triangles run along `upper` in its order
 };
 
 struct Skin {
@@ -38,6 +39,11 @@ struct Skin {
   int ring_samples = 8;              // m
   std::vector<unsigned> mouth_ring;  // 4(m-1) vertices in LipSurface::outer_ring's order
   bool ring_forward = true;          // skin triangles run along mouth_ring in its order
+  // For lips tessellated at another rate than m: the skin without the triangles touching
+  // the ring (ring_triangle), whose edge around the mouth is mouth_band (in ring order).
+  std::vector<bool> ring_triangle;
+  std::vector<unsigned> mouth_band;
+  bool band_forward = true;          // the remaining skin runs along mouth_band in its order
   std::array<EyeOpening, 2> eyes;    // left (+x), right
   std::vector<double> jaw_weight, protrusion_weight;  // per vertex, the lips' at the ring
   std::vector<unsigned> movable;     // vertices the rig can move (the face; not the back)

@@ -1,7 +1,6 @@
 #include "face/head_model.h"
 
 #include "face/cavity.h"
-#include "face/stitch.h"
 #include "face/teeth.h"
 
 #include <algorithm>
@@ -43,12 +42,6 @@ int parameterIndex(const Rig& rig, const std::string& name) {
   return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
 }
 
-std::vector<std::vector<std::pair<int, double>>> ringBlends(const Rig& rig, int m, double v) {
-  std::vector<std::vector<std::pair<int, double>>> out;
-  for (int k = 0; k < 4 * (m - 1); ++k) out.push_back(ringBlend(rig.lips, k, m, v));
-  return out;
-}
-
 }  // namespace
 
 HeadRigging::HeadRigging(const Head& head, const Rig& rig)
@@ -62,8 +55,6 @@ HeadRigging::HeadRigging(const Head& head, const Rig& rig)
                   std::vector<double>(head.lower_teeth.positions.size(), 0.0)),
       rest_width((rig.lips.control[rig.corner_l] - rig.lips.control[rig.corner_r]).norm()),
       tessellation(rig.lips, PoseOptions{}.lip_samples),
-      outer_blend(ringBlends(rig, head.ring_samples, 0)),
-      inner_blend(ringBlends(rig, head.ring_samples, 1)),
       blink(parameterIndex(rig, "blink")),
       pupil(parameterIndex(rig, "pupil")) {}
 
@@ -77,6 +68,9 @@ Head buildHead(const HeadOptions& options, const Rig& rig) {
   head.mouth_ring = std::move(skin.mouth_ring);
   head.ring_samples = skin.ring_samples;
   head.ring_forward = skin.ring_forward;
+  head.skin_ring_triangle = std::move(skin.ring_triangle);
+  head.mouth_band = std::move(skin.mouth_band);
+  head.band_forward = skin.band_forward;
   head.eyes = std::move(skin.eyes);
   head.skin_jaw_weight = std::move(skin.jaw_weight);
   head.skin_protrusion_weight = std::move(skin.protrusion_weight);
@@ -88,6 +82,9 @@ Head buildHead(const HeadOptions& options, const Rig& rig) {
   head.cavity = std::move(cavity.mesh);
   head.cavity_ring = std::move(cavity.ring);
   head.cavity_ring_forward = cavity.ring_forward;
+  head.cavity_band = std::move(cavity.band);
+  head.cavity_band_forward = cavity.band_forward;
+  head.cavity_front_triangles = cavity.front_triangles;
   head.cavity_jaw_weight = std::move(cavity.jaw_weight);
   head.cavity_protrusion_weight = std::move(cavity.protrusion_weight);
   head.cavity_muscle_share = std::move(cavity.muscle_share);

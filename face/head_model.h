@@ -22,9 +22,6 @@ struct HeadRigging {
   Deformer lips, skin, cavity, cavity_jaw, lower_teeth;
   double rest_width;                 // corner to corner at rest
   LipTessellation tessellation;      // at PoseOptions{}.lip_samples
-  // Per ring sample (4(m-1)): its blend of lip control points on the outer boundary (v=0)
-  // and on the inner lip line (v=1).
-  std::vector<std::vector<std::pair<int, double>>> outer_blend, inner_blend;
   int blink, pupil;                  // indices in rig.parameters()
 };
 

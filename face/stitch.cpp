@@ -1,5 +1,7 @@
 #include "face/stitch.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace phonoscope::face {
@@ -31,19 +33,18 @@ std::vector<unsigned> innerRing(const LipSurface& lips) {
   return ring;
 }
 
-// A merge of the two samplings by ring position; each step advances the ring whose next
-// sample comes first and adds the triangle it sweeps (none where the strip is one edge).
-void zipRings(const std::vector<unsigned>& a, int ma, bool a_forward,
-              const std::vector<unsigned>& b, int mb, std::vector<glm::uvec3>& out) {
-  const long na = static_cast<long>(a.size()), nb = static_cast<long>(b.size());
-  const long da = ma - 1, db = mb - 1;  // ring position of a[i] is i / da, of b[j] is j / db
+void zipLoops(const std::vector<unsigned>& a, const std::vector<double>& sa, bool a_forward,
+              const std::vector<unsigned>& b, const std::vector<double>& sb, double period,
+              std::vector<glm::uvec3>& out) {
+  const size_t na = a.size(), nb = b.size();
   auto add = [&](unsigned p, unsigned q, unsigned r) {
     if (p != q && q != r && p != r) out.emplace_back(p, q, r);
   };
-  long i = 0, j = 0;
+  size_t i = 0, j = 0;
   while (i < na || j < nb) {
-    bool stepA = j >= nb || (i < na && (i + 1) * db <= (j + 1) * da);
-    if (stepA) {
+    double nextA = i + 1 < na ? sa[i + 1] : sa[0] + period;
+    double nextB = j + 1 < nb ? sb[j + 1] : sb[0] + period;
+    if (j >= nb || (i < na && nextA <= nextB)) {
       unsigned p = a[i], q = a[(i + 1) % na], r = b[j % nb];
       a_forward ? add(q, p, r) : add(p, q, r);
       ++i;
@@ -53,6 +54,35 @@ void zipRings(const std::vector<unsigned>& a, int ma, bool a_forward,
       ++j;
     }
   }
+}
+
+void zipRings(const std::vector<unsigned>& a, int ma, bool a_forward,
+              const std::vector<unsigned>& b, int mb, std::vector<glm::uvec3>& out) {
+  auto positions = [](size_t count, int m) {
+    std::vector<double> s;
+    for (size_t k = 0; k < count; ++k) s.push_back(double(k) / (m - 1));
+    return s;
+  };
+  zipLoops(a, positions(a.size(), ma), a_forward, b, positions(b.size(), mb), 4, out);
+}
+
+std::vector<double> anglesAround(std::vector<unsigned>& loop, const std::vector<glm::vec3>& positions,
+                                 const glm::vec3& centre, double start) {
+  auto angle = [&](unsigned v) {
+    const glm::vec3 d = positions[v] - centre;
+    return M_PI - std::atan2(d.y, d.x);  // 0 toward -x, pi/2 up, pi toward +x
+  };
+  size_t first = 0;
+  double nearest = 1e9;
+  for (size_t k = 0; k < loop.size(); ++k) {
+    double gap = std::abs(std::remainder(angle(loop[k]) - start, 2 * M_PI));
+    if (gap < nearest) nearest = gap, first = k;
+  }
+  std::rotate(loop.begin(), loop.begin() + first, loop.end());
+  std::vector<double> s = {start + std::remainder(angle(loop[0]) - start, 2 * M_PI)};
+  for (size_t k = 1; k < loop.size(); ++k)
+    s.push_back(s.back() + std::remainder(angle(loop[k]) - angle(loop[k - 1]), 2 * M_PI));
+  return s;
 }
 
 bool hasDirectedEdge(const std::vector<glm::uvec3>& triangles, unsigned from, unsigned to) {

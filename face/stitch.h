@@ -29,12 +29,25 @@ std::vector<std::pair<int, double>> ringBlend(const LipPatches& lips, int k, int
 // inner_lower back from the left corner (4(n-1) vertices).
 std::vector<unsigned> innerRing(const LipSurface& lips);
 
-// Appends the triangles that close the strip between two closed rings along the same
-// curve: a with 4(ma-1) and b with 4(mb-1) vertices in ring order; samples at the same ring
-// position must already be one vertex. a_forward tells whether the triangles on a's side
-// run along a in its order; the strip's triangles are wound to match.
+// Appends the triangles that close the strip between two closed loops a and b, given the
+// loops' positions sa, sb along them (ascending, within one period from sa[0]; vertices
+// the loops share must have equal positions): a merge that advances the loop whose next
+// vertex comes first. a_forward tells whether the triangles on a's side run along a in its
+// order; the strip is wound to match.
+void zipLoops(const std::vector<unsigned>& a, const std::vector<double>& sa, bool a_forward,
+              const std::vector<unsigned>& b, const std::vector<double>& sb, double period,
+              std::vector<glm::uvec3>& out);
+
+// zipLoops for two rings in ring order, a with 4(ma-1) and b with 4(mb-1) vertices, at
+// ring positions k / (m-1).
 void zipRings(const std::vector<unsigned>& a, int ma, bool a_forward,
               const std::vector<unsigned>& b, int mb, std::vector<glm::uvec3>& out);
+
+// A loop's positions around the mouth: its angle about `centre` in the frontal plane,
+// measured from the right corner's side (-x) over the upper lip, unwrapped from the vertex
+// nearest `start` (the loop rotated to begin there); for zipping loops in ring order.
+std::vector<double> anglesAround(std::vector<unsigned>& loop, const std::vector<glm::vec3>& positions,
+                                 const glm::vec3& centre, double start);
 
 // Whether some triangle contains the directed edge from -> to.
 bool hasDirectedEdge(const std::vector<glm::uvec3>& triangles, unsigned from, unsigned to);

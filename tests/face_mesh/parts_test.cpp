@@ -1,0 +1,175 @@
+// The parts of the posed head: the mouth is closed at rest and opens with the jaw; teeth,
+// eyes (gaze, pupil, blink) and mesh files.
+#include "mesh_checks.h"
+
+#include "face/eyes.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <glm/geometric.hpp>
+
+#include <filesystem>
+
+#include <unistd.h>
+
+namespace phonoscope::face::test {
+namespace {
+
+const FaceModel& face() {
+  static const FaceModel model = defaultFace();
+  return model;
+}
+
+TEST(Mouth, ClosedAtRestOpenWithTheJaw) {
+  auto rest = mouthView(face(), {});
+  EXPECT_EQ(rest[Material::Cavity], 0);
+  EXPECT_EQ(rest[Material::Teeth], 0);
+  EXPECT_GT(rest[Material::Lip], 0);
+  auto open = mouthView(face(), {{"jaw", 0.7}});
+  EXPECT_GT(open[Material::Cavity], 10);
+  EXPECT_GT(open[Material::Teeth], 3);
+}
+
+// Rodrigues rotation about the joint axis (SPEC 2.5), as the test's own formula.
+Vec3 jawTurn(const Rig& rig, const Vec3& p, double jaw) {
+  Vec3 axis = (rig.jaw.joint_l - rig.jaw.joint_r).normalized();
+  return rig.jaw.joint_r + Eigen::AngleAxisd(jaw * rig.jaw.max_deg * M_PI / 180, axis) * (p - rig.jaw.joint_r);
+}
+
+TEST(Teeth, LowerTurnWithTheJawUpperStay) {
+  const double jaw = 0.8;
+  PosedFace posed = poseFace(face(), {{"jaw", jaw}, {"risorius_l", 0.6}, {"orbicularis_oris", 0.5}});
+  const Head& head = face().head;
+  ASSERT_EQ(posed.upper_teeth.end_vertex - posed.upper_teeth.first_vertex, head.upper_teeth.positions.size());
+  ASSERT_EQ(posed.lower_teeth.end_vertex - posed.lower_teeth.first_vertex, head.lower_teeth.positions.size());
+  for (size_t i = 0; i < head.upper_teeth.positions.size(); ++i)
+    EXPECT_EQ(posed.mesh.positions[posed.upper_teeth.first_vertex + i], head.upper_teeth.positions[i]);
+  double drop = 0;
+  for (size_t i = 0; i < head.lower_teeth.positions.size(); ++i) {
+    const glm::vec3& rest = head.lower_teeth.positions[i];
+    Vec3 expected = jawTurn(face().rig, Vec3(rest.x, rest.y, rest.z), jaw);
+    const glm::vec3& got = posed.mesh.positions[posed.lower_teeth.first_vertex + i];
+    EXPECT_NEAR((Vec3(got.x, got.y, got.z) - expected).norm(), 0, 1e-3);
+    drop = std::max(drop, double(rest.y - got.y));
+  }
+  EXPECT_GT(drop, 15);  // the lower incisors come well down
+}
+
+TEST(Teeth, UpperIncisorsJustBelowTheLipLine) {
+  const auto& lips = face().rig.lips;
+  const Vec3 line = lips.control[controlIndex(lips, kUpperRight, 3, 0)];
+  float lowest = 1e9f, front = -1e9f;
+  for (const auto& p : face().head.upper_teeth.positions)
+    if (std::abs(p.x) < 4) lowest = std::min(lowest, p.y), front = std::max(front, p.z);
+  EXPECT_GT(lowest, line.y() - 2.01);
+  EXPECT_LT(lowest, line.y() - 0.99);
+  EXPECT_LT(front, line.z() - 3);  // behind the lips
+  float lowerTop = -1e9f;
+  for (const auto& p : face().head.lower_teeth.positions)
+    if (std::abs(p.x) < 4) lowerTop = std::max(lowerTop, p.y);
+  EXPECT_LT(lowerTop, lowest);  // the incisors do not collide
+}
+
+TEST(Eyes, BothLookAtTheFocus) {
+  for (glm::vec3 focus : {glm::vec3(0, 60, 600), glm::vec3(300, 80, 400), glm::vec3(-250, -40, 300)}) {
+    PoseOptions options;
+    options.focus = focus;
+    PosedFace posed = poseFace(face(), {}, options);
+    for (int e = 0; e < 2; ++e) {
+      const Vec3& c = face().head.eyes[e].centre;
+      glm::vec3 pupil = posed.mesh.positions[posed.pupil[e]];
+      Vec3 gaze = (Vec3(pupil.x, pupil.y, pupil.z) - c).normalized();
+      Vec3 want = (Vec3(focus.x, focus.y, focus.z) - c).normalized();
+      EXPECT_GT(gaze.dot(want), 1 - 1e-6) << "eye " << e;
+      EXPECT_EQ(posed.mesh.materials[posed.pupil[e]], Material::Pupil);
+      EXPECT_NEAR((Vec3(pupil.x, pupil.y, pupil.z) - c).norm(), face().head.eye_radius, 1e-3);
+    }
+  }
+}
+
+double pupilRadius(const Pose& pose) {
+  PosedFace posed = poseFace(face(), pose);
+  const glm::vec3 centre = face().head.eye_centre_l, pole = posed.mesh.positions[posed.pupil[0]];
+  glm::vec3 axis = glm::normalize(pole - centre);
+  double widest = 0;
+  for (unsigned v = posed.pupil[0]; v < posed.pupil[1]; ++v) {  // the left eyeball
+    glm::vec3 d = posed.mesh.positions[v] - centre;
+    if (posed.mesh.materials[v] == Material::Pupil && glm::dot(d, axis) > 0)
+      widest = std::max(widest, double(glm::length(d - glm::dot(d, axis) * axis)));
+  }
+  return widest;
+}
+
+TEST(Eyes, PupilDilates) {
+  EyeballOptions o;
+  EXPECT_NEAR(pupilRadius({}), o.pupil_min_mm, 1e-3);
+  EXPECT_NEAR(pupilRadius({{"pupil", 1}}), o.pupil_max_mm, 1e-3);
+  EXPECT_NEAR(pupilRadius({{"pupil", 0.5}}), 0.5 * (o.pupil_min_mm + o.pupil_max_mm), 1e-3);
+}
+
+// The widest gap between the lid margins, and what a frontal ray at the eye centre sees.
+std::pair<double, Material> eyeOpening(const Pose& pose, int e) {
+  PosedFace posed = poseFace(face(), pose);
+  double gap = 0;
+  for (size_t j = 0; j < posed.upper_margin[e].size(); ++j)
+    gap = std::max(gap, double(glm::length(posed.mesh.positions[posed.upper_margin[e][j]] -
+                                            posed.mesh.positions[posed.lower_margin[e][j]])));
+  const Vec3& c = face().head.eyes[e].centre;
+  auto hit = firstHit(posed.mesh, glm::vec3(c.x(), c.y(), 200), glm::vec3(0, 0, -1));
+  return {gap, hit.value_or(Material::Cavity)};
+}
+
+TEST(Eyes, BlinkClosesTheOpenings) {
+  for (int e = 0; e < 2; ++e) {
+    auto [open, seenOpen] = eyeOpening({}, e);
+    EXPECT_GT(open, 8);
+    EXPECT_TRUE(seenOpen == Material::Pupil || seenOpen == Material::Iris);
+    auto [half, seenHalf] = eyeOpening({{"blink", 0.5}}, e);
+    EXPECT_LT(half, 0.75 * open);
+    auto [shut, seenShut] = eyeOpening({{"blink", 1}}, e);
+    EXPECT_LT(shut, 1e-3);
+    EXPECT_EQ(seenShut, Material::Skin);
+  }
+  // Closed lids leave the mesh closed.
+  EdgeCounts c = countEdges(poseMesh(face(), {{"blink", 1}}).triangles);
+  EXPECT_EQ(c.boundary + c.non_manifold + c.repeated_directed, 0);
+}
+
+TEST(Pose, RejectsUnknownOrOutOfRangeTensions) {
+  EXPECT_THROW(poseMesh(face(), {{"jaww", 0.5}}), std::runtime_error);
+  EXPECT_THROW(poseMesh(face(), {{"jaw", 1.5}}), std::runtime_error);
+  EXPECT_THROW(poseMesh(face(), {{"blink", std::nan("")}}), std::runtime_error);
+  PoseOptions options;
+  options.lip_samples = 1;
+  EXPECT_THROW(poseMesh(face(), {}, options), std::runtime_error);
+}
+
+TEST(Head, TriangleBudget) {
+  size_t triangles = poseMesh(face(), {}).triangles.size();
+  EXPECT_GT(triangles, 10000u);
+  EXPECT_LT(triangles, 22000u);
+}
+
+TEST(MeshFiles, ObjAndPlyRoundTrip) {
+  TriangleMesh mesh = poseMesh(face(), {{"jaw", 0.4}, {"zygomatic_major_l", 0.7}});
+  auto dir = std::filesystem::temp_directory_path() / ("face_mesh_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* ext : {".obj", ".ply"}) {
+    std::string path = (dir / (std::string("head") + ext)).string();
+    writeMesh(mesh, path);
+    TriangleMesh back = readMesh(path);
+    ASSERT_EQ(back.positions.size(), mesh.positions.size()) << ext;
+    ASSERT_EQ(back.triangles.size(), mesh.triangles.size()) << ext;
+    for (size_t i = 0; i < mesh.positions.size(); ++i)
+      ASSERT_LT(glm::length(back.positions[i] - mesh.positions[i]), 1e-3f) << ext << " vertex " << i;
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) ASSERT_EQ(back.triangles[t], mesh.triangles[t]) << ext;
+    if (std::string(ext) == ".ply") {
+      EXPECT_EQ(back.materials, mesh.materials);
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace phonoscope::face::test
