@@ -9,3 +9,8 @@ phonoscope_test(test_sync_cli
   SOURCES test_sync_cli.cpp
   LIBS phonoscope_speechmap)
 add_dependencies(test_sync_cli phonoscope)
+
+# Phonetic sync against the traced mouth on the GRID clips (needs the tracer).
+phonoscope_test(test_sync_reference
+  SOURCES test_sync_reference.cpp
+  LIBS phonoscope_speechmap phonoscope_audio phonoscope_fitting)
