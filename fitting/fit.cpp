@@ -18,7 +18,7 @@ using Tensions = std::array<double, kTensions>;
 using Eigen::Vector2d;
 
 struct Observation {
-  ModelPoint where;
+  int point;        // model point index
   Vector2d target;  // model plane, mm
 };
 
@@ -55,7 +55,7 @@ class KeyResiduals {
     model_.evaluate(params.data(), control.data(), points.data());
     int r = 0;
     for (const Observation& o : data_.points) {
-      V2 d = frontalPoint<T>(model_, o.where, control.data(), points.data()) - o.target.cast<T>();
+      V2 d = points[o.point].template head<2>() - o.target.cast<T>();
       if (robust) {
         // Huber: rho(s) = s for s <= delta^2, else 2 delta sqrt(s) - delta^2.
         T s = d.squaredNorm();
@@ -136,8 +136,10 @@ class SmoothCost : public ceres::SizedCostFunction<kTensions, kTensions, kTensio
 
 KeyData keyData(const ModelKey& key, const face::MouthModel& model) {
   KeyData data;
-  for (const auto& [name, target] : key.points)
-    if (auto where = modelPoint(model, name)) data.points.push_back({*where, target});
+  for (const auto& [name, target] : key.points) {
+    const int index = modelPointIndex(model, name);
+    if (index >= 0) data.points.push_back({index, target});
+  }
   data.width_mm = key.width_mm;
   data.height_mm = key.height_mm;
   data.corner_l = model.pointIndex("corner_l");

@@ -75,11 +75,10 @@ KeyFit fitKey(const ModelKey& key, const face::MouthModel& model, const FitOptio
 
 FitSummary summarise(const std::vector<KeyFit>& keys);
 
-// The fit file (README "fit"): {"keys":[{"frame","time_s","tensions":{..},"residual_mm",
-// "residual_pct","converged","iterations"[,"problem"]}], "summary":{..}, "mapping", ...}.
+// The fit file (format "phonoscope-fit", version 1; README "fit"): {"keys":[{"frame",
+// "time_s","tensions":{..},"residual_mm","residual_pct","converged","iterations"
+// [,"problem"]}],"summary":{..},"mapping":..[,"neutral_frame"]}. speechmap reads it.
 nlohmann::json fitToJson(const FitResult& result);
-std::string fitJsonText(const FitResult& result);
-FitResult fitFromJson(const nlohmann::json& json, const std::string& origin);  // throws "origin: problem"
-FitResult readFitFile(const std::string& path);
+std::string fitJsonText(const FitResult& result);  // one key per line
 
 }  // namespace phonoscope::fitting

@@ -4,10 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
-#include <set>
 #include <sstream>
-#include <stdexcept>
 
 namespace phonoscope::fitting {
 
@@ -71,65 +68,6 @@ std::string fitJsonText(const FitResult& r) {
   for (size_t i = 0; i < j["keys"].size(); ++i) out << (i ? ",\n    " : "\n    ") << j["keys"][i].dump();
   out << (j["keys"].empty() ? "]\n}\n" : "\n  ]\n}\n");
   return out.str();
-}
-
-FitResult fitFromJson(const json& j, const std::string& origin) {
-  auto fail = [&](const std::string& problem) { throw std::runtime_error(origin + ": " + problem); };
-  if (!j.is_object() || j.value("format", "") != "phonoscope-fit")
-    fail("not a phonoscope fit file (needs \"format\": \"phonoscope-fit\")");
-  if (j.value("version", 0) != 1) fail("unsupported fit format version");
-  if (!j.contains("keys") || !j["keys"].is_array()) fail("needs an array \"keys\"");
-  FitResult r;
-  const std::string mapping = j.value("mapping", "neutral");
-  if (mapping == "landmarks") r.mapping = Mapping::kLandmarks;
-  else if (mapping == "measures") r.mapping = Mapping::kMeasures;
-  else if (mapping != "neutral") fail("unknown mapping \"" + mapping + "\"");
-  if (j.contains("neutral_frame") && j["neutral_frame"].is_number_integer()) r.neutral_frame = j["neutral_frame"].get<int>();
-  const std::set<std::string> names(face::mouthParameters().begin(), face::mouthParameters().end());
-  for (size_t i = 0; i < j["keys"].size(); ++i) {
-    const json& k = j["keys"][i];
-    const std::string where = "key " + std::to_string(i) + ": ";
-    if (!k.is_object() || !k.contains("frame") || !k["frame"].is_number_integer())
-      fail(where + "needs an integer \"frame\"");
-    KeyFit fit;
-    fit.frame = k["frame"].get<int>();
-    if (!r.keys.empty() && fit.frame <= r.keys.back().frame)
-      fail(where + "frame " + std::to_string(fit.frame) + " is not after frame " + std::to_string(r.keys.back().frame));
-    if (!k.contains("tensions") || !k["tensions"].is_object()) fail(where + "needs an object \"tensions\"");
-    for (auto it = k["tensions"].begin(); it != k["tensions"].end(); ++it) {
-      if (!names.count(it.key())) fail(where + "unknown tension \"" + it.key() + "\"");
-      if (!it.value().is_number()) fail(where + "tension " + it.key() + " is not a number");
-      double v = it.value().get<double>();
-      if (!(v >= 0 && v <= 1)) fail(where + "tension " + it.key() + " is outside 0..1");
-      fit.tensions[it.key()] = v;
-    }
-    auto number = [&](const char* field) {
-      if (!k.contains(field) || !k[field].is_number()) fail(where + "needs a number \"" + field + "\"");
-      return k[field].get<double>();
-    };
-    fit.time_s = number("time_s");
-    fit.residual_mm = number("residual_mm");
-    fit.residual_pct = number("residual_pct");
-    if (!k.contains("converged") || !k["converged"].is_boolean()) fail(where + "needs a boolean \"converged\"");
-    fit.converged = k["converged"].get<bool>();
-    fit.iterations = k.value("iterations", 0);
-    fit.problem = k.value("problem", "");
-    r.keys.push_back(std::move(fit));
-  }
-  r.summary = summarise(r.keys);
-  return r;
-}
-
-FitResult readFitFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the fit file");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-  return fitFromJson(j, path);
 }
 
 }  // namespace phonoscope::fitting

@@ -225,18 +225,8 @@ ModelSpace neutralSpace(const KeySet& keys, const face::MouthModel& model, const
 
 }  // namespace
 
-std::optional<ModelPoint> modelPoint(const face::MouthModel& model, const std::string& key_point) {
-  // Brooke & Summerfield's lower margin corners: the outer one is the mouth corner itself;
-  // the inner one (bs_12) sits at u = 0.85 on the inner lip line (face/mouth_model.cpp).
-  static const std::map<std::string, std::string> named = {
-      {"jaw", "bs_1"}, {"outer_lower_corner_l", "corner_l"}, {"outer_lower_corner_r", "corner_r"},
-      {"inner_lower_corner_l", "bs_12"}};
-  if (key_point == "inner_lower_corner_r") return ModelPoint{-1, face::kLowerRight, 0.85, 1.0};
-  if (pointAliases().count(key_point)) return std::nullopt;
-  auto it = named.find(key_point);
-  int index = model.pointIndex(it != named.end() ? it->second : key_point);
-  if (index < 0 || key_point.rfind("bs_", 0) == 0) return std::nullopt;
-  return ModelPoint{index, -1, 0, 0};
+int modelPointIndex(const face::MouthModel& model, const std::string& key_point) {
+  return pointAliases().count(key_point) ? -1 : model.pointIndex(key_point);
 }
 
 NamedPoints frontalRestPoints(const face::MouthModel& model) {
@@ -244,9 +234,10 @@ NamedPoints frontalRestPoints(const face::MouthModel& model) {
   std::vector<face::Vec3> control(model.controlCount()), points(model.pointNames().size());
   model.evaluate(zero.data(), control.data(), points.data());
   NamedPoints out;
-  for (const std::string& name : mouthPointNames())
-    if (auto where = modelPoint(model, name))
-      out[name] = frontalPoint<double>(model, *where, control.data(), points.data());
+  for (const std::string& name : mouthPointNames()) {
+    const int index = modelPointIndex(model, name);
+    if (index >= 0) out[name] = points[index].head<2>();
+  }
   return out;
 }
 
@@ -263,7 +254,8 @@ size_t findNeutralKey(const KeySet& keys, const ModelSpaceOptions& options, cons
   for (size_t i = 0; i < keys.keys.size(); ++i) {
     auto width = mouthWidth(keys.keys[i]), opening = innerOpening(keys.keys[i]);
     if (!width || !opening || !(*width > 0)) continue;
-    double ratio = *opening / *width;
+    double ratio = std::max(*opening / *width, 0.0);
+    if (ratio <= options.closed_opening) return i;
     if (!best || ratio < bestRatio) best = i, bestRatio = ratio;
   }
   if (!best)

@@ -35,6 +35,8 @@ Similarity fitSimilarityRobust(const std::vector<Eigen::Vector2d>& from,
 
 struct ModelSpaceOptions {
   std::optional<int> neutral_frame;   // the neutral (closed, rest) key; empty: found automatically
+  double closed_opening = 0.03;       // an inner opening up to this fraction of the width (or lips
+                                      // overlapping) counts as closed
   double max_neutral_opening = 0.15;  // the automatic neutral's inner opening may be at most this
                                       // fraction of its width
   bool relative_to_neutral = true;    // mouth points become the model's rest mouth plus their
@@ -66,23 +68,9 @@ struct ModelSpace {
   std::vector<ModelKey> keys;        // one per input key, in order
 };
 
-// Where a key point lies on the model: one of the model's named points, or a lip-patch
-// sample (the right-side inner lower corner: the model names Brooke & Summerfield's points
-// on the left only). "jaw" is the model's bs_1 (the chin, carried by the jaw).
-struct ModelPoint {
-  int index = -1;  // model point index, or -1 for a patch sample
-  int patch = -1;
-  double u = 0, v = 0;
-};
-std::optional<ModelPoint> modelPoint(const face::MouthModel& model, const std::string& key_point);
-
-// The point's frontal (X, Y) from the model's posed control and named points.
-template <class T>
-Eigen::Matrix<T, 2, 1> frontalPoint(const face::MouthModel& model, const ModelPoint& where,
-                                    const Eigen::Matrix<T, 3, 1>* control, const Eigen::Matrix<T, 3, 1>* points) {
-  if (where.index >= 0) return points[where.index].template head<2>();
-  return face::evaluatePatch<T>(model.rig().lips, control, where.patch, where.u, where.v).template head<2>();
-}
+// The model point index of a key point name (the model names its points as the keys
+// format does); -1 for an alias (it repeats a canonical point) or a name the model lacks.
+int modelPointIndex(const face::MouthModel& model, const std::string& key_point);
 
 // The model's rest mouth seen from the front, under the key point names (no aliases).
 NamedPoints frontalRestPoints(const face::MouthModel& model);
@@ -94,8 +82,10 @@ NamedPoints frontalRestPoints(const face::MouthModel& model);
 ModelSpace toModelSpace(const KeySet& keys, const face::MouthModel& model, const ModelSpaceOptions& options,
                         const std::string& origin);
 
-// The neutral key's index: options.neutral_frame's key, else the key with the smallest
-// inner opening relative to its width (it must have corners and inner lips, or measures).
+// The neutral key's index: options.neutral_frame's key, else the first closed key (see
+// closed_opening), else the key with the smallest inner opening relative to its width (it
+// must have the corners and inner lips, or measures). A pursed or pressed mouth is closed
+// too, so a sequence should start at rest, as speech clips do, or name its neutral key.
 size_t findNeutralKey(const KeySet& keys, const ModelSpaceOptions& options, const std::string& origin);
 
 }  // namespace phonoscope::fitting

@@ -33,9 +33,9 @@ Eigen::MatrixXd frontJacobian(const std::vector<double>& t) {
   model().evaluate(params.data(), control.data(), points.data());
   std::vector<Eigen::RowVectorXd> rows;
   for (const std::string& name : mouthPointNames()) {
-    auto where = modelPoint(model(), name);
-    if (!where) continue;
-    auto p = frontalPoint<Jet>(model(), *where, control.data(), points.data());
+    const int index = modelPointIndex(model(), name);
+    if (index < 0) continue;
+    const auto& p = points[index];
     rows.push_back(p.x().v.transpose());
     rows.push_back(p.y().v.transpose());
   }

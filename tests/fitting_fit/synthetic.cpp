@@ -24,14 +24,8 @@ MouthKey key(const face::MouthModel& model, const face::Pose& pose, int frame, d
   std::vector<std::string> names = options.points;
   if (names.empty())
     for (const std::string& name : mouthPointNames())
-      if (modelPoint(model, name)) names.push_back(name);
-  for (const std::string& name : names) {
-    ModelPoint where = *modelPoint(model, name);
-    face::Vec3 p = where.index >= 0 ? points[where.index]
-                                    : face::evaluatePatch<double>(model.rig().lips, control.data(), where.patch,
-                                                                  where.u, where.v);
-    key.points[name] = image(p);
-  }
+      if (modelPointIndex(model, name) >= 0) names.push_back(name);
+  for (const std::string& name : names) key.points[name] = image(points[modelPointIndex(model, name)]);
   int n = 0;
   for (const char* landmark : kReferenceLandmarks) {
     const face::Vec3& p = model.rig().landmarks.at(landmark);
