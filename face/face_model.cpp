@@ -168,6 +168,8 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   posed.upper_teeth = appendMoved(out, head.upper_teeth, nullptr, params.data());
   posed.lower_teeth = appendMoved(out, head.lower_teeth, &rigging.lower_teeth, params.data());
 
+  posed.brows = appendMoved(out, head.brows, &rigging.brows, params.data());
+
   posed.eyeballs = {unsigned(out.positions.size()), 0, out.triangles.size(), 0};
   const Vec3 focus(options.focus.x, options.focus.y, options.focus.z);
   for (int e = 0; e < 2; ++e) {

@@ -49,6 +49,7 @@ struct Head {
   std::vector<double> skin_jaw_weight, skin_protrusion_weight;  // per skin vertex
   std::vector<unsigned> skin_movable;   // skin vertices the rig can move
   std::vector<double> cavity_jaw_weight, cavity_protrusion_weight, cavity_muscle_share;
+  TriangleMesh brows;                     // material Brow, on the skin above the eyes
   std::map<std::string, Vec3> landmarks;  // the head's own, under the rig's names
   // Deformers and lip tessellation for the rig the head was built with (bindHead).
   std::shared_ptr<const HeadRigging> rigging;

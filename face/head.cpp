@@ -49,17 +49,18 @@ std::vector<double> march(double start, double end, const std::function<double(d
 }
 
 // The two eye openings' margins as points on the eye (SPEC 10: opening ~30 x 10, inner
-// corners ~32 apart, the outer corner a little higher).
+// corners ~32 apart, the outer corner a little higher), kept to 26.5 x 9 so the margins
+// can hug an eyeball of radius 12.
 struct Almond {
   V centre;
   double side;  // +1 left eye (+x), -1 right
   V margin(double t, bool upper) const {
-    const double inner = -15, outer = 14, inner_y = -0.5, outer_y = 1.5;
+    const double inner = -13.5, outer = 13, inner_y = -0.5, outer_y = 1.5;
     double dx = inner + t * (outer - inner);
     double dy = inner_y + t * (outer_y - inner_y);
     if (upper) dy += 4.0 * std::pow(std::sin(M_PI * std::pow(t, 0.85)), 0.9);
     else dy -= 5.0 * std::pow(std::sin(M_PI * std::pow(t, 1.15)), 0.9);
-    const double ax = 15.5, r = 12.6;  // the margin hugs the eyeball (radius 12)
+    const double ax = 14.0, r = 12.6;  // the margin hugs the eyeball (radius 12)
     double dz = r * std::sqrt(std::max(1 - (dx / ax) * (dx / ax) - (dy / r) * (dy / r), 0.0));
     return centre + V{side * dx, dy, dz};
   }
@@ -111,7 +112,7 @@ void GridBuilder::layOutColumns(double theta_r, double theta_l) {
     double x = std::abs(a) / kDeg;
     double coarse = smoothstep(70, 125, x);
     double ear = std::exp(-std::pow((x - 100) / 14, 2));
-    return face + (back - face) * coarse * (1 - 0.6 * ear);
+    return face + (back - face) * coarse * (1 - 0.85 * ear);
   };
   std::vector<double> left = march(theta_l, M_PI, step), right = march(theta_r, -M_PI, step);
   theta_.assign(right.rbegin(), right.rend());
@@ -409,20 +410,11 @@ Skin GridBuilder::build() {
     eye.forward = hasDirectedEdge(skin.mesh.triangles, eye.upper[0], eye.upper[1]);
   findMouthBand(skin);
 
-  // Materials: brows over the brow ridges; the rig moves the front of the head.
+  // Material Skin; the rig moves the front of the head.
   skin.mesh.materials.assign(pos.size(), Material::Skin);
   const double jointZ = std::min(rig_.jaw.joint_l.z(), rig_.jaw.joint_r.z());
   for (unsigned v = 0; v < pos.size(); ++v) {
     V q = V(pos[v].x, pos[v].y, pos[v].z);
-    for (const EyeOpening& eye : skin.eyes) {
-      double side = eye.centre.x() > 0 ? 1 : -1;
-      double across = side * (q.x() - eye.centre.x());  // + outward
-      double t = (across + 17) / 36;                      // inner to outer end of the brow
-      double mid = eye.centre.y() + 15.5 + 3.5 * std::sin(M_PI * std::clamp(t, 0.0, 1.0)) - 2 * t;
-      double half = 3.2 * (1 - 0.55 * t);
-      if (t > 0 && t < 1 && std::abs(q.y() - mid) < half && q.z() > eye.centre.z() - 8)
-        skin.mesh.materials[v] = Material::Brow;
-    }
     if (q.z() > jointZ - 10) skin.movable.push_back(v);
   }
   computeNormals(skin.mesh);

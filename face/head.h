@@ -35,7 +35,7 @@ struct EyeOpening {
 };
 
 struct Skin {
-  TriangleMesh mesh;                 // rest positions, material Skin (Brow on the brows)
+  TriangleMesh mesh;                 // rest positions, material Skin
   int ring_samples = 8;              // m
   std::vector<unsigned> mouth_ring;  // 4(m-1) vertices in LipSurface::outer_ring's order
   bool ring_forward = true;          // skin triangles run along mouth_ring in its order

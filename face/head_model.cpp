@@ -1,6 +1,7 @@
 #include "face/head_model.h"
 
 #include "face/cavity.h"
+#include "face/eyes_brows.h"
 #include "face/teeth.h"
 
 #include <algorithm>
@@ -53,6 +54,8 @@ HeadRigging::HeadRigging(const Head& head, const Rig& rig)
       lower_teeth(jawOnly(rig), restOf(head.lower_teeth),
                   std::vector<double>(head.lower_teeth.positions.size(), 1.0),
                   std::vector<double>(head.lower_teeth.positions.size(), 0.0)),
+      brows(rig, restOf(head.brows), std::vector<double>(head.brows.positions.size(), 0.0),
+            std::vector<double>(head.brows.positions.size(), 0.0)),
       rest_width((rig.lips.control[rig.corner_l] - rig.lips.control[rig.corner_r]).norm()),
       tessellation(rig.lips, PoseOptions{}.lip_samples),
       blink(parameterIndex(rig, "blink")),
@@ -64,6 +67,7 @@ Head buildHead(const HeadOptions& options, const Rig& rig) {
   HeadShape shape(options.proportions);
   Skin skin = buildSkin(shape, options, rig);
   Head head;
+  head.brows = buildBrows(skin);
   head.skin = std::move(skin.mesh);
   head.mouth_ring = std::move(skin.mouth_ring);
   head.ring_samples = skin.ring_samples;

@@ -19,7 +19,7 @@ namespace phonoscope::face {
 // weight 1) each move by a Deformer; the upper teeth stay.
 struct HeadRigging {
   HeadRigging(const Head& head, const Rig& rig);
-  Deformer lips, skin, cavity, cavity_jaw, lower_teeth;
+  Deformer lips, skin, cavity, cavity_jaw, lower_teeth, brows;
   double rest_width;                 // corner to corner at rest
   LipTessellation tessellation;      // at PoseOptions{}.lip_samples
   int blink, pupil;                  // indices in rig.parameters()
@@ -43,7 +43,7 @@ struct PosedFace {
   };
   TriangleMesh mesh;
   // The seams are triangles only: skin to lips (seam), lips to cavity (cavity_seam).
-  Part lips, skin, seam, cavity, cavity_seam, linings, upper_teeth, lower_teeth, eyeballs;
+  Part lips, skin, seam, cavity, cavity_seam, linings, upper_teeth, lower_teeth, eyeballs, brows;
   std::array<unsigned, 2> pupil{};  // the pupils' centres (left, right eye)
   std::array<std::vector<unsigned>, 2> upper_margin, lower_margin;  // lid margins, per eye
 };

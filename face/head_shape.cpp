@@ -59,10 +59,10 @@ const V kEye{31.5, 66, -12};
 
 // The nose about its base at unit size.
 double nose(const V& q) {
-  double d = taperedCapsule(q, {0, 73, -8}, {0, 34, 10}, 5.0, 7.5);  // bridge
-  d = smin(d, ellipsoid(q, {0, 25.5, 13.5}, {8.5, 8, 8.5}), 6);      // tip
+  double d = taperedCapsule(q, {0, 73, -10}, {0, 33, 9}, 4.6, 8.2);   // bridge
+  d = smin(d, ellipsoid(q, {0, 25.5, 13}, {9, 8.5, 9}), 6);          // tip
   for (double s : {-1.0, 1.0}) {
-    d = smin(d, ellipsoid(q, {s * 10.5, 22.5, 4}, {7, 6, 7.5}), 6);  // alae
+    d = smin(d, ellipsoid(q, {s * 10.5, 22, 4}, {7.5, 6.5, 8}), 6);  // alae
   }
   for (double s : {-1.0, 1.0}) {
     d = smax(d, -ellipsoid(q, {s * 5.5, 19.0, 9.0}, {3.0, 2.2, 5.0}), 1.5);  // nostrils
@@ -107,22 +107,24 @@ double HeadShape::canonicalDistance(const V& q) const {
     d = smin(d, ellipsoid(q, {s * 22, 82, -12}, {25, 10, 11}), 10);     // brow ridge
     d = smin(d, ellipsoid(q, {s * 45, 50, -40}, {23, 16, 27}), 14);     // cheekbone
     d = smin(d, ellipsoid(q, {s * 30, 22, -30}, {24, 24, 23}), 16);     // cheek
-    d = smin(d, taperedCapsule(q, {s * 14, -38, -18}, {s * 44, -26, -70}, 9, 10), 10);  // jaw
-    d = smin(d, taperedCapsule(q, {s * 44, -26, -70}, {s * 49, 20, -84}, 10, 9), 10);   // ramus
+    d = smin(d, taperedCapsule(q, {s * 14, -38, -18}, {s * 44, -26, -70}, 8, 9), 14);   // jaw
+    d = smin(d, taperedCapsule(q, {s * 44, -26, -70}, {s * 49, 20, -84}, 9, 8), 14);    // ramus
   }
   d = smin(d, ellipsoid(q, {0, 0, -44}, {40, 55, 45}), 10);        // muzzle
-  d = smin(d, ellipsoid(q, {0, -35, -15}, {17, 11.5, 13}), 8);     // chin
+  d = smin(d, ellipsoid(q, {0, 86, -10}, {14, 8, 11}), 8);         // glabella
+  d = smin(d, ellipsoid(q, {0, -34, -15.5}, {17, 11, 13.5}), 8);   // chin
   d = smax(d, -taperedCapsule(q, {-12, -21, 2.5}, {12, -21, 2.5}, 4, 4), 4);  // mentolabial sulcus
   d = smax(d, -taperedCapsule(q, {0, 10, 3.2}, {0, 18, 2.2}, 2.5, 2.5), 2);   // philtrum
   for (double s : {-1.0, 1.0}) {
     V eye{s * kEye.x(), kEye.y(), kEye.z()};
-    d = smax(d, -ellipsoid(q, eye + V{0, 2, 8}, {19, 13, 12}), 8);   // eye socket
+    d = smax(d, -ellipsoid(q, eye + V{0, 2, 9}, {18, 12, 10}), 8);   // eye socket
     d = smin(d, ellipsoid(q, eye, {15.8, 13.4, 13.4}), 3);           // eyelids
     V ear{s * 72, 53, -100};
     double e = turnedEllipsoid(q, ear, {8, 30, 17}, s * -15, -10);
-    e = smax(e, -ellipsoid(q, ear + V{s * 7, -5, 2}, {5, 11, 8}), 3);  // concha
+    e = smax(e, -ellipsoid(q, ear + V{s * 7, -5, 2}, {4, 10, 7}), 3);  // concha
     d = smin(d, e, 5);
   }
+  d = smax(d, -ellipsoid(q, {0, 75.5, 1.5}, {10, 4.5, 6}), 4);    // nasion
   const double n = p_.nose_size;
   d = smin(d, nose(kNoseBase + (q - kNoseBase) / n) * n, 4);
   return d;
