@@ -250,6 +250,12 @@ void GridBuilder::relax(Skin& skin, const std::vector<std::pair<int, int>>& lo,
                                              : Eigen::RowVectorXd::Zero(5);
     V d = directionOf(param_[v].theta + off[0], param_[v].phi + off[1]);
     V p = origin_ + (shape_.outermostHit(origin_, d, 300) + off[2]) * d;
+    // The lids never dip into the eyeball (the margins hug it at 12.6 mm).
+    for (const char* eye : {"eye_l", "eye_r"}) {
+      const V& c = shape_.landmarks().at(eye);
+      const double clearance = shape_.eyeRadius() + 0.45;
+      if ((p - c).norm() < clearance) p = c + (p - c).normalized() * clearance;
+    }
     pos[v] = glm::vec3(p.x(), p.y(), p.z());
     skin.jaw_weight[v] = std::clamp(jawWeight(rig_, p) + off[3], 0.0, 1.0);
     skin.protrusion_weight[v] = std::clamp(protrusionWeight(rig_, p) + off[4], 0.0, 1.0);

@@ -93,11 +93,8 @@ V HeadShape::place(const V& c) const { return {c.x() * p_.face_width, c.y() * p_
 
 V HeadShape::rayOrigin() const { return place({0, 45, -88}); }
 
-double HeadShape::distance(const V& p) const {
-  V q(p.x() / p_.face_width, p.y() / p_.face_length, p.z());
-  return canonicalDistance(q) * std::min({p_.face_width, p_.face_length, 1.0});
-}
-
+// The skull and face in canonical millimetres (SPEC 10 adult), without the eyes and nose.
+// The skull and face in canonical millimetres (SPEC 10 adult), without the eyes and nose.
 double HeadShape::canonicalDistance(const V& q) const {
   double d = ellipsoid(q, {0, 104, -97}, {74, 78, 96});            // cranium
   d = smin(d, ellipsoid(q, {0, 42, -58}, {63, 62, 58}), 20);       // face
@@ -115,19 +112,28 @@ double HeadShape::canonicalDistance(const V& q) const {
   d = smin(d, ellipsoid(q, {0, -34, -15.5}, {17, 11, 13.5}), 8);   // chin
   d = smax(d, -taperedCapsule(q, {-12, -21, 2.5}, {12, -21, 2.5}, 4, 4), 4);  // mentolabial sulcus
   d = smax(d, -taperedCapsule(q, {0, 10, 3.2}, {0, 18, 2.2}, 2.5, 2.5), 2);   // philtrum
+  return d;
+}
+
+double HeadShape::distance(const V& p) const {
+  const V q(p.x() / p_.face_width, p.y() / p_.face_length, p.z());
+  const double scale = std::min({p_.face_width, p_.face_length, 1.0});  // keeps it a bound
+  double d = canonicalDistance(q) * scale;
+  // The eyes keep their size whatever the proportions: sockets and lids about the eyeball.
+  for (const char* name : {"eye_l", "eye_r"}) {
+    const V& eye = landmarks_.at(name);
+    d = smax(d, -ellipsoid(p, eye + V{0, 2, 9}, {18, 12, 10}), 8);   // eye socket
+    d = smin(d, ellipsoid(p, eye, {15.8, 13.4, 13.4}), 3);           // eyelids
+  }
   for (double s : {-1.0, 1.0}) {
-    V eye{s * kEye.x(), kEye.y(), kEye.z()};
-    d = smax(d, -ellipsoid(q, eye + V{0, 2, 9}, {18, 12, 10}), 8);   // eye socket
-    d = smin(d, ellipsoid(q, eye, {15.8, 13.4, 13.4}), 3);           // eyelids
     V ear{s * 72, 53, -100};
     double e = turnedEllipsoid(q, ear, {8, 30, 17}, s * -15, -10);
     e = smax(e, -ellipsoid(q, ear + V{s * 7, -5, 2}, {4, 10, 7}), 3);  // concha
-    d = smin(d, e, 5);
+    d = smin(d, e * scale, 5);
   }
-  d = smax(d, -ellipsoid(q, {0, 75.5, 1.5}, {10, 4.5, 6}), 4);    // nasion
+  d = smax(d, -ellipsoid(q, {0, 75.5, 1.5}, {10, 4.5, 6}) * scale, 4);  // nasion
   const double n = p_.nose_size;
-  d = smin(d, nose(kNoseBase + (q - kNoseBase) / n) * n, 4);
-  return d;
+  return smin(d, nose(kNoseBase + (q - kNoseBase) / n) * n * scale, 4);
 }
 
 double HeadShape::outermostHit(const V& origin, const V& dir, double reach) const {

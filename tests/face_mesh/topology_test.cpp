@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 namespace phonoscope::face::test {
 namespace {
 
@@ -69,6 +71,20 @@ TEST(SecondTopology, ClosedAtRestOpenWithTheJaw) {
   auto open = mouthView(other(), {{"jaw", 0.7}});
   EXPECT_GT(open[Material::Cavity], 10);
   EXPECT_GT(open[Material::Teeth], 3);
+}
+
+// No skin vertex inside an eyeball, open or shut, whatever the head's proportions.
+TEST(Eyes, SkinStaysOutsideTheEyeballs) {
+  for (const FaceModel* model : {&standard(), &other()})
+    for (const Pose& pose : {Pose{}, Pose{{"blink", 1.0}}, Pose{{"blink", 0.5}, {"frontalis_inner_l", 1.0}}}) {
+      PosedFace posed = poseFace(*model, pose);
+      for (const glm::vec3& c : {model->head.eye_centre_l, model->head.eye_centre_r}) {
+        double nearest = 1e9;
+        for (unsigned v = posed.skin.first_vertex; v < posed.skin.end_vertex; ++v)
+          nearest = std::min(nearest, double(glm::length(posed.mesh.positions[v] - c)));
+        EXPECT_GT(nearest, model->head.eye_radius + 0.2);
+      }
+    }
 }
 
 TEST(Landmarks, DefaultHeadCarriesTheDefaultRigsLandmarks) {
