@@ -1,14 +1,14 @@
 // phonoscope analyse: the accents, pauses and voiced stretches of a sound track (thesis
 // 5.3.1), as JSON or TSV, and optionally the audio exposure sheet (one row per frame).
-#include "app/command.h"
-#include "app/output.h"
-#include "app/progress.h"
-#include "audio/audio.h"
-
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+
+#include "app/command.h"
+#include "app/output.h"
+#include "app/progress.h"
+#include "audio/audio.h"
 
 namespace phonoscope::app {
 namespace {
@@ -53,8 +53,8 @@ class TextOutput {
 
 int run(const AnalyseArgs& args) {
   if (!(args.fps > 0 && args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
-  if (args.raw_rate_hz && !(*args.raw_rate_hz > 0 && *args.raw_rate_hz <= 1e6))
-    throw UsageError("--raw-rate must be in (0, 1000000] Hz");
+  if (args.raw_rate_hz && !(*args.raw_rate_hz >= 1000 && *args.raw_rate_hz <= 1e6))
+    throw UsageError("--raw-rate must be in 1000..1000000 Hz");
   if (!args.sheet.empty() && args.sheet == args.output)
     throw UsageError("--sheet and -o name the same file");
   // Refuse existing outputs before the work, not after it.

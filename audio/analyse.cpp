@@ -1,11 +1,11 @@
 // The exposure-sheet analysis: pauses (silence with hysteresis), voiced stretches, accents
 // (syllable nuclei, thesis 5.3.1) and the audio-only mouth opening, from the short-time
 // features.
-#include "audio/features.h"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "audio/features.h"
 
 namespace phonoscope::audio {
 namespace {
@@ -40,10 +40,10 @@ std::vector<Run> runs(const std::vector<bool>& flags) {
   return out;
 }
 
-// Flips runs of `value` shorter than `min_frames` (except those touching both ends).
+// Flips runs of `value` shorter than `min_frames`, unless the run is the whole track.
 void dropShortRuns(std::vector<bool>& flags, bool value, size_t min_frames) {
   for (const Run& r : runs(flags))
-    if (r.value == value && r.length() < min_frames)
+    if (r.value == value && r.length() < min_frames && r.length() < flags.size())
       std::fill(flags.begin() + r.first, flags.begin() + r.last + 1, !value);
 }
 
@@ -84,13 +84,16 @@ std::vector<bool> voicedFrames(const Features& f, const std::vector<bool>& silen
   return voiced;
 }
 
+// Runs of `value` as time intervals; a hop stands for the hop_s around its centre.
 std::vector<Interval> intervals(const std::vector<bool>& flags, bool value, const Features& f,
                                 double duration_s) {
   std::vector<Interval> out;
   for (const Run& r : runs(flags))
     if (r.value == value)
-      out.push_back({std::max(0.0, f.time_s(r.first) - f.hop_s / 2),
-                     std::min(duration_s, f.time_s(r.last) + f.hop_s / 2)});
+      out.push_back({r.first == 0 ? 0.0 : f.time_s(r.first) - f.hop_s / 2,
+                     r.last + 1 == flags.size()
+                         ? duration_s
+                         : std::min(duration_s, f.time_s(r.last) + f.hop_s / 2)});
   return out;
 }
 
@@ -141,9 +144,10 @@ std::vector<double> openingPerHop(const std::vector<float>& level, const std::ve
                                   double top_db, const AnalysisOptions& o, double hop_s) {
   std::vector<double> open(level.size());
   for (size_t i = 0; i < level.size(); ++i)
-    open[i] = silent[i] ? 0.0
-                        : std::clamp((level[i] - (top_db - o.opening_range_db)) / o.opening_range_db,
-                                     0.0, 1.0);
+    open[i] =
+        silent[i]
+            ? 0.0
+            : std::clamp((level[i] - (top_db - o.opening_range_db)) / o.opening_range_db, 0.0, 1.0);
   const double a = std::exp(-hop_s / std::max(o.opening_smoothing_s, 1e-6));
   for (size_t i = 1; i < open.size(); ++i) open[i] = a * open[i - 1] + (1 - a) * open[i];
   for (size_t i = open.size(); i-- > 1;) open[i - 1] = a * open[i] + (1 - a) * open[i - 1];
@@ -165,8 +169,8 @@ std::vector<double> perFrame(const std::vector<double>& per_hop, double hop_s, d
     if (count[n]) {
       sum[n] /= count[n];
     } else {  // frame shorter than a hop: nearest hop
-      size_t i = std::min(per_hop.size() - 1,
-                          static_cast<size_t>(std::lround((n + 0.5) / fps / hop_s)));
+      size_t i =
+          std::min(per_hop.size() - 1, static_cast<size_t>(std::lround((n + 0.5) / fps / hop_s)));
       sum[n] = per_hop[i];
     }
   }
@@ -186,10 +190,45 @@ double nucleusCentre(const std::vector<float>& level, const std::vector<bool>& s
   return (a + b) * hop_s / 2;
 }
 
+// Onset of the syllable whose nucleus peaks at `peak`: the hop of the largest spectral flux
+// in (lo, peak] after the last silent hop, placed between that hop and the one before it.
+double onsetTime(const std::vector<float>& flux, const std::vector<bool>& silent, size_t lo,
+                 size_t peak, double hop_s) {
+  size_t first = lo + 1;
+  for (size_t i = peak; i > lo; --i)
+    if (silent[i]) {
+      first = i + 1;
+      break;
+    }
+  first = std::min(first, peak);
+  size_t best = std::max_element(flux.begin() + first, flux.begin() + peak + 1) - flux.begin();
+  return std::max(0.0, (best - 0.5) * hop_s);
+}
+
 // Index of the lowest level in (a, b).
 size_t dipBetween(const std::vector<float>& level, size_t a, size_t b) {
   if (b <= a + 1) return a;
   return std::min_element(level.begin() + a + 1, level.begin() + b) - level.begin();
+}
+
+// The accents: nuclei placed at their centres, with onsets and strengths.
+std::vector<Accent> accents(const Features& f, const std::vector<float>& level,
+                            const std::vector<bool>& silent, const std::vector<bool>& voiced,
+                            double top_db, const AnalysisOptions& o, double fps) {
+  const std::vector<size_t> nuclei =
+      nucleusFrames(level, silent, voiced, top_db - o.accent_floor_db, o, f.hop_s);
+  float loudest = -1e30f;
+  for (size_t i : nuclei) loudest = std::max(loudest, level[i]);
+  std::vector<Accent> out;
+  for (size_t k = 0; k < nuclei.size(); ++k) {
+    size_t i = nuclei[k];
+    size_t lo = k > 0 ? dipBetween(level, nuclei[k - 1], i) : 0;
+    size_t hi = k + 1 < nuclei.size() ? dipBetween(level, i, nuclei[k + 1]) : level.size();
+    double t = nucleusCentre(level, silent, i, lo, hi, o.nucleus_plateau_db, f.hop_s);
+    out.push_back({t, frameAt(t, fps), std::pow(10.0, (level[i] - loudest) / 20.0),
+                   std::min(t, onsetTime(f.flux, silent, lo, i, f.hop_s))});
+  }
+  return out;
 }
 
 }  // namespace
@@ -202,8 +241,8 @@ int frameCount(double duration_s, double fps) {
 
 Analysis analyse(const Audio& input, double fps, const AnalysisOptions& o) {
   if (!(fps > 0) || !std::isfinite(fps)) throw std::invalid_argument("analyse: fps must be > 0");
-  if (input.samples.empty() || !(input.rate_hz > 0))
-    throw std::invalid_argument("analyse: no audio");
+  if (input.samples.empty() || !(input.rate_hz >= 1000 && input.rate_hz <= 1e6))
+    throw std::invalid_argument("analyse: no audio, or a sample rate outside 1000..1000000 Hz");
   const Audio audio = resample(input, o.analysis_rate_hz);
   const Features f = shortTimeFeatures(audio, o);
 
@@ -223,20 +262,9 @@ Analysis analyse(const Audio& input, double fps, const AnalysisOptions& o) {
     if (!silent[i]) speaking.push_back(level[i]);
   const double top_db = percentile(speaking, 0.95);
 
-  const std::vector<size_t> nuclei =
-      nucleusFrames(level, silent, voiced, top_db - o.accent_floor_db, o, f.hop_s);
-  float loudest = -1e30f;
-  for (size_t i : nuclei) loudest = std::max(loudest, level[i]);
-  for (size_t k = 0; k < nuclei.size(); ++k) {
-    size_t i = nuclei[k];
-    size_t lo = k > 0 ? dipBetween(level, nuclei[k - 1], i) : 0;
-    size_t hi = k + 1 < nuclei.size() ? dipBetween(level, i, nuclei[k + 1]) : level.size();
-    double t = nucleusCentre(level, silent, i, lo, hi, o.nucleus_plateau_db, f.hop_s);
-    out.accents.push_back({t, frameAt(t, fps), std::pow(10.0, (level[i] - loudest) / 20.0)});
-  }
-
-  out.opening = perFrame(openingPerHop(level, silent, top_db, o, f.hop_s), f.hop_s, fps,
-                         out.duration_s);
+  out.accents = accents(f, level, silent, voiced, top_db, o, fps);
+  out.opening =
+      perFrame(openingPerHop(level, silent, top_db, o, f.hop_s), f.hop_s, fps, out.duration_s);
   return out;
 }
 

@@ -19,13 +19,14 @@ struct Audio {
 };
 
 struct ReadOptions {
-  double raw_rate_hz = 0;  // > 0: the file is headerless 16-bit little-endian PCM at this rate
+  double raw_rate_hz = 0;  // not 0: the file is headerless 16-bit little-endian PCM at this rate
   int raw_channels = 1;    // channel count of a headerless file
 };
 
 // Reads any file libsndfile reads (WAV, FLAC, OGG/Vorbis, AIFF, ...), any rate and channel
-// count, downmixed to mono. Throws std::runtime_error("path: problem") for a missing, empty,
-// truncated or non-audio file, a sample rate of 0, no samples, or non-finite samples.
+// count (rates 1 kHz..1 MHz), downmixed to mono. Throws std::runtime_error("path: problem")
+// for a missing, empty, truncated or non-audio file, a sample rate of 0 or out of range, no
+// samples, or non-finite samples.
 Audio readAudio(const std::string& path, const ReadOptions& options = {});
 
 // Averages interleaved channels into one: out[i] = sum_c in[i * channels + c] / channels.
@@ -37,29 +38,40 @@ Audio resample(const Audio& audio, double rate_hz);
 
 // Parameters of the analysis. The defaults suit speech at any level and frame rate.
 struct AnalysisOptions {
+  // Short-time frames.
   double analysis_rate_hz = 16000;  // audio is resampled to this rate first
-  double hop_s = 0.010;             // spacing of the short-time frames
-  double window_s = 0.032;          // Hann window length of a short-time frame
-  double speech_low_hz = 100;       // speech band for pause detection and the level
-  double speech_high_hz = 7000;
-  double vowel_low_hz = 300;        // formant band (F1, F2) where syllable nuclei peak
-  double vowel_high_hz = 2500;
-  double pitch_min_hz = 70;         // lag range searched for periodicity
-  double pitch_max_hz = 400;
-  double voicing_on = 0.50;         // periodicity to enter a voiced stretch...
-  double voicing_off = 0.35;        // ... and to stay in one (hysteresis)
-  double min_voiced_s = 0.03;       // shorter voiced stretches are dropped
-  double silence_margin_db = 8;     // silence: below noise floor + margin...
-  double silence_depth_db = 50;     // ... or this far below the speech level, the higher one
-  double silence_hysteresis_db = 4; // speech resumes this much above the silence level
-  double min_pause_s = 0.15;        // shorter silences (stop closures) are not pauses
-  double min_speech_s = 0.04;       // shorter bursts inside a pause are ignored
-  double min_accent_dip_db = 2.0;   // a nucleus stands this far above the dip to its neighbour
+  double hop_s = 0.010;             // spacing of the frames
+  double window_s = 0.032;          // Hann window length of a frame
+
+  // Bands and pitch range.
+  double speech_low_hz = 100;    // speech band (pauses) from...
+  double speech_high_hz = 7000;  // ... to
+  double vowel_low_hz = 300;     // formant band, F1 and F2 (nuclei, opening) from...
+  double vowel_high_hz = 2500;   // ... to
+  double pitch_min_hz = 70;      // pitch range searched for periodicity, from...
+  double pitch_max_hz = 400;     // ... to
+
+  // Voicing: periodicity hysteresis.
+  double voicing_on = 0.50;    // periodicity to enter a voiced stretch...
+  double voicing_off = 0.35;   // ... and to stay in one
+  double min_voiced_s = 0.03;  // shorter voiced stretches are dropped
+
+  // Pauses: level hysteresis, relative to the track's noise floor and speech level.
+  double silence_margin_db = 10;      // silent below noise floor + margin...
+  double silence_depth_db = 50;      // ... or below speech level - depth, the higher
+  double silence_hysteresis_db = 4;  // speech resumes this much above that level
+  double min_pause_s = 0.15;         // shorter silences (stop closures) are not pauses
+  double min_speech_s = 0.04;        // shorter bursts inside a pause are ignored
+
+  // Accents: peaks of the formant-band level.
+  double min_accent_dip_db = 2.0;      // dip needed between neighbouring nuclei
   double min_accent_spacing_s = 0.09;  // at most about 11 syllables a second
-  double accent_floor_db = 25;      // nuclei quieter than the speech level minus this are ignored
-  double nucleus_plateau_db = 6;    // an accent sits mid-way along its peak's top 6 dB
-  double opening_range_db = 20;     // vowel-band level range mapped to mouth opening 0..1
-  double opening_smoothing_s = 0.02;  // time constant of the jaw's inertia on the opening
+  double accent_floor_db = 25;         // nuclei this far below the speech level are ignored
+  double nucleus_plateau_db = 6;       // an accent sits mid-way along its peak's top 6 dB
+
+  // Opening estimate.
+  double opening_range_db = 20;       // formant-band level range mapped onto 0..1
+  double opening_smoothing_s = 0.02;  // time constant of the jaw's inertia
 };
 
 // A syllable nucleus: where the animator puts an open-mouth key.
@@ -67,6 +79,7 @@ struct Accent {
   double time_s = 0;
   int frame = 0;
   double strength = 0;  // amplitude relative to the strongest accent of the track, 0..1
+  double onset_s = 0;   // the syllable's onset: steepest spectral rise before the nucleus
 };
 
 struct Interval {
@@ -75,14 +88,14 @@ struct Interval {
 
 struct Analysis {
   double fps = 0, duration_s = 0;
-  std::vector<Accent> accents;    // in time order, never inside a pause
-  std::vector<Interval> pauses;   // silences, including leading and trailing ones
-  std::vector<Interval> voiced;   // periodic (voiced) stretches
-  std::vector<double> opening;    // per frame, 0 closed .. 1 widest: audio-only mouth opening
+  std::vector<Accent> accents;   // in time order, never inside a pause
+  std::vector<Interval> pauses;  // silences, including leading and trailing ones
+  std::vector<Interval> voiced;  // periodic (voiced) stretches
+  std::vector<double> opening;   // per frame, 0 closed .. 1 widest: audio-only mouth opening
 };
 
 // Finds accents, pauses, voiced stretches and the opening estimate at `fps` frames a second.
-// Throws std::invalid_argument for fps <= 0 or audio without samples or rate.
+// Throws std::invalid_argument for fps <= 0, no samples or a rate outside 1 kHz..1 MHz.
 Analysis analyse(const Audio& audio, double fps, const AnalysisOptions& options = {});
 
 // Frame holding time t (frames from 0), and the number of frames covering a duration.

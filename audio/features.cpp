@@ -13,8 +13,8 @@ namespace phonoscope::audio {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kFluxBands = 24;          // mel-spaced bands across the speech band
-constexpr double kPowerFloor = 1e-12;   // -120 dB: digital silence
+constexpr int kFluxBands = 24;         // mel-spaced bands across the speech band
+constexpr double kPowerFloor = 1e-12;  // -120 dB: digital silence
 
 // The FFTW planner is not thread-safe; execution of distinct plans is.
 std::mutex& plannerMutex() {
@@ -82,6 +82,7 @@ float decibels(double power) { return static_cast<float>(10 * std::log10(power +
 // lag in [lag_min, lag_max]: r(tau) / sqrt(E(x[0..N-tau)) E(x[tau..N))), with r(tau) from the
 // inverse FFT of the power spectrum of the unwindowed, zero-padded, mean-removed frame.
 // 1 for a periodic frame, near 0 for noise.
+// `head` and `tail` are scratch space of window + 1 values: energies of x[0..m) and x[m..N).
 double periodicity(FftPair& fft, const std::vector<float>& samples, long start, int window,
                    int lag_min, int lag_max, std::vector<double>& head, std::vector<double>& tail) {
   float* x = fft.time();
@@ -116,71 +117,82 @@ double periodicity(FftPair& fft, const std::vector<float>& samples, long start, 
   return std::min(best, 1.0);
 }
 
+// Everything about the frames that does not change from one frame to the next.
+struct FrameLayout {
+  int window = 0, hop = 0, fft_size = 1;
+  std::vector<float> hann;
+  double scale = 0;  // bandPower scale for the Hann-windowed FFT
+  BinRange speech{}, vowel{};
+  std::vector<BinRange> flux_bands;
+  int lag_min = 0, lag_max = 0;
+};
+
+FrameLayout layoutFor(double rate, const AnalysisOptions& o) {
+  FrameLayout l;
+  l.window = std::max(16, static_cast<int>(std::lround(o.window_s * rate)));
+  l.hop = std::max(1, static_cast<int>(std::lround(o.hop_s * rate)));
+  while (l.fft_size < 2 * l.window) l.fft_size *= 2;  // room for a linear autocorrelation
+  double window_energy = 0;
+  for (int n = 0; n < l.window; ++n) {
+    l.hann.push_back(static_cast<float>(0.5 - 0.5 * std::cos(2 * kPi * (n + 0.5) / l.window)));
+    window_energy += l.hann[n] * l.hann[n];
+  }
+  l.scale = 2.0 / (static_cast<double>(l.fft_size) * window_energy);
+  l.speech = bins(o.speech_low_hz, o.speech_high_hz, rate, l.fft_size);
+  l.vowel = bins(o.vowel_low_hz, o.vowel_high_hz, rate, l.fft_size);
+  const double mel_low = hzToMel(o.speech_low_hz), mel_high = hzToMel(o.speech_high_hz);
+  auto edge = [&](int b) { return melToHz(mel_low + (mel_high - mel_low) * b / kFluxBands); };
+  for (int b = 0; b < kFluxBands; ++b)
+    l.flux_bands.push_back(bins(edge(b), edge(b + 1), rate, l.fft_size));
+  l.lag_min = std::max(1, static_cast<int>(std::floor(rate / o.pitch_max_hz)));
+  l.lag_max = std::min(l.window / 2, static_cast<int>(std::ceil(rate / o.pitch_min_hz)));
+  return l;
+}
+
+// Power spectrum of the Hann-windowed frame starting at sample `start` (zero outside).
+void windowedPower(FftPair& fft, const FrameLayout& l, const std::vector<float>& samples,
+                   long start, std::vector<float>& power) {
+  float* x = fft.time();
+  for (int n = 0; n < l.window; ++n) {
+    long s = start + n;
+    x[n] = (s >= 0 && s < static_cast<long>(samples.size())) ? samples[s] * l.hann[n] : 0.0f;
+  }
+  std::fill(x + l.window, x + l.fft_size, 0.0f);
+  fft.forward();
+  const fftwf_complex* X = fft.spectrum();
+  for (int k = 0; k <= l.fft_size / 2; ++k) power[k] = X[k][0] * X[k][0] + X[k][1] * X[k][1];
+}
+
 }  // namespace
 
 Features shortTimeFeatures(const Audio& audio, const AnalysisOptions& o) {
-  const double rate = audio.rate_hz;
-  const int window = std::max(16, static_cast<int>(std::lround(o.window_s * rate)));
-  const int hop = std::max(1, static_cast<int>(std::lround(o.hop_s * rate)));
-  int fft_size = 1;
-  while (fft_size < 2 * window) fft_size *= 2;  // room for a linear (not circular) autocorrelation
-
-  std::vector<float> hann(window);
-  double window_energy = 0;
-  for (int n = 0; n < window; ++n) {
-    hann[n] = static_cast<float>(0.5 - 0.5 * std::cos(2 * kPi * (n + 0.5) / window));
-    window_energy += hann[n] * hann[n];
-  }
-
-  const double scale = 2.0 / (static_cast<double>(fft_size) * window_energy);
-  const BinRange speech = bins(o.speech_low_hz, o.speech_high_hz, rate, fft_size);
-  const BinRange vowel = bins(o.vowel_low_hz, o.vowel_high_hz, rate, fft_size);
-  const int lag_min = std::max(1, static_cast<int>(std::floor(rate / o.pitch_max_hz)));
-  const int lag_max = std::min(window / 2, static_cast<int>(std::ceil(rate / o.pitch_min_hz)));
-  std::vector<double> head(window + 1), tail(window + 1);  // energy of x[0..m) and x[m..N)
-  std::vector<BinRange> flux_bands;
-  const double mel_low = hzToMel(o.speech_low_hz), mel_high = hzToMel(o.speech_high_hz);
-  for (int b = 0; b < kFluxBands; ++b)
-    flux_bands.push_back(bins(melToHz(mel_low + (mel_high - mel_low) * b / kFluxBands),
-                              melToHz(mel_low + (mel_high - mel_low) * (b + 1) / kFluxBands),
-                              rate, fft_size));
-
-  const size_t length = audio.samples.size();
-  const size_t frames = length / hop + 1;
+  const FrameLayout l = layoutFor(audio.rate_hz, o);
+  const size_t frames = audio.samples.size() / l.hop + 1;
   Features f;
-  f.hop_s = hop / rate;
+  f.hop_s = l.hop / audio.rate_hz;
   f.speech_db.resize(frames);
   f.vowel_db.resize(frames);
   f.flux.resize(frames);
   f.periodicity.resize(frames);
 
-  FftPair fft(fft_size), acf(fft_size);
-  std::vector<float> power(fft_size / 2 + 1);
+  FftPair spectrum(l.fft_size), autocorrelation(l.fft_size);
+  std::vector<float> power(l.fft_size / 2 + 1);
   std::vector<float> band_db(kFluxBands), previous_db(kFluxBands, decibels(0));
+  std::vector<double> head(l.window + 1), tail(l.window + 1);
   for (size_t i = 0; i < frames; ++i) {
-    const long start = static_cast<long>(i * hop) - window / 2;
-    float* x = fft.time();
-    for (int n = 0; n < window; ++n) {
-      long s = start + n;
-      x[n] = (s >= 0 && s < static_cast<long>(length)) ? audio.samples[s] * hann[n] : 0.0f;
-    }
-    std::fill(x + window, x + fft_size, 0.0f);
-    fft.forward();
-    fftwf_complex* X = fft.spectrum();
-    for (int k = 0; k <= fft_size / 2; ++k) power[k] = X[k][0] * X[k][0] + X[k][1] * X[k][1];
-
-    f.speech_db[i] = decibels(bandPower(power, speech, scale));
-    f.vowel_db[i] = decibels(bandPower(power, vowel, scale));
+    const long start = static_cast<long>(i * l.hop) - l.window / 2;  // centred on i * hop
+    windowedPower(spectrum, l, audio.samples, start, power);
+    f.speech_db[i] = decibels(bandPower(power, l.speech, l.scale));
+    f.vowel_db[i] = decibels(bandPower(power, l.vowel, l.scale));
     double rise = 0;
     for (int b = 0; b < kFluxBands; ++b) {
-      band_db[b] = decibels(bandPower(power, flux_bands[b], scale));
+      band_db[b] = decibels(bandPower(power, l.flux_bands[b], l.scale));
       rise += std::max(0.0f, band_db[b] - previous_db[b]);
     }
     f.flux[i] = static_cast<float>(rise / kFluxBands);
     previous_db.swap(band_db);
-
-    f.periodicity[i] = static_cast<float>(periodicity(acf, audio.samples, start, window, lag_min,
-                                                      lag_max, head, tail));
+    f.periodicity[i] = static_cast<float>(periodicity(autocorrelation, audio.samples, start,
+                                                      l.window, l.lag_min, l.lag_max, head, tail));
   }
   return f;
 }

@@ -3,9 +3,9 @@
 // Used inside the audio library and by its tests.
 #pragma once
 
-#include "audio/audio.h"
-
 #include <vector>
+
+#include "audio/audio.h"
 
 namespace phonoscope::audio {
 

@@ -1,16 +1,23 @@
 // Reading sound files with libsndfile, downmixed to mono, with one-line errors for bad input.
-#include "audio/audio.h"
-
 #include <sndfile.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <memory>
-#include <regex>
 #include <stdexcept>
+
+#include "audio/audio.h"
 
 namespace phonoscope::audio {
 namespace {
+
+// Rates outside this range are not speech recordings (and would resample to absurd sizes).
+constexpr int kMinRateHz = 1000, kMaxRateHz = 1000000;
 
 [[noreturn]] void fail(const std::string& path, const std::string& problem) {
   throw std::runtime_error(path + ": " + problem);
@@ -27,20 +34,48 @@ using SndfilePtr = std::unique_ptr<SNDFILE, SndfileCloser>;
 bool headerPromisesMore(SNDFILE* file) {
   char log[8192] = {};
   sf_command(file, SFC_GET_LOG_INFO, log, sizeof log);
-  static const std::regex chunk(R"((data|SSND) : (\d+) \(should be (\d+)\))");
-  std::string text = log;
-  for (std::sregex_iterator it(text.begin(), text.end(), chunk), end; it != end; ++it) {
-    unsigned long long claimed = std::stoull((*it)[2]), actual = std::stoull((*it)[3]);
-    if (claimed != 0 && claimed != 0xFFFFFFFFull && actual < claimed) return true;
-  }
+  const std::string text = log;
+  for (const char* chunk : {"data : ", "SSND : "})
+    for (size_t at = text.find(chunk); at != std::string::npos; at = text.find(chunk, at + 1)) {
+      char* rest = nullptr;
+      unsigned long long claimed = std::strtoull(text.c_str() + at + 7, &rest, 10);
+      unsigned long long actual = 0;
+      if (std::sscanf(rest, " (should be %llu)", &actual) != 1) continue;
+      if (claimed != 0 && claimed != 0xFFFFFFFFull && actual < claimed) return true;
+    }
   return false;
+}
+
+// libsndfile refuses a WAV whose format chunk has a zero rate or channel count with an
+// obscure message; this finds those two fields in the RIFF header to say so plainly.
+std::string wavFormatProblem(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char riff[12];
+  if (!in.read(riff, 12) || std::memcmp(riff, "RIFF", 4) || std::memcmp(riff + 8, "WAVE", 4))
+    return "";
+  char header[8];
+  while (in.read(header, 8)) {
+    uint32_t size = uint8_t(header[4]) | uint8_t(header[5]) << 8 | uint8_t(header[6]) << 16 |
+                    uint32_t(uint8_t(header[7])) << 24;
+    if (std::memcmp(header, "fmt ", 4) == 0) {
+      unsigned char fmt[8];
+      if (!in.read(reinterpret_cast<char*>(fmt), 8)) return "";
+      uint32_t channels = fmt[2] | fmt[3] << 8;
+      uint32_t rate = fmt[4] | fmt[5] << 8 | fmt[6] << 16 | uint32_t(fmt[7]) << 24;
+      if (rate == 0) return "sample rate is 0";
+      if (channels == 0) return "channel count is 0";
+      return "";
+    }
+    in.seekg(size + (size & 1), std::ios::cur);
+  }
+  return "";
 }
 
 SndfilePtr open(const std::string& path, const ReadOptions& options, SF_INFO& info) {
   info = {};
   if (options.raw_rate_hz != 0) {
-    if (!(options.raw_rate_hz >= 1 && options.raw_rate_hz <= 1e6))
-      fail(path, "raw sample rate must be between 1 and 1000000 Hz");
+    if (!(options.raw_rate_hz >= kMinRateHz && options.raw_rate_hz <= kMaxRateHz))
+      fail(path, "raw sample rate must be between 1000 and 1000000 Hz");
     if (options.raw_channels < 1 || options.raw_channels > 64)
       fail(path, "raw channel count must be between 1 and 64");
     info.samplerate = static_cast<int>(std::lround(options.raw_rate_hz));
@@ -48,7 +83,12 @@ SndfilePtr open(const std::string& path, const ReadOptions& options, SF_INFO& in
     info.format = SF_FORMAT_RAW | SF_FORMAT_PCM_16 | SF_ENDIAN_LITTLE;
   }
   SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
-  if (!file) fail(path, std::string("not a readable audio file (") + sf_strerror(nullptr) + ")");
+  if (!file) {
+    std::string problem = options.raw_rate_hz != 0 ? "" : wavFormatProblem(path);
+    if (problem.empty())
+      problem = std::string("not a readable audio file (") + sf_strerror(nullptr) + ")";
+    fail(path, problem);
+  }
   return file;
 }
 
@@ -75,6 +115,9 @@ Audio readAudio(const std::string& path, const ReadOptions& options) {
   SF_INFO info;
   SndfilePtr file = open(path, options, info);
   if (info.samplerate <= 0) fail(path, "sample rate is " + std::to_string(info.samplerate));
+  if (info.samplerate < kMinRateHz || info.samplerate > kMaxRateHz)
+    fail(path,
+         "sample rate " + std::to_string(info.samplerate) + " Hz is outside 1000..1000000 Hz");
   if (info.channels <= 0) fail(path, "channel count is " + std::to_string(info.channels));
   if (headerPromisesMore(file.get())) fail(path, "truncated (the header promises more audio)");
 
@@ -97,8 +140,8 @@ Audio readAudio(const std::string& path, const ReadOptions& options) {
   if (sf_error(file.get()) != SF_ERR_NO_ERROR)
     fail(path, std::string("decoding failed (") + sf_strerror(file.get()) + ")");
   if (info.seekable && info.frames > 0 && frames_read < info.frames)
-    fail(path, "truncated (" + std::to_string(frames_read) + " of " +
-                   std::to_string(info.frames) + " frames)");
+    fail(path, "truncated (" + std::to_string(frames_read) + " of " + std::to_string(info.frames) +
+                   " frames)");
   if (audio.samples.empty()) fail(path, "no audio samples");
   return audio;
 }

@@ -1,10 +1,10 @@
 // Band-limited resampling with libsoxr (linear-phase, high-quality recipe, one thread).
-#include "audio/audio.h"
-
 #include <soxr.h>
 
 #include <cmath>
 #include <stdexcept>
+
+#include "audio/audio.h"
 
 namespace phonoscope::audio {
 
@@ -15,15 +15,15 @@ Audio resample(const Audio& audio, double rate_hz) {
 
   Audio out;
   out.rate_hz = rate_hz;
-  out.samples.resize(static_cast<size_t>(
-      std::llround(audio.samples.size() * rate_hz / audio.rate_hz)));
+  out.samples.resize(
+      static_cast<size_t>(std::llround(audio.samples.size() * rate_hz / audio.rate_hz)));
   soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT32_I, SOXR_FLOAT32_I);
   soxr_quality_spec_t quality = soxr_quality_spec(SOXR_HQ, 0);
   soxr_runtime_spec_t runtime = soxr_runtime_spec(1);
   size_t done = 0;
-  soxr_error_t error = soxr_oneshot(audio.rate_hz, rate_hz, 1, audio.samples.data(),
-                                    audio.samples.size(), nullptr, out.samples.data(),
-                                    out.samples.size(), &done, &io, &quality, &runtime);
+  soxr_error_t error =
+      soxr_oneshot(audio.rate_hz, rate_hz, 1, audio.samples.data(), audio.samples.size(), nullptr,
+                   out.samples.data(), out.samples.size(), &done, &io, &quality, &runtime);
   if (error) throw std::runtime_error(std::string("resample: ") + error);
   out.samples.resize(done);
   return out;

@@ -1,14 +1,14 @@
 // Accents, pauses, voicing and the opening estimate on synthetic speech, scored against
 // the phoneme timings espeak-ng reports while it speaks (the analysis never sees them).
-#include "audio/audio.h"
-#include "synth_speech.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
+
+#include "audio/audio.h"
+#include "synth_speech.h"
 
 namespace phonoscope::audio {
 namespace {
@@ -62,8 +62,8 @@ Scores scoreNuclei(const std::vector<Phone>& phones, const std::vector<Accent>& 
   return s;
 }
 
-// Pauses between sentences: the runs of espeak pause phonemes that end where a sentence
-// starts (commas make shorter pauses inside sentences; those are not scored).
+// Pauses between sentences: the runs of espeak pause phonemes in which a sentence starts
+// (commas make shorter pauses inside sentences; those are not scored).
 std::vector<Interval> sentencePauses(const Speech& speech) {
   std::vector<Interval> out;
   const std::vector<Phone>& phones = speech.phones;
@@ -72,9 +72,12 @@ std::vector<Interval> sentencePauses(const Speech& speech) {
     size_t j = i;
     while (j + 1 < phones.size() && phones[j + 1].pause()) ++j;
     if (j + 1 == phones.size()) break;  // the end of the text
-    double end_s = phones[j].end_s;
+    Interval run{phones[i].start_s, phones[j].end_s};
     for (double start_s : speech.sentence_starts_s)
-      if (std::abs(start_s - end_s) < 0.002) out.push_back({phones[i].start_s, end_s});
+      if (start_s >= run.start_s && start_s <= run.end_s + 0.002) {
+        out.push_back(run);
+        break;
+      }
   }
   return out;
 }
@@ -113,8 +116,40 @@ TEST(SyntheticSpeech, VowelNucleiFoundWithin50ms) {
   EXPECT_LE(spurious, 0.15);
 }
 
+// The onset of an accent's syllable lies among the consonants before its vowel: after the
+// previous vowel or pause (less 20 ms) and no later than 20 ms into the vowel.
+TEST(SyntheticSpeech, OnsetsPrecedeTheirVowels) {
+  int scored = 0, within = 0;
+  for (const char* text : kTexts) {
+    Speech speech = test::synthesise(text);
+    const std::vector<Phone>& phones = speech.phones;
+    for (const Accent& accent : analyse(speech.audio, 25).accents) {
+      EXPECT_LE(accent.onset_s, accent.time_s);
+      size_t vowel = phones.size();
+      for (size_t k = 0; k < phones.size(); ++k)
+        if (phones[k].vowel() && std::abs(middle(phones[k]) - accent.time_s) <= kTolerance_s &&
+            (vowel == phones.size() || std::abs(middle(phones[k]) - accent.time_s) <
+                                           std::abs(middle(phones[vowel]) - accent.time_s)))
+          vowel = k;
+      if (vowel == phones.size()) continue;
+      double previous_end = 0;
+      for (size_t k = vowel; k-- > 0;)
+        if (phones[k].vowel() || phones[k].pause()) {
+          previous_end = phones[k].end_s;
+          break;
+        }
+      ++scored;
+      within +=
+          accent.onset_s >= previous_end - 0.02 && accent.onset_s <= phones[vowel].start_s + 0.02;
+    }
+  }
+  std::printf("%d of %d onsets among the consonants before their vowel\n", within, scored);
+  ASSERT_GT(scored, 100);
+  EXPECT_GE(within, 0.9 * scored);
+}
+
 TEST(SyntheticSpeech, SentencePausesFoundWithin50ms) {
-  double worst = 0;
+  double worst = 0, total = 0;
   int count = 0;
   for (const char* text : kTexts)
     for (const char* voice : kVoices) {
@@ -123,11 +158,12 @@ TEST(SyntheticSpeech, SentencePausesFoundWithin50ms) {
       for (const Interval& truth : sentencePauses(speech)) {
         const Interval* found = overlapping(a.pauses, truth);
         ASSERT_NE(found, nullptr) << voice << ": no pause at " << truth.start_s << " s";
-        double error = std::max(std::abs(found->start_s - truth.start_s),
-                                std::abs(found->end_s - truth.end_s));
-        EXPECT_LE(error, kTolerance_s) << voice << ": pause " << truth.start_s << "-"
-                                       << truth.end_s << " found as " << found->start_s << "-"
-                                       << found->end_s;
+        double start_error = std::abs(found->start_s - truth.start_s);
+        double end_error = std::abs(found->end_s - truth.end_s);
+        double error = std::max(start_error, end_error);
+        total += start_error + end_error;
+        EXPECT_LE(error, kTolerance_s) << voice << ": pause " << truth.start_s << "-" << truth.end_s
+                                       << " found as " << found->start_s << "-" << found->end_s;
         worst = std::max(worst, error);
         ++count;
       }
@@ -136,8 +172,9 @@ TEST(SyntheticSpeech, SentencePausesFoundWithin50ms) {
           EXPECT_FALSE(inside(a.pauses, middle(p))) << voice << ": " << p.start_s;
         }
     }
-  std::printf("%d sentence pauses, worst boundary error %.1f ms\n", count, 1000 * worst);
-  EXPECT_GE(count, 15);
+  std::printf("%d sentence pauses, boundary error mean %.1f ms, worst %.1f ms\n", count,
+              1000 * total / (2 * count), 1000 * worst);
+  EXPECT_EQ(count, 3 * (6 + 3));  // three voices, six and three sentence breaks
 }
 
 TEST(SyntheticSpeech, VowelsAreVoicedAndVoicelessFricativesAreNot) {
@@ -233,7 +270,8 @@ TEST(SyntheticSpeech, OpeningIsWideOnVowelsAndShutOnBilabialsAndPauses) {
   EXPECT_GT(vowels / nv, bilabials / nb + 0.2);
   for (double v : a.opening) ASSERT_TRUE(v >= 0 && v <= 1);
   for (const Interval& p : sentencePauses(speech))
-    for (double t = p.start_s + 0.08; t < p.end_s - 0.08; t += 1 / fps) EXPECT_LT(openingAt(t), 0.05);
+    for (double t = p.start_s + 0.08; t < p.end_s - 0.08; t += 1 / fps)
+      EXPECT_LT(openingAt(t), 0.05);
 }
 
 TEST(SyntheticSpeech, AnalysisIsDeterministic) {

@@ -1,8 +1,5 @@
 // Accents on real speech: Debian's pocketsphinx-testdata recordings and the GRID clips,
 // against the syllable counts of their transcripts. Skipped when the data is absent.
-#include "audio/audio.h"
-#include "synth_speech.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -10,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+
+#include "audio/audio.h"
+#include "synth_speech.h"
 
 namespace fs = std::filesystem;
 
@@ -31,7 +31,8 @@ std::vector<Recording> transcribed(const fs::path& folder, const std::string& tr
   std::string text;
   std::smatch m;
   while (std::getline(in, text))
-    if (std::regex_search(text, m, line)) out.push_back({(folder / (m[2].str() + ".wav")).string(), m[1]});
+    if (std::regex_search(text, m, line))
+      out.push_back({(folder / (m[2].str() + ".wav")).string(), m[1]});
   return out;
 }
 
@@ -52,7 +53,8 @@ void expectAccentsMatchSyllables(const Recording& r) {
 }
 
 TEST(RealSpeech, PocketsphinxRecordingsHaveAboutOneAccentPerSyllable) {
-  if (!fs::exists(kPocketsphinx)) GTEST_SKIP() << kPocketsphinx << " absent (pocketsphinx-testdata)";
+  if (!fs::exists(kPocketsphinx))
+    GTEST_SKIP() << kPocketsphinx << " absent (pocketsphinx-testdata)";
   std::vector<Recording> all = transcribed(kPocketsphinx / "cards", "cards.transcription");
   for (Recording& r : transcribed(kPocketsphinx / "librivox", "transcription")) all.push_back(r);
   // goforward.raw: headerless 16 kHz, the utterance of goforward.gram's first rule.
@@ -65,15 +67,19 @@ TEST(RealSpeech, GridClipsHaveAboutOneAccentPerSyllable) {
   const fs::path grid = fs::path(PHONOSCOPE_SHARED_DIR) / "corpora" / "grid";
   if (!fs::exists(grid)) GTEST_SKIP() << grid << " absent";
   const std::vector<std::pair<std::string, std::string>> clips = {
-      {"bbaf2n", "bin blue at f two now"},       {"lbax4n", "lay blue at x four now"},
-      {"pwij3p", "place white in j three please"}, {"sbwe5n", "set blue with e five now"},
+      {"bbaf2n", "bin blue at f two now"},
+      {"lbax4n", "lay blue at x four now"},
+      {"pwij3p", "place white in j three please"},
+      {"sbwe5n", "set blue with e five now"},
       {"swiz3n", "set white in z three now"}};
-  const fs::path temp = fs::temp_directory_path() / ("phonoscope_grid_" + std::to_string(::getpid()));
+  const fs::path temp =
+      fs::temp_directory_path() / ("phonoscope_grid_" + std::to_string(::getpid()));
   fs::create_directories(temp);
   for (const auto& [code, sentence] : clips) {
     fs::path wav = temp / (code + ".wav");
-    std::string command = "ffmpeg -nostdin -loglevel error -y -i '" + (grid / (code + ".mpg")).string() +
-                          "' -vn -c:a pcm_s16le '" + wav.string() + "'";
+    std::string command = "ffmpeg -nostdin -loglevel error -y -i '" +
+                          (grid / (code + ".mpg")).string() + "' -vn -c:a pcm_s16le '" +
+                          wav.string() + "'";
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
     expectAccentsMatchSyllables({wav.string(), sentence});
   }

@@ -12,7 +12,7 @@ namespace {
 struct Collector {
   std::vector<short> pcm;
   std::vector<std::pair<std::string, int>> events;  // phoneme name, start sample
-  std::vector<int> sentences;  // start samples
+  std::vector<int> sentences;                       // start samples
   int end_sample = 0;
 };
 Collector* gCollector = nullptr;
@@ -79,14 +79,14 @@ int syllableCount(const std::string& text) {
   return count;
 }
 
-void writeWav(const std::string& path, const Audio& audio) {
+void writeWav(const std::string& path, const Speech& speech) {
   SF_INFO info{};
-  info.samplerate = static_cast<int>(audio.rate_hz);
+  info.samplerate = static_cast<int>(speech.audio.rate_hz);
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
   SNDFILE* file = sf_open(path.c_str(), SFM_WRITE, &info);
   if (!file) throw std::runtime_error(path + ": cannot write");
-  sf_write_float(file, audio.samples.data(), audio.samples.size());
+  sf_write_float(file, speech.audio.samples.data(), speech.audio.samples.size());
   sf_close(file);
 }
 

@@ -2,10 +2,10 @@
 // and its phoneme events say when each phoneme starts (espeakEVENT_PHONEME).
 #pragma once
 
-#include "audio/audio.h"
-
 #include <string>
 #include <vector>
+
+#include "audio/audio.h"
 
 namespace phonoscope::audio::test {
 
@@ -29,7 +29,7 @@ Speech synthesise(const std::string& text, const std::string& voice = "en-us",
 // Syllables in a transcript: the vowels of espeak-ng's pronunciation of it.
 int syllableCount(const std::string& text);
 
-// Writes 16-bit WAV (libsndfile) for the command-line tests.
-void writeWav(const std::string& path, const Audio& audio);
+// Writes the speech as 16-bit WAV (libsndfile) for the command-line tests.
+void writeWav(const std::string& path, const Speech& speech);
 
 }  // namespace phonoscope::audio::test
