@@ -231,6 +231,15 @@ std::vector<Accent> accents(const Features& f, const std::vector<float>& level,
   return out;
 }
 
+// Options that would make the frame layout meaningless.
+void checkOptions(const AnalysisOptions& o) {
+  auto ordered = [](double low, double high) { return low > 0 && low < high; };
+  if (!(o.analysis_rate_hz >= 8000 && o.hop_s > 0 && o.window_s >= o.hop_s &&
+        ordered(o.speech_low_hz, o.speech_high_hz) && ordered(o.vowel_low_hz, o.vowel_high_hz) &&
+        ordered(o.pitch_min_hz, o.pitch_max_hz) && o.opening_range_db > 0))
+    throw std::invalid_argument("analyse: inconsistent AnalysisOptions");
+}
+
 }  // namespace
 
 int frameAt(double time_s, double fps) { return static_cast<int>(std::floor(time_s * fps + 1e-9)); }
@@ -243,6 +252,7 @@ Analysis analyse(const Audio& input, double fps, const AnalysisOptions& o) {
   if (!(fps > 0) || !std::isfinite(fps)) throw std::invalid_argument("analyse: fps must be > 0");
   if (input.samples.empty() || !(input.rate_hz >= 1000 && input.rate_hz <= 1e6))
     throw std::invalid_argument("analyse: no audio, or a sample rate outside 1000..1000000 Hz");
+  checkOptions(o);
   const Audio audio = resample(input, o.analysis_rate_hz);
   const Features f = shortTimeFeatures(audio, o);
 

@@ -95,7 +95,8 @@ struct Analysis {
 };
 
 // Finds accents, pauses, voiced stretches and the opening estimate at `fps` frames a second.
-// Throws std::invalid_argument for fps <= 0, no samples or a rate outside 1 kHz..1 MHz.
+// Throws std::invalid_argument for fps <= 0, no samples, a rate outside 1 kHz..1 MHz or
+// inconsistent options (empty bands, hop longer than the window, ...).
 Analysis analyse(const Audio& audio, double fps, const AnalysisOptions& options = {});
 
 // Frame holding time t (frames from 0), and the number of frames covering a duration.

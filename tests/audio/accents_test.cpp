@@ -274,6 +274,16 @@ TEST(SyntheticSpeech, OpeningIsWideOnVowelsAndShutOnBilabialsAndPauses) {
       EXPECT_LT(openingAt(t), 0.05);
 }
 
+TEST(Analyse, RefusesMeaninglessArguments) {
+  Audio tone{std::vector<float>(16000, 0.1f), 16000};
+  EXPECT_THROW(analyse(tone, 0), std::invalid_argument);
+  EXPECT_THROW(analyse(Audio{{}, 16000}, 25), std::invalid_argument);
+  EXPECT_THROW(analyse(Audio{tone.samples, 10}, 25), std::invalid_argument);
+  AnalysisOptions empty_band;
+  empty_band.vowel_high_hz = empty_band.vowel_low_hz;
+  EXPECT_THROW(analyse(tone, 25, empty_band), std::invalid_argument);
+}
+
 TEST(SyntheticSpeech, AnalysisIsDeterministic) {
   Speech speech = test::synthesise(kTexts[1]);
   EXPECT_EQ(analysisJson(analyse(speech.audio, 25)), analysisJson(analyse(speech.audio, 25)));

@@ -73,6 +73,12 @@ TEST(ReadAudio, HeaderlessPcmAtTheStatedRate) {
   EXPECT_EQ(a.rate_hz, 8000);
   ASSERT_EQ(a.samples.size(), pcm.size());
   for (size_t i = 0; i < pcm.size(); ++i) EXPECT_FLOAT_EQ(a.samples[i], pcm[i] / 32768.0f);
+
+  options.raw_channels = 2;  // the same bytes as stereo pairs, averaged
+  Audio stereo = readAudio(path, options);
+  ASSERT_EQ(stereo.samples.size(), pcm.size() / 2);
+  for (size_t i = 0; i < stereo.samples.size(); ++i)
+    EXPECT_FLOAT_EQ(stereo.samples[i], (pcm[2 * i] + pcm[2 * i + 1]) / 2.0f / 32768.0f);
 }
 
 TEST(Downmix, AveragesChannels) {

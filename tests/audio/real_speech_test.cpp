@@ -9,6 +9,7 @@
 #include <regex>
 
 #include "audio/audio.h"
+#include "signals.h"
 #include "synth_speech.h"
 
 namespace fs = std::filesystem;
@@ -72,18 +73,15 @@ TEST(RealSpeech, GridClipsHaveAboutOneAccentPerSyllable) {
       {"pwij3p", "place white in j three please"},
       {"sbwe5n", "set blue with e five now"},
       {"swiz3n", "set white in z three now"}};
-  const fs::path temp =
-      fs::temp_directory_path() / ("phonoscope_grid_" + std::to_string(::getpid()));
-  fs::create_directories(temp);
+  if (std::system("ffmpeg -version >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg absent";
+  test::TempFolder temp("grid");
   for (const auto& [code, sentence] : clips) {
-    fs::path wav = temp / (code + ".wav");
+    std::string wav = temp / (code + ".wav");
     std::string command = "ffmpeg -nostdin -loglevel error -y -i '" +
-                          (grid / (code + ".mpg")).string() + "' -vn -c:a pcm_s16le '" +
-                          wav.string() + "'";
+                          (grid / (code + ".mpg")).string() + "' -vn -c:a pcm_s16le '" + wav + "'";
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
-    expectAccentsMatchSyllables({wav.string(), sentence});
+    expectAccentsMatchSyllables({wav, sentence});
   }
-  fs::remove_all(temp);
 }
 
 }  // namespace
