@@ -39,15 +39,17 @@ bool isExtreme(const std::vector<double>& opening, int t) {
 }
 
 // The face frame between keys a and b, at least min_gap from both, where interpolation
-// errs most (among extremes only, if asked); -1 if none. Frames without a face between
-// a and b do not count: the key set is split only by frames that have one.
+// errs most (among extremes only, if asked; on a tie the one nearest the middle); -1 if
+// none. Only frames with a face are candidates.
 int worstFrame(const std::vector<double>& opening, int a, int b, int min_gap, bool extremes_only, double* dev) {
   int best = -1;
   *dev = -1;
+  const double mid = (a + b) / 2.0;
   for (int t = a + min_gap; t <= b - min_gap; ++t) {
     if (!hasFace(opening, t) || (extremes_only && !isExtreme(opening, t))) continue;
     double d = deviation(opening, a, b, t);
-    if (d > *dev) *dev = d, best = t;
+    bool tie = std::abs(d - *dev) <= 1e-9;  // equal errors: the frame nearest the middle
+    if ((d > *dev && !tie) || (tie && std::abs(t - mid) < std::abs(best - mid))) *dev = d, best = t;
   }
   return best;
 }

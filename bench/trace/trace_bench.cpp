@@ -1,0 +1,46 @@
+// Tracing speed: a whole GRID clip (360x288, 25 fps) read, detected, tracked and
+// stabilised per iteration. Reports frames per second (items_per_second), the ratio to
+// the video's own 25 fps (realtime_factor) and the share of frames that needed a fresh
+// detection on the whole frame.
+#include "fitting/trace.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+namespace fit = phonoscope::fitting;
+
+namespace {
+
+const fit::LandmarkModel& model() {
+  static const fit::LandmarkModel m;
+  return m;
+}
+
+void traceClip(benchmark::State& state, const char* name, int samples) {
+  std::string path = std::string(PHONOSCOPE_SHARED_DIR) + "/corpora/grid/" + name + ".mpg";
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError(("GRID clip not found: " + path).c_str());
+    return;
+  }
+  fit::TraceOptions options;
+  options.predict_samples = samples;
+  model();
+  int64_t frames = 0, fresh = 0;
+  for (auto _ : state) {
+    fit::Trace trace = fit::traceVideo(path, model(), options);
+    frames += int64_t(trace.frames.size());
+    for (const fit::TracedFrame& f : trace.frames) fresh += f.detected;
+    benchmark::DoNotOptimize(trace.frames.data());
+  }
+  state.SetItemsProcessed(frames);
+  state.counters["fps"] = benchmark::Counter(double(frames), benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] = benchmark::Counter(double(frames) / 25.0, benchmark::Counter::kIsRate);
+  state.counters["fresh_detection_share"] = double(fresh) / double(frames);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(traceClip, bbaf2n, "bbaf2n", 4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(traceClip, swiz3n, "swiz3n", 4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(traceClip, bbaf2n_one_prediction, "bbaf2n", 1)->Unit(benchmark::kMillisecond)->UseRealTime();
