@@ -1,14 +1,14 @@
 // phonoscope analyse: the accents, pauses and voiced stretches of a sound track (thesis
 // 5.3.1), as JSON or TSV, and optionally the audio exposure sheet (one row per frame).
-#include <fstream>
-#include <iostream>
-#include <memory>
-#include <optional>
-
 #include "app/command.h"
 #include "app/output.h"
 #include "app/progress.h"
 #include "audio/audio.h"
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
 
 namespace phonoscope::app {
 namespace {

@@ -1,11 +1,11 @@
 // The exposure-sheet analysis: pauses (silence with hysteresis), voiced stretches, accents
 // (syllable nuclei, thesis 5.3.1) and the audio-only mouth opening, from the short-time
 // features.
+#include "audio/features.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include "audio/features.h"
 
 namespace phonoscope::audio {
 namespace {

@@ -1,9 +1,10 @@
 // JSON form of an analysis: {"fps","duration_s","accents","pauses","voiced","opening"},
 // laid out one accent or interval per line and the per-frame opening on one line.
-#include <cmath>
+#include "audio/audio.h"
+
 #include <nlohmann/json.hpp>
 
-#include "audio/audio.h"
+#include <cmath>
 
 namespace phonoscope::audio {
 namespace {

@@ -1,7 +1,7 @@
 // TSV form of an analysis: a header, then one row per accent (time_s, frame, strength, onset_s).
-#include <cstdio>
-
 #include "audio/audio.h"
+
+#include <cstdio>
 
 namespace phonoscope::audio {
 

@@ -1,9 +1,9 @@
 // The audio exposure sheet (thesis 5.3.1): one row per frame with its time, the accent mark
 // (the accent's strength, '-' for none), the pause and voicing marks and the opening.
+#include "audio/audio.h"
+
 #include <algorithm>
 #include <cstdio>
-
-#include "audio/audio.h"
 
 namespace phonoscope::audio {
 namespace {

@@ -1,4 +1,6 @@
 // Reading sound files with libsndfile, downmixed to mono, with one-line errors for bad input.
+#include "audio/audio.h"
+
 #include <sndfile.h>
 
 #include <cmath>
@@ -10,8 +12,6 @@
 #include <fstream>
 #include <memory>
 #include <stdexcept>
-
-#include "audio/audio.h"
 
 namespace phonoscope::audio {
 namespace {

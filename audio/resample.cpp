@@ -1,10 +1,10 @@
 // Band-limited resampling with libsoxr (linear-phase, high-quality recipe, one thread).
+#include "audio/audio.h"
+
 #include <soxr.h>
 
 #include <cmath>
 #include <stdexcept>
-
-#include "audio/audio.h"
 
 namespace phonoscope::audio {
 

@@ -1,13 +1,13 @@
 // Speed of the sound-track analysis on one core. The counter "x_realtime" is seconds of
 // audio analysed per second of wall time (the real-time factor); the brief asks for at
 // least 300x on 60 s of 16 kHz mono. Material: espeak-ng speech, tiled to the length.
+#include "audio/audio.h"
+#include "synth_speech.h"
+
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <filesystem>
-
-#include "audio/audio.h"
-#include "synth_speech.h"
 
 namespace phonoscope::audio {
 namespace {

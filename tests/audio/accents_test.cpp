@@ -1,14 +1,14 @@
 // Accents, pauses, voicing and the opening estimate on synthetic speech, scored against
 // the phoneme timings espeak-ng reports while it speaks (the analysis never sees them).
+#include "audio/audio.h"
+#include "synth_speech.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
-
-#include "audio/audio.h"
-#include "synth_speech.h"
 
 namespace phonoscope::audio {
 namespace {

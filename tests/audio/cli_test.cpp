@@ -1,14 +1,14 @@
 // The analyse subcommand end to end: outputs, formats, exit statuses, bad input.
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-
-#include <fstream>
-#include <nlohmann/json.hpp>
-#include <sstream>
-
 #include "audio/audio.h"
 #include "signals.h"
 #include "synth_speech.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include <fstream>
+#include <sstream>
 
 namespace phonoscope::audio {
 namespace {

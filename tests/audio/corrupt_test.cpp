@@ -1,14 +1,14 @@
 // Randomised corruption of valid sound files (a fuzz test of the reader): every corrupted
 // file either reads as sane audio that analyses without error, or is refused with a
 // one-line error naming the file. Seeded, so a failure replays.
+#include "audio/audio.h"
+#include "signals.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
 #include <random>
-
-#include "audio/audio.h"
-#include "signals.h"
 
 namespace phonoscope::audio {
 namespace {

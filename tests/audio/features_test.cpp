@@ -1,13 +1,12 @@
 // Short-time features against signals whose level, spectrum and periodicity are known.
 #include "audio/features.h"
+#include "signals.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <numeric>
 #include <random>
-
-#include "signals.h"
 
 namespace phonoscope::audio {
 namespace {

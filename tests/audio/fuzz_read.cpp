@@ -3,6 +3,8 @@
 //   CXX=clang++ CXXFLAGS=-fsanitize=fuzzer-no-link,address,undefined \
 //     cmake -S . -B build-fuzz && cmake --build build-fuzz --target fuzz_read_audio
 //   build-fuzz/tests/audio/fuzz_read_audio -max_total_time=300 CORPUS_DIR
+#include "audio/audio.h"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -11,8 +13,6 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
-
-#include "audio/audio.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace phonoscope::audio;

@@ -1,10 +1,10 @@
 // Reading sound files: formats, rates, channel counts, raw PCM, and bad input.
+#include "audio/audio.h"
+#include "signals.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
-
-#include "audio/audio.h"
-#include "signals.h"
 
 namespace phonoscope::audio {
 namespace {

@@ -1,5 +1,9 @@
 // Accents on real speech: Debian's pocketsphinx-testdata recordings and the GRID clips,
 // against the syllable counts of their transcripts. Skipped when the data is absent.
+#include "audio/audio.h"
+#include "signals.h"
+#include "synth_speech.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -7,10 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-
-#include "audio/audio.h"
-#include "signals.h"
-#include "synth_speech.h"
 
 namespace fs = std::filesystem;
 

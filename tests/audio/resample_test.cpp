@@ -1,8 +1,8 @@
 // Resampling against sines: frequencies kept, nothing aliased above the new Nyquist.
-#include <gtest/gtest.h>
-
 #include "audio/audio.h"
 #include "signals.h"
+
+#include <gtest/gtest.h>
 
 namespace phonoscope::audio {
 namespace {

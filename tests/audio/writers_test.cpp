@@ -1,10 +1,10 @@
 // The JSON, TSV and exposure-sheet forms of an analysis carry what the analysis holds.
-#include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
-#include <sstream>
-
 #include "audio/audio.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
 
 namespace phonoscope::audio {
 namespace {
