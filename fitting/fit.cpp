@@ -31,22 +31,26 @@ struct KeyData {
 };
 
 // The key's residuals for tensions t (fittedParameters() order): per point the frontal
-// error (x, y), robustified when `robust` (the square root of Huber's rho spread over the
-// two components, so one residual block serves all points), then the measure errors.
+// error (x, y), then the measure errors. For the solver they are robustified (the square
+// root of Huber's rho spread over the two components, so that one residual block serves
+// all points) and divided by the square root of the observation count: the key's cost is
+// then its mean squared error, and the priors' weights mean the same whatever the points.
 class KeyResiduals {
  public:
   KeyResiduals(const face::MouthModel& model, const KeyData& data, double loss_scale_mm)
-      : model_(model), data_(data), delta_(loss_scale_mm) {
+      : model_(model), data_(data), delta_(loss_scale_mm), scale_(1 / std::sqrt(std::max(1, data.count()))) {
     for (const std::string& name : face::mouthParameters()) {
       const auto& all = model.parameterNames();
       index_.push_back(static_cast<int>(std::find(all.begin(), all.end(), name) - all.begin()));
     }
   }
 
-  int count() const { return 2 * static_cast<int>(data_.points.size()) + bool(data_.width_mm) + bool(data_.height_mm); }
+  int residualCount() const {
+    return 2 * static_cast<int>(data_.points.size()) + bool(data_.width_mm) + bool(data_.height_mm);
+  }
 
   template <class T>
-  bool evaluate(const T* t, T* residual, bool robust) const {
+  bool evaluate(const T* t, T* residual, bool for_solver) const {
     using V3 = Eigen::Matrix<T, 3, 1>;
     using V2 = Eigen::Matrix<T, 2, 1>;
     std::vector<T> params(model_.parameterCount(), T(0.0));
@@ -56,7 +60,7 @@ class KeyResiduals {
     int r = 0;
     for (const Observation& o : data_.points) {
       V2 d = points[o.point].template head<2>() - o.target.cast<T>();
-      if (robust) {
+      if (for_solver) {
         // Huber: rho(s) = s for s <= delta^2, else 2 delta sqrt(s) - delta^2.
         T s = d.squaredNorm();
         if (s > T(delta_ * delta_)) {
@@ -72,6 +76,8 @@ class KeyResiduals {
       residual[r++] = (points[data_.corner_l] - points[data_.corner_r]).template head<2>().norm() - T(*data_.width_mm);
     if (data_.height_mm)
       residual[r++] = points[data_.upper_inner].y() - points[data_.lower_inner].y() - T(*data_.height_mm);
+    if (for_solver)
+      for (int k = 0; k < r; ++k) residual[k] *= T(scale_);
     return true;
   }
 
@@ -82,7 +88,7 @@ class KeyResiduals {
 
   // RMS of the point distances and measure errors (mm), without the robust loss.
   double rms(const double* t) const {
-    std::vector<double> r(count());
+    std::vector<double> r(residualCount());
     evaluate(t, r.data(), false);
     const size_t points = data_.points.size();
     double sum = 0;
@@ -95,7 +101,7 @@ class KeyResiduals {
  private:
   const face::MouthModel& model_;
   const KeyData& data_;
-  double delta_;
+  double delta_, scale_;
   std::vector<int> index_;
 };
 
@@ -153,7 +159,7 @@ KeyData keyData(const ModelKey& key, const face::MouthModel& model) {
 struct KeyCost {
   KeyCost(const KeyResiduals& residuals, const FitOptions& options)
       : data(new ceres::AutoDiffCostFunction<KeyResiduals, ceres::DYNAMIC, kTensions>(
-            new KeyResiduals(residuals), residuals.count())),
+            new KeyResiduals(residuals), residuals.residualCount())),
         prior(options.rest_weight > 0 ? new PriorCost(options.rest_weight) : nullptr) {}
   void addTo(ceres::Problem& problem, double* t) const {
     problem.AddResidualBlock(data.get(), nullptr, t);

@@ -3,8 +3,8 @@
 // angular depressor, risorius; left and right) whose modelled frontal mouth matches it.
 // Lip protrusion is not fitted: the model derives it from the mouth width (5.9).
 //
-// Per key, Ceres minimises over tensions in [0, 1]
-//   sum_points huber(|P_model(t) - P_key|^2) + (W - H measure errors)^2
+// Per key, Ceres minimises over tensions t in [0, 1]
+//   (sum_points huber(|P_model(t) - P_key|^2) + sum_measures error^2) / observations
 //   + rest_weight |t|^2 + smooth_weight sum_neighbours |t - t_neighbour|^2
 // with exact derivatives (automatic differentiation through face::MouthModel), warm
 // started from the previous key.
@@ -26,11 +26,11 @@ namespace phonoscope::fitting {
 struct FitOptions {
   ModelSpaceOptions space;
   double loss_scale_mm = 1.5;   // Huber loss: point errors beyond this count linearly
-  double rest_weight = 0.01;    // prior toward rest, mm^2 per unit tension^2 (settles what the
-                                // front view cannot tell apart)
-  double smooth_weight = 0;     // W, mm^2 per unit tension change between neighbouring keys;
-                                // > 0: all keys are solved together, starting from the
-                                // independent fits
+  double rest_weight = 0.002;   // prior toward rest, in mm^2 of mean squared error per unit
+                                // tension^2 (settles what the front view cannot tell apart)
+  double smooth_weight = 0;     // W: the cost of a unit tension change between neighbouring
+                                // keys, in the same units; > 0: all keys are solved together,
+                                // starting from the independent fits
   int max_iterations = 50;      // Levenberg-Marquardt iterations per key
   int min_points = 3;           // a key needs this many mouth points, or a width or height
 };
