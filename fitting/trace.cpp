@@ -10,9 +10,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace phonoscope::fitting {
 
@@ -186,23 +188,33 @@ class FaceTracker {
     static const std::array<std::array<double, 3>, 6> nudges = {{  // dx, dy (box widths), scale
         {0, 0, 1}, {0.03, 0.02, 1.03}, {-0.03, -0.02, 0.97}, {0.03, -0.02, 0.97}, {-0.03, 0.02, 1.03}, {0, 0, 1.05}}};
     const int samples = std::clamp(options_.predict_samples, 1, 2 * int(nudges.size()));
-    Points68 sum;
-    sum.fill(Eigen::Vector2d::Zero());
-    for (int s = 0; s < samples; ++s) {
-      bool mirror = s % 2 == 1;
-      const auto& [dx, dy, k] = nudges[s / 2];
-      double cx = toPatch(box.centre.x() + dx * box.width, crop.x), cy = toPatch(box.centre.y() + dy * box.height, crop.y);
-      double hw = k * box.width * u / 2, hh = k * box.height * u / 2;
-      if (mirror) cx = patch.cols - 1 - cx;
-      dlib::rectangle rect(std::lround(cx - hw), std::lround(cy - hh), std::lround(cx + hw), std::lround(cy + hh));
-      dlib::full_object_detection shape =
-          predictor_(dlib::cv_image<unsigned char>(mirror ? mirrored : patch), rect);
-      for (int i = 0; i < 68; ++i) {
-        double x = shape.part(i).x(), y = shape.part(i).y();
-        if (mirror) x = patch.cols - 1 - x;
-        sum[mirror ? kMirror68[i] : i] += Eigen::Vector2d(fromPatch(x, crop.x), fromPatch(y, crop.y));
+    // Samples [first, last) summed; the second half runs on another core when there is one.
+    auto predictSamples = [&](int first, int last) {
+      Points68 sum;
+      sum.fill(Eigen::Vector2d::Zero());
+      for (int s = first; s < last; ++s) {
+        bool mirror = s % 2 == 1;
+        const auto& [dx, dy, k] = nudges[s / 2];
+        double cx = toPatch(box.centre.x() + dx * box.width, crop.x);
+        double cy = toPatch(box.centre.y() + dy * box.height, crop.y);
+        double hw = k * box.width * u / 2, hh = k * box.height * u / 2;
+        if (mirror) cx = patch.cols - 1 - cx;
+        dlib::rectangle rect(std::lround(cx - hw), std::lround(cy - hh), std::lround(cx + hw), std::lround(cy + hh));
+        dlib::full_object_detection shape = predictor_(dlib::cv_image<unsigned char>(mirror ? mirrored : patch), rect);
+        for (int i = 0; i < 68; ++i) {
+          double x = shape.part(i).x(), y = shape.part(i).y();
+          if (mirror) x = patch.cols - 1 - x;
+          sum[mirror ? kMirror68[i] : i] += Eigen::Vector2d(fromPatch(x, crop.x), fromPatch(y, crop.y));
+        }
       }
-    }
+      return sum;
+    };
+    const int half = std::thread::hardware_concurrency() > 1 ? samples / 2 : 0;
+    std::future<Points68> second = std::async(half > 0 ? std::launch::async : std::launch::deferred,
+                                              predictSamples, half, samples);
+    Points68 sum = predictSamples(0, half);
+    Points68 rest = second.get();
+    for (int i = 0; i < 68; ++i) sum[i] += rest[i];
     for (Eigen::Vector2d& p : sum) p /= samples;
     return sum;
   }

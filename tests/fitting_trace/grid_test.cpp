@@ -100,3 +100,12 @@ TEST(GridTrace, KeysAtAccentsComeEveryThreeToEightFrames) {
           << name << " accent " << a;
   }
 }
+
+TEST(GridTrace, SameVideoSamePoints) {
+  SKIP_WITHOUT_GRID();
+  fit::Trace again = fit::traceVideo(grid::clip("sbwe5n"), grid::model());
+  const fit::Trace& first = grid::trace("sbwe5n");
+  ASSERT_EQ(again.frames.size(), first.frames.size());
+  for (size_t t = 0; t < again.frames.size(); ++t)
+    for (int i = 0; i < 68; ++i) ASSERT_EQ(again.frames[t].points[i], first.frames[t].points[i]) << t << " " << i;
+}
