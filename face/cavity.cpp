@@ -12,15 +12,16 @@ namespace phonoscope::face {
 namespace {
 
 // Rings behind the inner lip line (mm, relative to its centre): how far back, how high the
-// upper and lower halves open at the midline, how wide relative to the mouth, and how much
-// of the lip line's backward curve toward the corners the ring keeps.
+// upper and lower halves open at the midline, how wide relative to the mouth, how much of
+// the lip line's backward curve toward the corners the ring keeps, and how much further
+// back it sits at the corners (the cheeks are thick there).
 struct Section {
-  double back, up, down, width, curve;
+  double back, up, down, width, curve, side;
 };
-const Section kSections[] = {{3.5, 5, 5, 1.0, 0.9},     {6, 13, 14, 1.08, 0.7},
-                             {16, 17, 19, 1.25, 0.35},  {32, 17, 18, 1.3, 0.1},
-                             {46, 12, 13, 1.0, 0.0},    {55, 6, 6, 0.55, 0.0}};
-constexpr double kPoleBack = 59;
+const Section kSections[] = {{3.5, 5, 5, 0.95, 0.9, 4},    {6, 13, 14, 1.0, 0.7, 5},
+                             {16, 17, 19, 1.2, 0.35, 4},  {30, 18, 18, 1.35, 0.1, 2},
+                             {47, 16, 16, 1.4, 0.0, 0},   {58, 12, 12, 1.15, 0.0, 0}};
+constexpr double kPoleBack = 66;
 
 }  // namespace
 
@@ -57,7 +58,7 @@ Cavity buildCavity(const Rig& rig, int m) {
   const int sections = static_cast<int>(std::size(kSections));
   for (int j = 0; j < sections; ++j) {
     const Section& s = kSections[j];
-    const double blend = std::min(1.0, (j + 1) / 2.0);  // from the lips' weights to the halves'
+    const double blend = std::min(1.0, j / 2.0);  // from the lips' weights to the halves'
     rings.emplace_back();
     for (int k = 0; k < count; ++k) {
       const Vec3& q = front[k];
@@ -66,11 +67,11 @@ Cavity buildCavity(const Rig& rig, int m) {
       double open = std::pow(std::max(1 - std::pow(std::abs(a), 3), 0.0), 0.6);
       Vec3 p{midX + a * halfWidth * s.width,
              centre.y() + (corner ? 0 : (upper ? s.up : -s.down) * open),
-             centre.z() - s.back + (q.z() - centre.z()) * s.curve};
+             centre.z() - s.back + (q.z() - centre.z()) * s.curve - s.side * a * a};
       double jaw = corner ? 0.5 : (upper ? 0.0 : 1.0);
       rings.back().push_back(add(p, frontJaw[k] + blend * (jaw - frontJaw[k]),
                                  frontProtrusion[k] * std::max(0.0, 1 - (j + 1) / 2.5),
-                                 std::max(0.0, 1 - (j + 1) / 3.0)));
+                                 std::clamp(1 - 0.5 * j, 0.0, 1.0)));
     }
   }
   const unsigned pole = add({midX, centre.y() - 2, centre.z() - kPoleBack}, 0.5, 0, 0);

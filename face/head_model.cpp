@@ -61,6 +61,35 @@ HeadRigging::HeadRigging(const Head& head, const Rig& rig)
       blink(parameterIndex(rig, "blink")),
       pupil(parameterIndex(rig, "pupil")) {}
 
+namespace {
+
+// The cavity just behind the lips moves with the skin in front of it: its rings that follow
+// the muscles take the jaw and protrusion weights of the nearest face skin seen from the
+// front, fading to the bag's own (upper 0, lower 1) where the muscles let go.
+void followSkin(Head& head) {
+  const auto& skin = head.skin.positions;
+  std::vector<unsigned> face;
+  for (unsigned v = 0; v < skin.size(); ++v)
+    if (skin[v].z > -25 && std::abs(skin[v].y) < 40 && std::abs(skin[v].x) < 45) face.push_back(v);
+  for (size_t i = 0; i < head.cavity.positions.size(); ++i) {
+    const double share = head.cavity_muscle_share[i];
+    if (share <= 0) continue;
+    const glm::vec3& p = head.cavity.positions[i];
+    unsigned nearest = face.front();
+    float best = 1e30f;
+    for (unsigned v : face) {
+      float dx = skin[v].x - p.x, dy = skin[v].y - p.y;
+      if (dx * dx + dy * dy < best) best = dx * dx + dy * dy, nearest = v;
+    }
+    double& jaw = head.cavity_jaw_weight[i];
+    jaw += share * (head.skin_jaw_weight[nearest] - jaw);
+    double& protrusion = head.cavity_protrusion_weight[i];
+    protrusion += share * (head.skin_protrusion_weight[nearest] - protrusion);
+  }
+}
+
+}  // namespace
+
 void bindHead(Head& head, const Rig& rig) { head.rigging = std::make_shared<const HeadRigging>(head, rig); }
 
 Head buildHead(const HeadOptions& options, const Rig& rig) {
@@ -92,6 +121,7 @@ Head buildHead(const HeadOptions& options, const Rig& rig) {
   head.cavity_jaw_weight = std::move(cavity.jaw_weight);
   head.cavity_protrusion_weight = std::move(cavity.protrusion_weight);
   head.cavity_muscle_share = std::move(cavity.muscle_share);
+  followSkin(head);
   const Vec3 &l = head.eyes[0].centre, &r = head.eyes[1].centre;
   head.eye_centre_l = glm::vec3(l.x(), l.y(), l.z());
   head.eye_centre_r = glm::vec3(r.x(), r.y(), r.z());

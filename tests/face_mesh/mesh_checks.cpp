@@ -69,13 +69,26 @@ std::vector<std::pair<size_t, size_t>> intersections(const TriangleMesh& mesh,
     lo = hi = mesh.positions[tri.x];
     for (int k = 1; k < 3; ++k) lo = glm::min(lo, mesh.positions[tri[k]]), hi = glm::max(hi, mesh.positions[tri[k]]);
   };
+  // Only the second set's triangles that reach the first set's bounds.
+  glm::vec3 lo1(1e30f), hi1(-1e30f);
+  for (size_t i : first) {
+    glm::vec3 lo, hi;
+    box(i, lo, hi);
+    lo1 = glm::min(lo1, lo), hi1 = glm::max(hi1, hi);
+  }
+  std::vector<size_t> near;
+  for (size_t j : second) {
+    glm::vec3 lo, hi;
+    box(j, lo, hi);
+    if (!glm::any(glm::lessThan(hi, lo1)) && !glm::any(glm::lessThan(hi1, lo))) near.push_back(j);
+  }
   std::vector<std::pair<size_t, size_t>> out;
   for (size_t i : first) {
     glm::vec3 lo, hi;
     box(i, lo, hi);
     const auto& ti = mesh.triangles[i];
     glm::vec3 a[3] = {mesh.positions[ti.x], mesh.positions[ti.y], mesh.positions[ti.z]};
-    for (size_t j : second) {
+    for (size_t j : near) {
       glm::vec3 lo2, hi2;
       box(j, lo2, hi2);
       if (glm::any(glm::lessThan(hi, lo2)) || glm::any(glm::lessThan(hi2, lo))) continue;
@@ -144,6 +157,17 @@ size_t lipSkinCrossings(const FaceModel& model, const Pose& pose, int lip_sample
   for (size_t t : trianglesOf(posed.skin))
     if (glm::length(mesh.positions[mesh.triangles[t].x] - centre) < 45) around.push_back(t);
   return intersections(mesh, trianglesOf(posed.lips), around).size();
+}
+
+size_t innerPartCrossings(const FaceModel& model, const Pose& pose) {
+  PosedFace posed = poseFace(model, pose);
+  std::vector<size_t> outer = trianglesOf(posed.skin), lips = trianglesOf(posed.lips);
+  outer.insert(outer.end(), lips.begin(), lips.end());
+  std::vector<size_t> cavity = trianglesOf(posed.cavity), teeth = trianglesOf(posed.upper_teeth);
+  std::vector<size_t> lower = trianglesOf(posed.lower_teeth);
+  teeth.insert(teeth.end(), lower.begin(), lower.end());
+  return intersections(posed.mesh, cavity, outer).size() + intersections(posed.mesh, teeth, outer).size() +
+         intersections(posed.mesh, teeth, cavity).size();
 }
 
 std::map<Material, int> mouthView(const FaceModel& model, const Pose& pose) {

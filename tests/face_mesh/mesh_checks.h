@@ -42,6 +42,10 @@ std::vector<size_t> trianglesOf(const PosedFace::Part& part);
 // Crossing pairs between the lips and the seam and skin triangles within 45 mm of them.
 size_t lipSkinCrossings(const FaceModel& model, const Pose& pose, int lip_samples);
 
+// Crossing pairs between the inner parts and the outer: cavity and teeth against skin and
+// lips, teeth against the cavity.
+size_t innerPartCrossings(const FaceModel& model, const Pose& pose);
+
 // What frontal rays on a 2 mm grid over the mouth (corner to corner, 20 below to 10 above
 // the lip line) see first.
 std::map<Material, int> mouthView(const FaceModel& model, const Pose& pose);

@@ -87,6 +87,15 @@ TEST(Eyes, SkinStaysOutsideTheEyeballs) {
     }
 }
 
+// Cavity and teeth stay inside the skin and lips, the teeth inside the cavity, at rest,
+// with the jaw wide open and in the expressions of thesis 4.6, on both heads.
+TEST(InnerParts, StayInside) {
+  std::vector<std::pair<std::string, Pose>> poses = {{"rest", {}}, {"jaw", {{"jaw", 1.0}}}};
+  for (const char* name : {"happy", "sad", "angry", "surprise", "fear"}) poses.emplace_back(name, expressionPose(name));
+  for (const FaceModel* model : {&standard(), &other()})
+    for (const auto& [name, pose] : poses) EXPECT_EQ(innerPartCrossings(*model, pose), 0u) << name;
+}
+
 TEST(Landmarks, DefaultHeadCarriesTheDefaultRigsLandmarks) {
   for (const auto& [name, p] : standard().rig.landmarks) {
     ASSERT_TRUE(standard().head.landmarks.count(name)) << name;
