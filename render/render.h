@@ -40,6 +40,12 @@ struct RenderOptions {
   Backend backend = Backend::Auto;
 };
 
+// The command line's forms: "phong"/"gouraud", "640x480", "#c8ccd4" or "0.78,0.8,0.83".
+// Throw std::runtime_error naming the text and what is wrong.
+Shading parseShading(const std::string& name);
+glm::ivec2 parseSize(const std::string& text);
+glm::vec3 parseColour(const std::string& text);
+
 // Throws std::runtime_error naming the bad field (size zero or too big, bad sample count,
 // background outside 0..1).
 void validate(const RenderOptions& options);

@@ -19,32 +19,30 @@ using face::Material;
 // Lighting in the camera's frame (+z toward the camera): soft three-point lighting, a
 // warm key light high on the left, a cool dim fill on the right, a rim light from behind,
 // and a sky/ground ambient. Diffuse is wrapped (Lambert with wrap w: (n.l + w)/(1 + w))
-// for the soft look of skin; speculars are Blinn-Phong. Colours are shaded in linear
-// light and written as sRGB.
+// for the soft look of skin; one Blinn-Phong highlight, from the key light, with
+// Schlick's rational stand-in for the power (t / (s - s t + t) for t^s). The camera is
+// far (1 m), so the direction to the viewer is taken as +z everywhere (the highlight
+// moves by under 8 degrees across the head). Colours are shaded in linear light and
+// written with gamma 2 (close to sRGB; a square root). These keep the per-fragment cost
+// low on llvmpipe.
 const char* kLighting = R"(
-const vec3 kLightDir[3] = vec3[3](normalize(vec3(-0.45, 0.55, 0.70)),
-                                  normalize(vec3(0.60, 0.05, 0.80)),
-                                  normalize(vec3(0.25, 0.45, -0.85)));
-const vec3 kLightColour[3] = vec3[3](vec3(0.95, 0.90, 0.84), vec3(0.30, 0.32, 0.36),
-                                     vec3(0.45, 0.45, 0.45));
+const vec3 kKey = vec3(-0.451, 0.551, 0.702), kFill = vec3(0.599, 0.050, 0.799),
+           kRim = vec3(0.252, 0.453, -0.855);  // unit directions toward the lights
+const vec3 kHalf = vec3(-0.244, 0.299, 0.922);  // normalize(kKey + viewer)
+const mat3 kLightColour = mat3(vec3(0.95, 0.90, 0.84), vec3(0.30, 0.32, 0.36), vec3(0.40, 0.40, 0.40));
 const vec3 kSky = vec3(0.20, 0.21, 0.23), kGround = vec3(0.10, 0.09, 0.08);
 const float kWrap = 0.25;
 
-// n: unit normal facing the viewer, v: unit direction to the viewer,
-// albedo: linear colour, specular: (strength, shininess).
-vec3 shade(vec3 n, vec3 v, vec3 albedo, vec2 specular) {
-  vec3 c = albedo * mix(kGround, kSky, 0.5 + 0.5 * n.y);
-  for (int i = 0; i < 3; ++i) {
-    float nl = dot(n, kLightDir[i]);
-    c += kLightColour[i] * albedo * max((nl + kWrap) / (1.0 + kWrap), 0.0);
-    if (nl > 0.0) {
-      float nh = max(dot(n, normalize(kLightDir[i] + v)), 0.0);
-      c += kLightColour[i] * specular.x * pow(nh, specular.y);
-    }
-  }
-  return c;
+// n: unit normal facing the viewer, albedo: linear colour, specular: (strength, shininess).
+vec3 shade(vec3 n, vec3 albedo, vec2 specular) {
+  vec3 nl = vec3(dot(n, kKey), dot(n, kFill), dot(n, kRim));
+  vec3 diffuse = max((nl + kWrap) * (1.0 / (1.0 + kWrap)), 0.0);
+  vec3 light = mix(kGround, kSky, 0.5 + 0.5 * n.y) + kLightColour * diffuse;
+  float t = max(dot(n, kHalf), 0.0);
+  float highlight = t / (specular.y - specular.y * t + t);
+  return albedo * light + kLightColour[0] * (step(0.0, nl.x) * specular.x * highlight);
 }
-vec3 toSrgb(vec3 c) { return pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)); }
+vec3 toDisplay(vec3 c) { return sqrt(clamp(c, 0.0, 1.0)); }
 )";
 
 const char* kVertexInputs = R"(#version 330 core
@@ -57,40 +55,35 @@ uniform float uShininess[8];
 )";
 
 const char* kPhongVertex = R"(
-out vec3 vPosition, vNormal, vAlbedo;
+out vec3 vNormal, vAlbedo;
 out vec2 vSpecular;
 void main() {
-  vec4 p = uView * vec4(aPosition, 1.0);
-  vPosition = p.xyz;
   vNormal = mat3(uView) * aNormal;
   vAlbedo = uMaterial[aMaterial].rgb;
   vSpecular = vec2(uMaterial[aMaterial].a, uShininess[aMaterial]);
-  gl_Position = uProjection * p;
+  gl_Position = uProjection * (uView * vec4(aPosition, 1.0));
 }
 )";
 
 const char* kPhongFragment = R"(
-in vec3 vPosition, vNormal, vAlbedo;
+in vec3 vNormal, vAlbedo;
 in vec2 vSpecular;
 out vec4 fragColour;
 void main() {
-  vec3 v = normalize(-vPosition);
   vec3 n = normalize(vNormal);
-  if (dot(n, v) < 0.0) n = -n;  // two-sided: the inside of the mouth is seen from within
-  fragColour = vec4(toSrgb(shade(n, v, vAlbedo, vSpecular)), 1.0);
+  if (n.z < 0.0) n = -n;  // two-sided: the inside of the mouth is seen from within
+  fragColour = vec4(toDisplay(shade(n, vAlbedo, vSpecular)), 1.0);
 }
 )";
 
 const char* kGouraudVertex = R"(
 out vec3 vColour;
 void main() {
-  vec4 p = uView * vec4(aPosition, 1.0);
-  vec3 v = normalize(-p.xyz);
   vec3 n = normalize(mat3(uView) * aNormal);
-  if (dot(n, v) < 0.0) n = -n;
+  if (n.z < 0.0) n = -n;
   vec2 specular = vec2(uMaterial[aMaterial].a, uShininess[aMaterial]);
-  vColour = toSrgb(shade(n, v, uMaterial[aMaterial].rgb, specular));
-  gl_Position = uProjection * p;
+  vColour = toDisplay(shade(n, uMaterial[aMaterial].rgb, specular));
+  gl_Position = uProjection * (uView * vec4(aPosition, 1.0));
 }
 )";
 
@@ -100,11 +93,11 @@ out vec4 fragColour;
 void main() { fragColour = vec4(vColour, 1.0); }
 )";
 
-// Material colours (sRGB) and Blinn-Phong specular (strength, shininess), in the order of
+// Material colours (display values) and Blinn-Phong specular (strength, shininess), in the order of
 // face::Material: skin, lip (redder), teeth, cavity (dark, so the opening reads), sclera,
 // iris, pupil, brow.
 struct Surface {
-  glm::vec3 srgb;
+  glm::vec3 colour;
   float specular, shininess;
 };
 constexpr std::array<Surface, face::kMaterialCount> kSurfaces{{
@@ -136,7 +129,7 @@ std::vector<glm::uvec3> cullingOrder(const std::vector<glm::uvec3>& triangles,
   return ordered;
 }
 
-float linear(float srgb) { return std::pow(srgb, 2.2f); }
+float linear(float display) { return display * display; }  // gamma 2, as the shaders
 
 std::string glError(const char* what, GLenum code) {
   char hex[16];
@@ -237,7 +230,7 @@ struct Renderer::Impl {
     std::array<float, face::kMaterialCount> shininess;
     for (int i = 0; i < face::kMaterialCount; ++i) {
       const Surface& s = kSurfaces[i];
-      material[i] = {linear(s.srgb.r), linear(s.srgb.g), linear(s.srgb.b), s.specular};
+      material[i] = {linear(s.colour.r), linear(s.colour.g), linear(s.colour.b), s.specular};
       shininess[i] = s.shininess;
     }
     gl->Uniform4fv(gl->GetUniformLocation(program, "uMaterial"), face::kMaterialCount,

@@ -21,11 +21,12 @@ struct Framing {
   float half_width, half_height;
 };
 
-// The head spans about y -60..+170, x +-75, z -120..+25; the mouth x +-25, y -10..+8
-// (the lower lip drops ~30 mm with the jaw fully open).
-constexpr Framing kFront{0.f, 0.f, {0.f, 55.f, 0.f}, 95.f, 125.f};
-constexpr Framing kSide{90.f, 0.f, {0.f, 55.f, -45.f}, 100.f, 125.f};
-constexpr Framing kThreeQuarter{35.f, 8.f, {0.f, 55.f, -30.f}, 100.f, 125.f};
+// The default head spans about x +-81, y -125 (neck) ..+182, z -192..+22; the mouth x +-25,
+// y -10..+8 (the lower lip drops ~30 mm with the jaw fully open). The head views frame the
+// head from the crown to the upper neck.
+constexpr Framing kFront{0.f, 0.f, {0.f, 52.f, 0.f}, 100.f, 138.f};
+constexpr Framing kSide{90.f, 0.f, {0.f, 52.f, -85.f}, 125.f, 138.f};
+constexpr Framing kThreeQuarter{35.f, 8.f, {0.f, 52.f, -50.f}, 115.f, 138.f};
 constexpr Framing kMouth{0.f, 0.f, {0.f, -9.f, 0.f}, 44.f, 30.f};
 
 ViewCamera frame(const Framing& f, int x, int y, int width, int height) {
@@ -42,36 +43,6 @@ ViewCamera frame(const Framing& f, int x, int y, int width, int height) {
 }
 
 }  // namespace
-
-const std::vector<std::string>& viewNames() {
-  static const std::vector<std::string> names{"front", "side", "three-quarter", "split", "mouth"};
-  return names;
-}
-
-const char* viewName(View view) { return viewNames()[static_cast<int>(view)].c_str(); }
-
-View parseView(const std::string& name) {
-  const auto& names = viewNames();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return static_cast<View>(i);
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw std::runtime_error("unknown view '" + name + "' (views: " + list + ")");
-}
-
-void validate(const RenderOptions& o) {
-  if (o.width < 1 || o.height < 1 || o.width > 8192 || o.height > 8192)
-    throw std::runtime_error("image size " + std::to_string(o.width) + "x" +
-                             std::to_string(o.height) + " must be 1..8192 on each side");
-  if (o.view == View::Split && o.width < 2)
-    throw std::runtime_error("the split view needs an image at least 2 pixels wide");
-  if (o.samples != 1 && o.samples != 2 && o.samples != 4 && o.samples != 8)
-    throw std::runtime_error("multisample count " + std::to_string(o.samples) +
-                             " must be 1, 2, 4 or 8");
-  for (int i = 0; i < 3; ++i)
-    if (!(o.background[i] >= 0.f && o.background[i] <= 1.f))
-      throw std::runtime_error("background colour components must be in 0..1");
-}
 
 std::vector<ViewCamera> viewCameras(const RenderOptions& o) {
   validate(o);

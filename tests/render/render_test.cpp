@@ -266,3 +266,23 @@ TEST(Images, PngRoundTripAndCaption) {
   EXPECT_THROW(writePng(im, "/nonexistent-folder/x.png"), std::runtime_error);
   EXPECT_THROW(readPng("/nonexistent-folder/x.png"), std::runtime_error);
 }
+
+TEST(Options, TextFormsParseAndBadOnesNameTheText) {
+  EXPECT_EQ(parseSize("640x480"), glm::ivec2(640, 480));
+  EXPECT_THROW(parseSize("0x480"), std::runtime_error);
+  EXPECT_THROW(parseSize("640x"), std::runtime_error);
+  EXPECT_THROW(parseSize("640x480x2"), std::runtime_error);
+  glm::vec3 hex = parseColour("#ff8000");
+  EXPECT_FLOAT_EQ(hex.r, 1.f);
+  EXPECT_NEAR(hex.g, 128 / 255.f, 1e-6);
+  EXPECT_FLOAT_EQ(parseColour("0.1,0.2,0.3").b, 0.3f);
+  EXPECT_THROW(parseColour("1.5,0,0"), std::runtime_error);
+  EXPECT_THROW(parseColour("red"), std::runtime_error);
+  EXPECT_EQ(parseShading("gouraud"), Shading::Gouraud);
+  try {
+    parseSize("0x0");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("0x0"), std::string::npos);
+  }
+}

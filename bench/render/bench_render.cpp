@@ -1,0 +1,114 @@
+// Render speed on this machine (llvmpipe on the CPU): frames per second drawn and read
+// back (front view, 640x480, 4x MSAA, the default face), with and without posing the face
+// each frame, and the wall time of a 10 s clip at 25 fps encoded with its sound.
+#include "face/face_model.h"
+#include "render/render.h"
+
+#include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+using namespace phonoscope;
+
+namespace {
+
+// Process CPU seconds (all threads: llvmpipe rasterises on its own threads).
+double processCpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+render::RenderOptions benchOptions() {
+  render::RenderOptions o;  // front, 640x480, 4x MSAA, Phong
+  return o;
+}
+
+const face::FaceModel& model() {
+  static const face::FaceModel m = face::defaultFace();
+  return m;
+}
+
+// A speaking-like pose for frame i: jaw and lip muscles on slow sines.
+face::Pose talking(int i) {
+  double t = i / 25.0;
+  return {{"jaw", 0.3 + 0.3 * std::sin(2 * M_PI * 3 * t)},
+          {"orbicularis_oris", 0.25 + 0.25 * std::sin(2 * M_PI * 1.3 * t)},
+          {"zygomatic_major_l", 0.2 + 0.2 * std::sin(2 * M_PI * 0.7 * t)},
+          {"zygomatic_major_r", 0.2 + 0.2 * std::sin(2 * M_PI * 0.7 * t)}};
+}
+
+// Frames drawn and read back, two in flight (as writeClip does).
+void BM_RenderFront640x480Msaa4(benchmark::State& state) {
+  face::TriangleMesh mesh = face::poseMesh(model(), talking(0));
+  render::Renderer renderer(benchOptions());
+  renderer.render(mesh);  // shaders compiled, buffers sized
+  double cpu0 = processCpu_s();
+  for (auto _ : state) {
+    if (renderer.pending() == 2) benchmark::DoNotOptimize(renderer.collect());
+    renderer.submit(mesh);
+  }
+  while (renderer.pending() > 0) renderer.collect();
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms_per_frame"] = 1e3 * (processCpu_s() - cpu0) / double(state.iterations());
+  state.counters["triangles"] = double(mesh.triangles.size());
+}
+BENCHMARK(BM_RenderFront640x480Msaa4)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// The same with the face posed anew every frame (what a clip costs before encoding).
+void BM_PoseAndRenderFront640x480Msaa4(benchmark::State& state) {
+  render::Renderer renderer(benchOptions());
+  renderer.render(face::poseMesh(model(), talking(0)));
+  int i = 0;
+  for (auto _ : state) {
+    face::TriangleMesh mesh = face::poseMesh(model(), talking(i++));
+    if (renderer.pending() == 2) benchmark::DoNotOptimize(renderer.collect());
+    renderer.submit(mesh);
+  }
+  while (renderer.pending() > 0) renderer.collect();
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PoseAndRenderFront640x480Msaa4)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// A 10 s sine tone written to the temporary folder by ffmpeg's lavfi source.
+std::string tenSecondWav() {
+  static const std::string path = [] {
+    std::string p = (std::filesystem::temp_directory_path() / "phonoscope_bench_10s.wav").string();
+    std::string command = "ffmpeg -v error -y -f lavfi -i sine=frequency=220:sample_rate=44100:duration=10 " + p;
+    if (std::system(command.c_str()) != 0) return std::string();
+    return p;
+  }();
+  return path;
+}
+
+// 250 frames posed, rendered and encoded (H.264 veryfast + AAC) in one ffmpeg run.
+void BM_Clip10sAt25FpsWithSound(benchmark::State& state) {
+  std::string wav = tenSecondWav();
+  if (wav.empty()) {
+    state.SkipWithError("ffmpeg cannot make the test sound");
+    return;
+  }
+  std::string out = (std::filesystem::temp_directory_path() / "phonoscope_bench_clip.mp4").string();
+  render::ClipOptions clip;
+  clip.render = benchOptions();
+  clip.fps = 25;
+  clip.audio = wav;
+  for (auto _ : state) {
+    std::filesystem::remove(out);
+    render::writeClip([](int i) { return face::poseMesh(model(), talking(i)); }, clip, out);
+  }
+  std::filesystem::remove(out);
+  // Seconds of clip per second of wall time.
+  state.counters["realtime_factor"] =
+      benchmark::Counter(10.0 * double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames"] = 250;
+}
+BENCHMARK(BM_Clip10sAt25FpsWithSound)->UseRealTime()->Unit(benchmark::kSecond)->Iterations(3);
+
+}  // namespace

@@ -1,0 +1,158 @@
+// The render command end to end: clips checked with ffprobe, PNG frames, a machine with no
+// display, the OSMesa fallback, and bad input (clear message, exit status, nothing left
+// behind, existing outputs kept unless --force).
+#include "probe.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace phonoscope::render;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string output;  // standard output and error
+};
+
+// The phonoscope program with `args`, with no display in its environment.
+CliRun runCli(const std::string& args, const std::string& environment = "") {
+  CliRun r;
+  r.output = test::shell("env -u DISPLAY -u WAYLAND_DISPLAY " + environment + " " +
+                             test::shellQuoted(PHONOSCOPE_CLI) + " --quiet " + args + " 2>&1",
+                         &r.status);
+  return r;
+}
+
+fs::path freshFolder(const std::string& name) {
+  fs::path folder = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+void writeText(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+// Ten frames at 25 fps opening the jaw, in the simple per-frame shape.
+std::string openingTracks(const fs::path& folder) {
+  std::string frames;
+  for (int i = 0; i < 10; ++i)
+    frames += std::string(i ? "," : "") + "{\"jaw\":" + std::to_string(i / 9.0) + ",\"orbicularis_oris\":0.1}";
+  fs::path path = folder / "tracks.json";
+  writeText(path, "{\"fps\":25,\"frames\":[" + frames + "]}");
+  return path.string();
+}
+
+// Files in `folder` other than those named.
+std::vector<std::string> strays(const fs::path& folder, const std::vector<std::string>& expected) {
+  std::vector<std::string> found;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    std::string name = entry.path().filename().string();
+    if (std::find(expected.begin(), expected.end(), name) == expected.end()) found.push_back(name);
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST(RenderCommand, ClipWithSoundOnAMachineWithNoDisplay) {
+  fs::path folder = freshFolder("cli_clip");
+  std::string tracks = openingTracks(folder);
+  std::string wav = test::sineWav("cli_clip.wav", 0.7);
+  fs::path out = folder / "clip.mp4";
+  CliRun r = runCli("render " + tracks + " --audio " + wav + " --size 160x120 --view split -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  test::StreamInfo video, audio;
+  test::probe(out.string(), video, audio);
+  EXPECT_EQ(video.frames, 18);  // ceil(0.7 s * 25 fps): the tracks' last frame is held
+  EXPECT_EQ(video.frame_rate, "25/1");
+  EXPECT_EQ(video.width, 160);
+  EXPECT_EQ(video.height, 120);
+  ASSERT_TRUE(audio.present);
+  EXPECT_NEAR(audio.duration_s, 0.7, 0.03);
+  EXPECT_EQ(strays(folder, {"tracks.json", "clip.mp4"}), std::vector<std::string>{});
+}
+
+TEST(RenderCommand, PngFramesFromSpeechMapTracksAtAnotherRate) {
+  fs::path folder = freshFolder("cli_frames");
+  fs::path tracks = folder / "tracks.json";
+  writeText(tracks, R"({"fps":25,"frame_count":5,"method":"phonetic","tracks":{"jaw":[0,0.25,0.5,0.75,1]}})");
+  fs::path frames = folder / "frames";
+  CliRun r = runCli("render " + tracks.string() + " --fps 50 --size 64x48 --view mouth -o " + frames.string() + "/");
+  ASSERT_EQ(r.status, 0) << r.output;
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(frames)) count += entry.path().extension() == ".png";
+  EXPECT_EQ(count, 10);  // 5 frames at 25 fps last 0.2 s: 10 frames at 50 fps
+  EXPECT_TRUE(fs::exists(frames / "000009.png"));
+}
+
+TEST(RenderCommand, FallsBackToOSMesaWhenEglCannotStart) {
+  fs::path folder = freshFolder("cli_osmesa");
+  std::string tracks = openingTracks(folder);
+  std::string noEgl = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json";
+  CliRun r = runCli("render " + tracks + " --size 64x48 -o " + (folder / "f").string() + "/", noEgl);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(fs::exists(folder / "f" / "000009.png"), true);
+  // Asked for EGL only, the failure is reported and nothing is written.
+  r = runCli("render " + tracks + " --backend egl --size 64x48 -o " + (folder / "g").string() + "/", noEgl);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("EGL"), std::string::npos) << r.output;
+  EXPECT_EQ(strays(folder, {"tracks.json", "f"}), std::vector<std::string>{});
+}
+
+TEST(RenderCommand, BadInputGivesAClearMessageAndLeavesNothingBehind) {
+  fs::path folder = freshFolder("cli_bad");
+  std::string tracks = openingTracks(folder);
+  std::string out = (folder / "clip.mp4").string();
+  struct Case {
+    std::string args;
+    int status;
+    std::string message;
+  };
+  writeText(folder / "broken.json", "{\"fps\":25,\"frames\":[");
+  writeText(folder / "unknown.json", R"({"fps":25,"frames":[{"jaw":0.2,"nose_wiggle":1}]})");
+  writeText(folder / "noise.wav", "this is not a sound");
+  std::string missing = (folder / "missing.json").string();
+  std::vector<Case> cases{
+      {"render " + missing + " -o " + out, 1, missing + ": tracks file not found"},
+      {"render " + folder.string() + " -o " + out, 1, folder.string() + ": tracks file is not a file"},
+      {"render " + (folder / "broken.json").string() + " -o " + out, 1, "broken.json: not a JSON tracks file"},
+      {"render " + (folder / "unknown.json").string() + " -o " + out, 1, "unknown.json: frame 0: "},
+      {"render " + tracks + " --audio " + (folder / "none.wav").string() + " -o " + out, 1,
+       "none.wav: audio file not found"},
+      {"render " + tracks + " --audio " + (folder / "noise.wav").string() + " -o " + out, 1,
+       "noise.wav: not a sound file ffmpeg reads"},
+      {"render " + tracks + " --view back -o " + out, 2, "unknown view 'back'"},
+      {"render " + tracks + " --size 0x0 -o " + out, 2, "size '0x0'"},
+      {"render " + tracks + " --size 641x480 -o " + out, 2, "even width and height"},
+      {"render " + tracks + " -o " + (folder / "clip.avi").string(), 2, ".mp4, .mov or .mkv"},
+  };
+  for (const Case& c : cases) {
+    CliRun r = runCli(c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << "one line: " << r.output;
+  }
+  EXPECT_EQ(strays(folder, {"tracks.json", "broken.json", "unknown.json", "noise.wav"}),
+            std::vector<std::string>{});
+}
+
+TEST(RenderCommand, KeepsAnExistingOutputUnlessForced) {
+  fs::path folder = freshFolder("cli_force");
+  std::string tracks = openingTracks(folder);
+  fs::path out = folder / "clip.mp4";
+  writeText(out, "keep me");
+  CliRun r = runCli("render " + tracks + " --size 64x48 -o " + out.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("output exists"), std::string::npos) << r.output;
+  EXPECT_EQ(fs::file_size(out), 7u);
+  r = runCli("--force render " + tracks + " --size 64x48 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  test::StreamInfo video, audio;
+  test::probe(out.string(), video, audio);
+  EXPECT_EQ(video.frames, 10);
+  EXPECT_FALSE(audio.present);
+}

@@ -1,0 +1,137 @@
+// The default face rendered: a posed mouth changes the image only around the mouth, an
+// opening jaw shows more of the dark mouth cavity, and every view shows the face.
+#include "face/face_model.h"
+#include "render/render.h"
+#include "test_meshes.h"
+
+#include <gtest/gtest.h>
+
+using namespace phonoscope;
+using namespace phonoscope::render;
+
+namespace {
+
+const face::FaceModel& model() {
+  static const face::FaceModel m = face::defaultFace();
+  return m;
+}
+
+RenderOptions frontOptions() {
+  RenderOptions o;
+  o.width = 320, o.height = 240;
+  return o;
+}
+
+// Pixel rectangle [x0, x1) x [y0, y1) covering a face-frame box seen by `camera`.
+struct Rect {
+  int x0, y0, x1, y1;
+  bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+};
+Rect projectBox(const ViewCamera& camera, glm::vec3 lo, glm::vec3 hi) {
+  Rect r{1 << 30, 1 << 30, -1, -1};
+  for (int k = 0; k < 8; ++k) {
+    glm::vec3 p(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+    glm::vec2 q = projectToImage(camera, p);
+    r.x0 = std::min(r.x0, int(std::floor(q.x))), r.x1 = std::max(r.x1, int(std::ceil(q.x)) + 1);
+    r.y0 = std::min(r.y0, int(std::floor(q.y))), r.y1 = std::max(r.y1, int(std::ceil(q.y)) + 1);
+  }
+  return r;
+}
+
+int maxChannelDifference(const Image& a, const Image& b, int x, int y) {
+  int d = 0;
+  for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])));
+  return d;
+}
+
+// The mouth and the reach of its muscles (SPEC 10: the lip corners at x = +-25, the
+// zygomatic's cheekbone attachment ~45 mm up and out of them, the depressors' ~25 mm
+// below, the orbicularis ellipse 30 x 15): x +-60, y -55..+40 mm, in front of the ears.
+const glm::vec3 kMouthLo(-60, -55, -40), kMouthHi(60, 40, 30);
+
+// Dark mouth-cavity pixels (all channels below 60) in the mouth box.
+int cavityPixels(const Image& im, const Rect& mouth) {
+  int n = 0;
+  for (int y = std::max(0, mouth.y0); y < std::min(im.height, mouth.y1); ++y)
+    for (int x = std::max(0, mouth.x0); x < std::min(im.width, mouth.x1); ++x) {
+      const std::uint8_t* p = im.pixel(x, y);
+      n += p[0] < 60 && p[1] < 60 && p[2] < 60;
+    }
+  return n;
+}
+
+}  // namespace
+
+TEST(FaceRender, PosedMouthChangesTheImageOnlyAroundTheMouth) {
+  RenderOptions o = frontOptions();
+  Renderer renderer(o);
+  Image rest = renderer.render(face::poseMesh(model(), {}));
+  face::Pose pose{{"orbicularis_oris", 0.6}, {"zygomatic_major_l", 0.8}, {"zygomatic_major_r", 0.8},
+                  {"risorius_l", 0.5}, {"depressor_anguli_r", 0.5}};
+  Image posed = renderer.render(face::poseMesh(model(), pose));
+  Rect mouth = projectBox(viewCameras(o)[0], kMouthLo, kMouthHi);
+  int inside = 0, outside = 0;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x)
+      if (maxChannelDifference(rest, posed, x, y) > 6) ++(mouth.contains(x, y) ? inside : outside);
+  EXPECT_GT(inside, 400);
+  EXPECT_EQ(outside, 0);
+  // The change is centred on the projected mouth centre (the smile is symmetric enough).
+  glm::vec2 centre = projectToImage(viewCameras(o)[0], {0, 0, 0});
+  double sx = 0;
+  int n = 0;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x)
+      if (maxChannelDifference(rest, posed, x, y) > 6) sx += x + 0.5, ++n;
+  EXPECT_NEAR(sx / n, centre.x, 0.08 * (mouth.x1 - mouth.x0));
+}
+
+TEST(FaceRender, OpeningTheJawShowsMoreOfTheDarkCavity) {
+  RenderOptions o = frontOptions();
+  Renderer renderer(o);
+  Rect mouth = projectBox(viewCameras(o)[0], kMouthLo, kMouthHi);
+  int previous = -1;
+  for (double jaw : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    int dark = cavityPixels(renderer.render(face::poseMesh(model(), {{"jaw", jaw}})), mouth);
+    if (jaw == 0.0) {
+      EXPECT_LT(dark, 30) << "closed at rest";
+    }
+    EXPECT_GT(dark, previous) << "jaw " << jaw;
+    previous = dark;
+  }
+  // Wide open, the opening is a good part of the mouth box (Fromkin's /a/: ~41 x 11 mm).
+  EXPECT_GT(previous, 300);
+}
+
+TEST(FaceRender, EveryViewShowsTheFace) {
+  face::TriangleMesh mesh = face::poseMesh(model(), {{"jaw", 0.4}});
+  for (const std::string& name : viewNames()) {
+    RenderOptions o = frontOptions();
+    o.view = parseView(name);
+    Image im = Renderer(o).render(mesh);
+    for (const ViewCamera& c : viewCameras(o)) {
+      int face = 0;
+      for (int y = c.y; y < c.y + c.height; ++y)
+        for (int x = c.x; x < c.x + c.width; ++x) face += !test::isBackground(im, x, y, o);
+      double share = double(face) / (c.width * c.height);
+      if (o.view == View::Mouth)
+        EXPECT_GT(share, 0.99) << name;  // the close-up is all face
+      else
+        EXPECT_TRUE(share > 0.25 && share < 0.8) << name << " " << share;
+      // The mouth is in the picture and looks dark when open.
+      glm::vec2 m = projectToImage(c, {0, -4, 10});
+      EXPECT_TRUE(m.x > c.x && m.x < c.x + c.width && m.y > 0 && m.y < c.height) << name;
+    }
+  }
+}
+
+TEST(FaceRender, GouraudAndPhongAgreeOnTheWholeButNotInDetail) {
+  face::TriangleMesh mesh = face::poseMesh(model(), {{"jaw", 0.3}});
+  RenderOptions o = frontOptions();
+  Image phong = Renderer(o).render(mesh);
+  o.shading = Shading::Gouraud;
+  Image gouraud = Renderer(o).render(mesh);
+  double d = test::meanDifference(phong, gouraud);
+  EXPECT_GT(d, 0.05);
+  EXPECT_LT(d, 3.0);
+}
