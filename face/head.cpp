@@ -262,6 +262,32 @@ void GridBuilder::relax(Skin& skin, const std::vector<std::pair<int, int>>& lo,
   }
 }
 
+// Softens the jaw's hold where the lower face meets the neck and the ear (behind the cheek
+// and under the jaw): the weights there diffuse over the skin for a few centimetres, so
+// opening the jaw stretches that skin instead of folding it. The face in front keeps the
+// rig's weights (jawWeight and the lips' at the ring).
+void softenJawBehind(Skin& skin) {
+  const auto& pos = skin.mesh.positions;
+  std::vector<std::vector<unsigned>> neighbours(pos.size());
+  for (const auto& t : skin.mesh.triangles)
+    for (int e = 0; e < 3; ++e) neighbours[t[e]].push_back(t[(e + 1) % 3]), neighbours[t[(e + 1) % 3]].push_back(t[e]);
+  std::vector<double> share(pos.size());
+  for (size_t v = 0; v < pos.size(); ++v)
+    share[v] = std::max(smoothstep(-25, -45, pos[v].z), smoothstep(-42, -55, pos[v].y));
+  std::vector<double>& w = skin.jaw_weight;
+  for (int pass = 0; pass < 40; ++pass) {
+    std::vector<double> next = w;
+    for (size_t v = 0; v < pos.size(); ++v) {
+      if (share[v] == 0 || neighbours[v].empty()) continue;
+      double mean = 0;
+      for (unsigned u : neighbours[v]) mean += w[u];
+      mean /= neighbours[v].size();
+      next[v] = w[v] + share[v] * (mean - w[v]);
+    }
+    w.swap(next);
+  }
+}
+
 // The skin's edge around the mouth once the triangles touching the ring are taken away:
 // the removed strip's outer edges, chained in their winding, then put in ring order.
 void findMouthBand(Skin& skin) {
@@ -404,6 +430,7 @@ Skin GridBuilder::build() {
 
   addTriangles(skin);
   relax(skin, lo, hi);
+  softenJawBehind(skin);
   // Outward winding (away from the ray origin).
   const auto& pos = skin.mesh.positions;
   const glm::uvec3 probe = skin.mesh.triangles[skin.mesh.triangles.size() / 2];
