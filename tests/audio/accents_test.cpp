@@ -94,7 +94,7 @@ bool inside(const std::vector<Interval>& intervals, double t) {
   return false;
 }
 
-TEST(SyntheticSpeech, VowelNucleiFoundWithin50ms) {
+TEST(AccentsOnSyntheticSpeech, VowelNucleiFoundWithin50ms) {
   Scores total;
   for (const char* text : kTexts)
     for (const char* voice : kVoices) {
@@ -118,7 +118,7 @@ TEST(SyntheticSpeech, VowelNucleiFoundWithin50ms) {
 
 // The onset of an accent's syllable lies among the consonants before its vowel: after the
 // previous vowel or pause (less 20 ms) and no later than 20 ms into the vowel.
-TEST(SyntheticSpeech, OnsetsPrecedeTheirVowels) {
+TEST(AccentsOnSyntheticSpeech, OnsetsPrecedeTheirVowels) {
   int scored = 0, within = 0;
   for (const char* text : kTexts) {
     Speech speech = test::synthesise(text);
@@ -148,7 +148,7 @@ TEST(SyntheticSpeech, OnsetsPrecedeTheirVowels) {
   EXPECT_GE(within, 0.9 * scored);
 }
 
-TEST(SyntheticSpeech, SentencePausesFoundWithin50ms) {
+TEST(AccentsOnSyntheticSpeech, SentencePausesFoundWithin50ms) {
   double worst = 0, total = 0;
   int count = 0;
   for (const char* text : kTexts)
@@ -177,7 +177,7 @@ TEST(SyntheticSpeech, SentencePausesFoundWithin50ms) {
   EXPECT_EQ(count, 3 * (6 + 3));  // three voices, six and three sentence breaks
 }
 
-TEST(SyntheticSpeech, VowelsAreVoicedAndVoicelessFricativesAreNot) {
+TEST(AccentsOnSyntheticSpeech, VowelsAreVoicedAndVoicelessFricativesAreNot) {
   Speech speech = test::synthesise(kTexts[0]);
   Analysis a = analyse(speech.audio, 25);
   int vowels = 0, voiced_vowels = 0, fricatives = 0, voiced_fricatives = 0;
@@ -196,7 +196,7 @@ TEST(SyntheticSpeech, VowelsAreVoicedAndVoicelessFricativesAreNot) {
   EXPECT_LE(voiced_fricatives, 0.25 * fricatives);
 }
 
-TEST(SyntheticSpeech, AccentsDoNotDependOnLevel) {
+TEST(AccentsOnSyntheticSpeech, AccentsDoNotDependOnLevel) {
   Speech speech = test::synthesise(kTexts[0]);
   Analysis loud = analyse(speech.audio, 25);
   for (float& x : speech.audio.samples) x *= 0.02f;  // -34 dB
@@ -209,7 +209,7 @@ TEST(SyntheticSpeech, AccentsDoNotDependOnLevel) {
   EXPECT_EQ(loud.pauses.size(), quiet.pauses.size());
 }
 
-TEST(SyntheticSpeech, LeadingSilenceDelaysAccentsAndIsAPause) {
+TEST(AccentsOnSyntheticSpeech, LeadingSilenceDelaysAccentsAndIsAPause) {
   Speech speech = test::synthesise(kTexts[1]);
   Analysis plain = analyse(speech.audio, 25);
   const double lead_s = 0.8;
@@ -224,7 +224,7 @@ TEST(SyntheticSpeech, LeadingSilenceDelaysAccentsAndIsAPause) {
   EXPECT_NEAR(shifted.pauses[0].end_s, lead_s, kTolerance_s);
 }
 
-TEST(SyntheticSpeech, AccentsSurviveNoiseAt20dB) {
+TEST(AccentsOnSyntheticSpeech, AccentsSurviveNoiseAt20dB) {
   Speech speech = test::synthesise(kTexts[0]);
   double power = 0;
   for (float x : speech.audio.samples) power += x * x;
@@ -237,7 +237,7 @@ TEST(SyntheticSpeech, AccentsSurviveNoiseAt20dB) {
   EXPECT_LE(s.accents - s.hits, 0.15 * s.accents);
 }
 
-TEST(SyntheticSpeech, FramesFollowTheFrameRate) {
+TEST(AccentsOnSyntheticSpeech, FramesFollowTheFrameRate) {
   Speech speech = test::synthesise(kTexts[0]);
   Analysis at25 = analyse(speech.audio, 25);
   for (double fps : {24.0, 30.0}) {
@@ -254,7 +254,7 @@ TEST(SyntheticSpeech, FramesFollowTheFrameRate) {
   }
 }
 
-TEST(SyntheticSpeech, OpeningIsWideOnVowelsAndShutOnBilabialsAndPauses) {
+TEST(AccentsOnSyntheticSpeech, OpeningIsWideOnVowelsAndShutOnBilabialsAndPauses) {
   Speech speech = test::synthesise(kTexts[0]);
   const double fps = 25;
   Analysis a = analyse(speech.audio, fps);
@@ -274,7 +274,7 @@ TEST(SyntheticSpeech, OpeningIsWideOnVowelsAndShutOnBilabialsAndPauses) {
       EXPECT_LT(openingAt(t), 0.05);
 }
 
-TEST(Analyse, RefusesMeaninglessArguments) {
+TEST(AnalyseArguments, RefusesMeaninglessArguments) {
   Audio tone{std::vector<float>(16000, 0.1f), 16000};
   EXPECT_THROW(analyse(tone, 0), std::invalid_argument);
   EXPECT_THROW(analyse(Audio{{}, 16000}, 25), std::invalid_argument);
@@ -284,7 +284,7 @@ TEST(Analyse, RefusesMeaninglessArguments) {
   EXPECT_THROW(analyse(tone, 25, empty_band), std::invalid_argument);
 }
 
-TEST(SyntheticSpeech, AnalysisIsDeterministic) {
+TEST(AccentsOnSyntheticSpeech, AnalysisIsDeterministic) {
   Speech speech = test::synthesise(kTexts[1]);
   EXPECT_EQ(analysisJson(analyse(speech.audio, 25)), analysisJson(analyse(speech.audio, 25)));
 }

@@ -67,7 +67,7 @@ bool readsSanelyOrRefuses(const std::string& path, const ReadOptions& options = 
   return true;
 }
 
-TEST(CorruptFiles, ReadSanelyOrFailCleanly) {
+TEST(CorruptAudioFiles, ReadSanelyOrFailCleanly) {
   TempFolder temp("corrupt");
   std::vector<float> bursts = sine(220, 16000, 0.6, 0.5);
   for (size_t i = 0; i < bursts.size(); ++i)
@@ -97,7 +97,7 @@ TEST(CorruptFiles, ReadSanelyOrFailCleanly) {
   EXPECT_GT(read, 0);
 }
 
-TEST(CorruptFiles, RandomBytesAsAudioOrRawPcm) {
+TEST(CorruptAudioFiles, RandomBytesAsAudioOrRawPcm) {
   TempFolder temp("random_bytes");
   std::mt19937 random(99);
   ReadOptions raw;

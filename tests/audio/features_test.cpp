@@ -23,7 +23,7 @@ double meanOver(const std::vector<float>& v, const Features& f, double from_s, d
   return sum / n;
 }
 
-TEST(Features, FramesEveryHop) {
+TEST(AudioFeatures, FramesEveryHop) {
   Features f = shortTimeFeatures({std::vector<float>(16000, 0.0f), kRate}, {});
   EXPECT_DOUBLE_EQ(f.hop_s, 0.01);
   EXPECT_EQ(f.size(), 101u);  // centres at 0, 10, ..., 1000 ms
@@ -32,7 +32,7 @@ TEST(Features, FramesEveryHop) {
   EXPECT_EQ(f.periodicity.size(), f.size());
 }
 
-TEST(Features, BandLevelsOfSines) {
+TEST(AudioFeatures, BandLevelsOfSines) {
   // A full-scale sine has mean power 1/2: -3 dB.
   Features low = shortTimeFeatures({sine(1000, kRate, 1.0, 1.0), kRate}, {});
   EXPECT_NEAR(meanOver(low.speech_db, low, 0.2, 0.8), -3.0, 0.3);
@@ -43,7 +43,7 @@ TEST(Features, BandLevelsOfSines) {
   EXPECT_LT(meanOver(high.vowel_db, high, 0.2, 0.8), -70.0);
 }
 
-TEST(Features, PeriodicityHighForAVoiceLikeBuzzLowForNoise) {
+TEST(AudioFeatures, PeriodicityHighForAVoiceLikeBuzzLowForNoise) {
   std::vector<float> buzz(16000, 0.0f);
   for (int k = 1; k <= 25; ++k) {  // 120 Hz and harmonics, falling 6 dB an octave
     std::vector<float> h = sine(120.0 * k, kRate, 1.0, 0.3 / k);
@@ -60,7 +60,7 @@ TEST(Features, PeriodicityHighForAVoiceLikeBuzzLowForNoise) {
   EXPECT_LT(meanOver(unvoiced.periodicity, unvoiced, 0.1, 0.9), 0.35);
 }
 
-TEST(Features, FluxPeaksAtAnOnset) {
+TEST(AudioFeatures, FluxPeaksAtAnOnset) {
   std::vector<float> x(16000, 0.0f);
   std::vector<float> tone = sine(800, kRate, 0.5, 0.5);
   std::copy(tone.begin(), tone.end(), x.begin() + 8000);  // starts at 0.5 s

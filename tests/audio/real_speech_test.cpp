@@ -53,7 +53,7 @@ void expectAccentsMatchSyllables(const Recording& r) {
           << "accent at " << accent.time_s << " s inside pause " << p.start_s << "-" << p.end_s;
 }
 
-TEST(RealSpeech, PocketsphinxRecordingsHaveAboutOneAccentPerSyllable) {
+TEST(AccentsOnRealSpeech, PocketsphinxRecordingsHaveAboutOneAccentPerSyllable) {
   if (!fs::exists(kPocketsphinx))
     GTEST_SKIP() << kPocketsphinx << " absent (pocketsphinx-testdata)";
   std::vector<Recording> all = transcribed(kPocketsphinx / "cards", "cards.transcription");
@@ -64,7 +64,7 @@ TEST(RealSpeech, PocketsphinxRecordingsHaveAboutOneAccentPerSyllable) {
   for (const Recording& r : all) expectAccentsMatchSyllables(r);
 }
 
-TEST(RealSpeech, GridClipsHaveAboutOneAccentPerSyllable) {
+TEST(AccentsOnRealSpeech, GridClipsHaveAboutOneAccentPerSyllable) {
   const fs::path grid = fs::path(PHONOSCOPE_SHARED_DIR) / "corpora" / "grid";
   if (!fs::exists(grid)) GTEST_SKIP() << grid << " absent";
   const std::vector<std::pair<std::string, std::string>> clips = {

@@ -32,7 +32,7 @@ std::vector<std::vector<std::string>> rows(const std::string& tsv) {
   return out;
 }
 
-TEST(Writers, JsonHoldsTheAnalysis) {
+TEST(AnalysisWriters, JsonHoldsTheAnalysis) {
   nlohmann::json j = nlohmann::json::parse(analysisJson(sample()));
   EXPECT_EQ(j["fps"], 25.0);
   EXPECT_EQ(j["duration_s"], 1.0);
@@ -48,14 +48,14 @@ TEST(Writers, JsonHoldsTheAnalysis) {
   EXPECT_EQ(j["opening"][7], 0.9);
 }
 
-TEST(Writers, TsvHasOneRowPerAccent) {
+TEST(AnalysisWriters, TsvHasOneRowPerAccent) {
   auto r = rows(analysisTsv(sample()));
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(r[0], (std::vector<std::string>{"time_s", "frame", "strength", "onset_s"}));
   EXPECT_EQ(r[2], (std::vector<std::string>{"0.6100", "15", "0.500", "0.5200"}));
 }
 
-TEST(Writers, ExposureSheetHasOneRowPerFrameWithMarks) {
+TEST(AnalysisWriters, ExposureSheetHasOneRowPerFrameWithMarks) {
   auto r = rows(exposureSheet(sample()));
   ASSERT_EQ(r.size(), 26u);  // header + 25 frames
   EXPECT_EQ(r[0],
