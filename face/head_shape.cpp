@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace phonoscope::face {
 
@@ -73,6 +76,11 @@ double nose(const V& q) {
 }  // namespace
 
 HeadShape::HeadShape(const HeadProportions& proportions) : p_(proportions) {
+  for (auto [name, value] : {std::pair<const char*, double>{"face_width", p_.face_width},
+                             {"face_length", p_.face_length}, {"nose_size", p_.nose_size}})
+    if (!(value >= 0.75 && value <= 1.3))
+      throw std::runtime_error(std::string("head: ") + name + " = " + std::to_string(value) +
+                               " is outside 0.75..1.3");
   const std::map<std::string, V> canonical = {
       {"mouth_corner_l", {25, 0, -7}}, {"mouth_corner_r", {-25, 0, -7}},
       {"upper_lip", {0, 8, 0}},        {"lower_lip", {0, -10, -1}},

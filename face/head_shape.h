@@ -11,7 +11,7 @@
 
 namespace phonoscope::face {
 
-// Proportions of a head, as scales of the SPEC 10 adult.
+// Proportions of a head, as scales of the SPEC 10 adult (each 0.75..1.3).
 struct HeadProportions {
   double face_width = 1.0;   // across: cheekbones 135, jaw angles 105, pupils 63, mouth 50
   double face_length = 1.0;  // up and down: nasion to chin 120, nose base to lip line 20
@@ -20,7 +20,7 @@ struct HeadProportions {
 
 class HeadShape {
  public:
-  explicit HeadShape(const HeadProportions& proportions);
+  explicit HeadShape(const HeadProportions& proportions);  // throws on a scale out of range
 
   // Signed distance (mm, approximate, never more than the true distance by much): negative
   // inside the skin.

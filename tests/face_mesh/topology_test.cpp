@@ -47,6 +47,18 @@ TEST(SecondTopology, IsAnotherGridAndShape) {
   EXPECT_NEAR((rig.lips.control[rig.corner_l] - rig.lips.control[rig.corner_r]).norm(), 50 * 1.08, 0.5);
 }
 
+TEST(HeadOptions, RejectsOutOfRange) {
+  HeadOptions o = otherOptions();
+  o.mouth_ring_samples = 2;
+  EXPECT_THROW(makeFace(o), std::runtime_error);
+  o = otherOptions();
+  o.face_row_step_deg = 0;
+  EXPECT_THROW(makeFace(o), std::runtime_error);
+  o = otherOptions();
+  o.proportions.nose_size = 2;
+  EXPECT_THROW(makeFace(o), std::runtime_error);
+}
+
 TEST(SecondTopology, SeamClosedAtRestAndForRandomTensions) {
   for (int n : {4, 6, 8, 16}) {
     PoseOptions options;
