@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 
 namespace phonoscope::face::test {
 namespace {
@@ -20,6 +22,9 @@ void expectClosed(const TriangleMesh& mesh, const std::string& what) {
   EXPECT_EQ(c.non_manifold, 0) << what;
   EXPECT_EQ(c.repeated_directed, 0) << what;
   EXPECT_EQ(c.degenerate, 0) << what;
+  std::vector<bool> used(mesh.positions.size(), false);
+  for (const auto& t : mesh.triangles) used[t.x] = used[t.y] = used[t.z] = true;
+  EXPECT_EQ(std::count(used.begin(), used.end(), false), 0) << what << ": unused vertices";
 }
 
 TEST(Seam, ClosedAtRestAtEveryTessellation) {
