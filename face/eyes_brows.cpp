@@ -52,7 +52,7 @@ TriangleMesh buildBrows(const Skin& skin) {
     const int ring = 2 * (across - 1);  // top across, then back under
     for (int s = 0; s < stations; ++s) {
       float t = float(s) / (stations - 1);                      // inner to outer end
-      float x = c.x + side * (-16.f + 32.f * t);
+      float x = c.x + side * (-16.f + 31.f * t);
       float mid = c.y + 14.5f + 3.5f * std::sin(float(M_PI) * 0.9f * t) - 1.5f * t;
       float half = 2.9f * (1 - 0.55f * t) * std::sqrt(std::sin(float(M_PI) * (0.08f + 0.88f * t)));
       for (int k = 0; k < ring; ++k) {
@@ -62,7 +62,7 @@ TriangleMesh buildBrows(const Skin& skin) {
         auto hit = frontalHit(skin.mesh, candidates, x, y);
         if (!hit) throw std::runtime_error("head: no skin under the brow");
         bool edge = a == 0 || a == across - 1;
-        float lift = edge ? 0.15f : (top ? 0.7f : -0.4f);
+        float lift = edge ? 0.2f : (top ? 1.0f : -0.4f);
         brows.positions.push_back(hit->point + hit->normal * lift);
         brows.materials.push_back(Material::Brow);
       }

@@ -134,10 +134,11 @@ double HeadShape::distance(const V& p) const {
     d = smin(d, ellipsoid(p, eye, {15.8, 13.4, 13.4}), 3);           // eyelids
   }
   for (double s : {-1.0, 1.0}) {
-    V ear{s * 72, 53, -100};
-    double e = turnedEllipsoid(q, ear, {8, 30, 17}, s * -15, -10);
-    e = smax(e, -ellipsoid(q, ear + V{s * 7, -5, 2}, {4, 10, 7}), 3);  // concha
-    d = smin(d, e * scale, 5);
+    V ear{s * 71, 53, -100};
+    double e = turnedEllipsoid(q, ear, {7.5, 29, 16}, s * -10, -10);           // auricle
+    e = smin(e, ellipsoid(q, ear + V{s * 1.5, -22, 3}, {6, 9, 8}), 6);       // lobe
+    e = smax(e, -ellipsoid(q, ear + V{s * 7.5, -4, 2}, {4, 10, 7.5}), 4);    // concha
+    d = smin(d, e * scale, 8);
   }
   d = smax(d, -ellipsoid(q, {0, 75.5, 1.5}, {10, 4.5, 6}) * scale, 4);  // nasion
   const double n = p_.nose_size;
