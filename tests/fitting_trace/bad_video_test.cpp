@@ -82,6 +82,12 @@ TEST(BadVideo, FramesWithoutAFaceAreSkippedNeverInvented) {
   fs::path path = temp("gap.avi");
   writeVideo(path, frames);
   fit::Trace trace = fit::traceVideo(path.string(), grid::model());
+  try {  // the written video has no sound: no accents to key at
+    fit::videoAccentFrames(path.string(), 25);
+    ADD_FAILURE() << "accents from a silent video";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": no sound track to find accents in", 0), 0u) << e.what();
+  }
   fs::remove(path);
   EXPECT_EQ(fit::frameRanges(fit::framesWithoutFace(trace)), "10-14");
   EXPECT_TRUE(trace.frames[15].detected);  // found again by a fresh detection

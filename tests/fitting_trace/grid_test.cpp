@@ -10,10 +10,10 @@ namespace fit = phonoscope::fitting;
 
 namespace {
 
-const char* kClips[] = {"bbaf2n", "lbax4n", "pwij3p", "sbwe5n", "swiz3n"};
+const std::vector<const char*> kClips = {"bbaf2n", "lbax4n", "pwij3p", "sbwe5n", "swiz3n"};
 
 struct Annotation {
-  const char* clip;
+  std::string clip;
   const char* what;
   std::vector<int> frames;
 };
@@ -48,58 +48,51 @@ double relativeOpening(const fit::Trace& trace, int frame) {
 
 }  // namespace
 
-TEST(GridTrace, AFaceOnEveryFrame) {
+// One clip per test process (ctest runs each test on its own): traced once, then checked.
+class GridClip : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GridClip, FaceLipsJitterAndKeysAtAccents) {
   SKIP_WITHOUT_GRID();
-  for (const char* name : kClips) {
-    const fit::Trace& trace = grid::trace(name);
-    EXPECT_EQ(trace.frames.size(), 75u) << name;
-    EXPECT_EQ(trace.image_width, 360);
-    EXPECT_EQ(trace.image_height, 288);
-    EXPECT_DOUBLE_EQ(trace.fps, 25);
-    EXPECT_TRUE(fit::framesWithoutFace(trace).empty()) << name << ": " << fit::frameRanges(fit::framesWithoutFace(trace));
+  const std::string name = GetParam();
+  const fit::Trace& trace = grid::trace(name);
+
+  // A face on every frame.
+  EXPECT_EQ(trace.frames.size(), 75u);
+  EXPECT_EQ(trace.image_width, 360);
+  EXPECT_EQ(trace.image_height, 288);
+  EXPECT_DOUBLE_EQ(trace.fps, 25);
+  EXPECT_TRUE(fit::framesWithoutFace(trace).empty()) << fit::frameRanges(fit::framesWithoutFace(trace));
+
+  // Closed lips near zero: dlib's inner contour of pressed lips stays a pixel or two
+  // apart (about 3 % of the mouth width); the open vowels here are 15-30 %.
+  for (const Annotation& a : kClosed) {
+    if (a.clip != name) continue;
+    for (int f : a.frames) EXPECT_LT(std::abs(relativeOpening(trace, f)), 0.09) << a.what << ", frame " << f;
   }
+  for (const Annotation& a : kOpen) {
+    if (a.clip != name) continue;
+    for (int f : a.frames) EXPECT_GT(relativeOpening(trace, f), 0.15) << a.what << ", frame " << f;
+  }
+
+  // A still mouth (the final silence): RMS frame-to-frame movement of the lip points.
+  double sum = 0;
+  int n = 0;
+  for (int t = 67; t < 74; ++t)
+    for (int i = 48; i < 68; ++i, ++n) sum += (trace.frames[t + 1].points[i] - trace.frames[t].points[i]).squaredNorm();
+  EXPECT_LT(std::sqrt(sum / n), 0.5) << "pixels of jitter";
+
+  // Keys at the sound track's accents: one every 3 to 8 frames, one near each accent.
+  std::vector<int> accents = fit::videoAccentFrames(grid::clip(name), trace.fps);
+  EXPECT_GE(accents.size(), 3u);
+  std::vector<int> keys = fit::keysAtAccents(accents, fit::innerOpenings(trace));
+  double spacing = double(trace.frames.size()) / keys.size();
+  EXPECT_GE(spacing, 3.0);
+  EXPECT_LE(spacing, 8.0);
+  for (int a : accents)
+    EXPECT_TRUE(std::any_of(keys.begin(), keys.end(), [&](int k) { return std::abs(k - a) <= 2; })) << "accent " << a;
 }
 
-TEST(GridTrace, InnerLipsMeetOnClosedFramesAndPartOnOpenVowels) {
-  SKIP_WITHOUT_GRID();
-  // Near zero: dlib's inner contour of pressed lips stays a pixel or two apart (about
-  // 3 % of the mouth width); open vowels here are 15-30 %.
-  for (const Annotation& a : kClosed)
-    for (int f : a.frames)
-      EXPECT_LT(std::abs(relativeOpening(grid::trace(a.clip), f)), 0.09) << a.clip << " " << a.what << " frame " << f;
-  for (const Annotation& a : kOpen)
-    for (int f : a.frames)
-      EXPECT_GT(relativeOpening(grid::trace(a.clip), f), 0.15) << a.clip << " " << a.what << " frame " << f;
-}
-
-TEST(GridTrace, StillMouthJitterIsWellUnderAPixel) {
-  SKIP_WITHOUT_GRID();
-  // The final silence: RMS frame-to-frame movement of the lip points.
-  for (const char* name : kClips) {
-    const fit::Trace& trace = grid::trace(name);
-    double sum = 0;
-    int n = 0;
-    for (int t = 67; t < 74; ++t)
-      for (int i = 48; i < 68; ++i, ++n) sum += (trace.frames[t + 1].points[i] - trace.frames[t].points[i]).squaredNorm();
-    EXPECT_LT(std::sqrt(sum / n), 0.5) << name;
-  }
-}
-
-TEST(GridTrace, KeysAtAccentsComeEveryThreeToEightFrames) {
-  SKIP_WITHOUT_GRID();
-  for (const char* name : kClips) {
-    const fit::Trace& trace = grid::trace(name);
-    std::vector<int> accents = fit::videoAccentFrames(grid::clip(name), trace.fps);
-    EXPECT_GE(accents.size(), 3u) << name;
-    std::vector<int> keys = fit::keysAtAccents(accents, fit::innerOpenings(trace));
-    double spacing = double(trace.frames.size()) / keys.size();
-    EXPECT_GE(spacing, 3.0) << name;
-    EXPECT_LE(spacing, 8.0) << name;
-    for (int a : accents)  // each accent has a key within two frames
-      EXPECT_TRUE(std::any_of(keys.begin(), keys.end(), [&](int k) { return std::abs(k - a) <= 2; }))
-          << name << " accent " << a;
-  }
-}
+INSTANTIATE_TEST_SUITE_P(Grid, GridClip, ::testing::ValuesIn(kClips));
 
 TEST(GridTrace, SameVideoSamePoints) {
   SKIP_WITHOUT_GRID();
