@@ -2,6 +2,7 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 
 #include <glm/geometric.hpp>
 
@@ -12,6 +13,12 @@ namespace phonoscope::face {
 
 namespace {
 using OMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+// OpenMesh reports on standard output; errors here are thrown as messages instead.
+void silenceOpenMesh() {
+  omout().disable();
+  omlog().disable();
+}
 
 // Vertex colours that stand for the materials in PLY files.
 constexpr unsigned char kMaterialColour[kMaterialCount][3] = {
@@ -52,6 +59,7 @@ void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi) {
 }
 
 void writeMesh(const TriangleMesh& mesh, const std::string& path) {
+  silenceOpenMesh();
   OMesh om;
   om.request_vertex_colors();
   std::vector<OMesh::VertexHandle> v;
@@ -70,6 +78,7 @@ void writeMesh(const TriangleMesh& mesh, const std::string& path) {
 
 TriangleMesh readMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": mesh file not found");
+  silenceOpenMesh();
   OMesh om;
   om.request_vertex_colors();
   OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexColor;

@@ -50,7 +50,7 @@ Pose expressionPose(const std::string& name) {
   } else if (name == "disgust") {
     both(p, "levator_labii", 0.9);
     both(p, "corrugator", 0.3);
-    p["depressor_labii"] = 0.4;
+    both(p, "depressor_labii", 0.4);
     p["mentalis"] = 0.5;
   } else {
     throw std::runtime_error("unknown expression '" + name +

@@ -203,3 +203,16 @@ TEST(MouthModel, RejectsUnknownAndOutOfRangeParameters) {
   EXPECT_THROW(measure({{"jaw", -0.1}}), std::runtime_error);
   EXPECT_THROW(measure({{"jaw", std::nan("")}}), std::runtime_error);
 }
+
+TEST(MouthModel, EveryExpressionIsAValidPoseOfTheDefaultRig) {
+  for (const std::string& name : expressionNames()) {
+    Pose pose = expressionPose(name);
+    EXPECT_FALSE(pose.empty()) << name;
+    EXPECT_NO_THROW(parameterVector(model().rig(), pose)) << name;
+  }
+  // Happy raises the corners, sad lowers them (thesis 4.6).
+  double rest = point(measure({}), "corner_l").y();
+  EXPECT_GT(point(measure(expressionPose("happy")), "corner_l").y(), rest + 2);
+  EXPECT_LT(point(measure(expressionPose("sad")), "corner_l").y(), rest - 2);
+  EXPECT_THROW(expressionPose("bored"), std::runtime_error);
+}
