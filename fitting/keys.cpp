@@ -136,11 +136,12 @@ void validateKeys(const KeySet& set, const std::string& origin) {
 namespace {
 
 // Values are written rounded to 1/1000 (pixel or mm) and times to the microsecond.
-double rounded(double v, double step) { return std::round(v / step) * step; }
+// Dividing by a whole number gives the double nearest the decimal, which prints short.
+double rounded(double v, double per_unit) { return std::round(v * per_unit) / per_unit; }
 
 json pointsJson(const NamedPoints& points) {
   json out = json::object();
-  for (const auto& [name, p] : points) out[name] = {rounded(p.x(), 1e-3), rounded(p.y(), 1e-3)};
+  for (const auto& [name, p] : points) out[name] = {rounded(p.x(), 1e3), rounded(p.y(), 1e3)};
   return out;
 }
 
@@ -161,11 +162,11 @@ json keysToJson(const KeySet& set) {
   if (!set.source.empty()) j["source"] = set.source;
   json keys = json::array();
   for (const MouthKey& key : set.keys) {
-    json k = {{"frame", key.frame}, {"time_s", rounded(key.time_s, 1e-6)}};
+    json k = {{"frame", key.frame}, {"time_s", rounded(key.time_s, 1e6)}};
     if (!key.points.empty()) k["points"] = pointsJson(withoutDerivedAliases(key.points));
     if (!key.reference.empty()) k["reference"] = pointsJson(key.reference);
-    if (key.width) k["width"] = rounded(*key.width, 1e-3);
-    if (key.height) k["height"] = rounded(*key.height, 1e-3);
+    if (key.width) k["width"] = rounded(*key.width, 1e3);
+    if (key.height) k["height"] = rounded(*key.height, 1e3);
     keys.push_back(std::move(k));
   }
   j["keys"] = std::move(keys);

@@ -169,7 +169,7 @@ KeySet keysFromCsv(const std::string& text, const std::string& origin, const Csv
 
 std::string keysCsvText(const KeySet& set) {
   validateKeys(set, set.source.empty() ? "keys" : set.source);
-  auto number = [](double v, double step) { return nlohmann::json(std::round(v / step) * step).dump(); };
+  auto number = [](double v, double per_unit) { return nlohmann::json(std::round(v * per_unit) / per_unit).dump(); };
   std::set<std::string, decltype(&naturalLess)> point_names(&naturalLess), ref_names(&naturalLess);
   bool width = false, height = false;
   for (const MouthKey& key : set.keys) {
@@ -191,14 +191,14 @@ std::string keysCsvText(const KeySet& set) {
     for (const std::string& n : *names) out << "," << n << "_x," << n << "_y";
   out << "\n";
   for (const MouthKey& key : set.keys) {
-    out << key.frame << "," << number(key.time_s, 1e-6);
-    if (width) out << "," << (key.width ? number(*key.width, 1e-3) : "");
-    if (height) out << "," << (key.height ? number(*key.height, 1e-3) : "");
+    out << key.frame << "," << number(key.time_s, 1e6);
+    if (width) out << "," << (key.width ? number(*key.width, 1e3) : "");
+    if (height) out << "," << (key.height ? number(*key.height, 1e3) : "");
     for (auto [names, group] : {std::pair{&point_names, &key.points}, std::pair{&ref_names, &key.reference}})
       for (const std::string& n : *names) {
         auto it = group->find(n);
         if (it == group->end()) out << ",,";
-        else out << "," << number(it->second.x(), 1e-3) << "," << number(it->second.y(), 1e-3);
+        else out << "," << number(it->second.x(), 1e3) << "," << number(it->second.y(), 1e3);
       }
     out << "\n";
   }
