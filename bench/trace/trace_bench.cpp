@@ -1,16 +1,24 @@
 // Tracing speed: a whole GRID clip (360x288, 25 fps) read, detected, tracked and
-// stabilised per iteration. Reports frames per second (items_per_second), the ratio to
-// the video's own 25 fps (realtime_factor) and the share of frames that needed a fresh
-// detection on the whole frame.
+// stabilised per iteration. Reports frames per second (fps, wall clock), the ratio to
+// the video's own 25 fps (realtime_factor), the CPU time of all threads per frame and
+// the share of frames that needed a fresh detection on the whole frame.
 #include "fitting/trace.h"
 
 #include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
 
 #include <filesystem>
 
 namespace fit = phonoscope::fitting;
 
 namespace {
+
+double processCpuSeconds() {  // all threads
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+}
 
 const fit::LandmarkModel& model() {
   static const fit::LandmarkModel m;
@@ -27,6 +35,7 @@ void traceClip(benchmark::State& state, const char* name, int samples) {
   options.predict_samples = samples;
   model();
   int64_t frames = 0, fresh = 0;
+  double cpu_start = processCpuSeconds();
   for (auto _ : state) {
     fit::Trace trace = fit::traceVideo(path, model(), options);
     frames += int64_t(trace.frames.size());
@@ -37,6 +46,8 @@ void traceClip(benchmark::State& state, const char* name, int samples) {
   state.counters["fps"] = benchmark::Counter(double(frames), benchmark::Counter::kIsRate);
   state.counters["realtime_factor"] = benchmark::Counter(double(frames) / 25.0, benchmark::Counter::kIsRate);
   state.counters["fresh_detection_share"] = double(fresh) / double(frames);
+  // CPU time of all threads per frame: what the speed is on an otherwise idle machine.
+  state.counters["cpu_ms_per_frame"] = 1e3 * (processCpuSeconds() - cpu_start) / double(frames);
 }
 
 }  // namespace
