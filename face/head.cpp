@@ -100,7 +100,6 @@ class GridBuilder {
   std::vector<bool> pinned_;
   std::vector<V> target_;                  // pinned vertices' positions
   std::vector<double> jaw_target_, protrusion_target_;
-  std::vector<Slit> slits_;
 };
 
 void GridBuilder::layOutColumns(double theta_r, double theta_l) {
@@ -374,7 +373,6 @@ Skin GridBuilder::build() {
   };
   auto openSlit = [&](const Slit& s) {
     for (int c = s.first + 1; c < s.last; ++c) below_[{s.row, c}] = addVertex(s.row, c);
-    slits_.push_back(s);
   };
 
   // The mouth slit: upper copies on the upper lip boundary, lower copies on the lower.
@@ -398,7 +396,6 @@ Skin GridBuilder::build() {
   std::vector<std::pair<int, int>> lo = {{mouthRow - 9, mouth.first - 8}},
                                    hi = {{mouthRow + 9, mouth.last + 8}};
   const char* names[2] = {"eye_l", "eye_r"};
-  std::vector<std::pair<Slit, Almond>> eyes;
   for (int e = 0; e < 2; ++e) {
     Almond almond{shape_.landmarks().at(names[e]), e == 0 ? 1.0 : -1.0};
     Angles in = anglesAt(almond.margin(0, true)), out = anglesAt(almond.margin(1, true));
