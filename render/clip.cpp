@@ -173,6 +173,11 @@ class FrameWriter {
   fs::path lastFile_;
 };
 
+bool sameMesh(const face::TriangleMesh& a, const face::TriangleMesh& b) {
+  return a.positions == b.positions && a.normals == b.normals && a.materials == b.materials &&
+         a.triangles == b.triangles;
+}
+
 // Output frame j shows source frame floor(j * speed): held 1/speed times at speed < 1.
 int sourceOf(int outputFrame, double speed) { return int(std::floor(outputFrame * speed + 1e-9)); }
 
@@ -217,13 +222,21 @@ void writeClip(const FrameSource& source, const ClipOptions& options, const std:
     writer.push(std::move(job));
     if (options.progress) options.progress(double(done) / frames.output);
   };
+  face::TriangleMesh previous;
   for (int j = 0; j < frames.output;) {
     int s = sourceOf(j, options.speed);
     int end = j + 1;
     while (end < frames.output && sourceOf(end, options.speed) == s) ++end;
-    if (renderer.pending() == 2) collectOne();
-    renderer.submit(source(std::min(s, lastSource)));
-    repeats.push_back(end - j);
+    face::TriangleMesh mesh = source(std::min(s, lastSource));
+    // A held pose (the same mesh again) is drawn once: the frame in flight is repeated.
+    if (!repeats.empty() && sameMesh(mesh, previous)) {
+      repeats.back() += end - j;
+    } else {
+      if (renderer.pending() == 2) collectOne();
+      renderer.submit(mesh);
+      repeats.push_back(end - j);
+      previous = std::move(mesh);
+    }
     j = end;
   }
   while (renderer.pending() > 0) collectOne();

@@ -1,6 +1,5 @@
 #include "render/context.h"
 
-#include <cstdio>
 #include <stdexcept>
 
 namespace phonoscope::render {

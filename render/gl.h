@@ -13,17 +13,15 @@ namespace phonoscope::render::gl {
   X(GETERROR, GetError)                                                               \
   X(GETINTEGERV, GetIntegerv)                                                         \
   X(VIEWPORT, Viewport)                                                               \
-  X(SCISSOR, Scissor)                                                                 \
   X(CLEARCOLOR, ClearColor)                                                           \
   X(CLEAR, Clear)                                                                     \
   X(ENABLE, Enable)                                                                   \
   X(DISABLE, Disable)                                                                 \
   X(DEPTHFUNC, DepthFunc)                                                             \
   X(FRONTFACE, FrontFace)                                                             \
-  X(CULLFACE, CullFace)                                                             \
+  X(CULLFACE, CullFace)                                                               \
   X(PIXELSTOREI, PixelStorei)                                                         \
   X(READPIXELS, ReadPixels)                                                           \
-  X(FINISH, Finish)                                                                   \
   X(FLUSH, Flush)                                                                     \
   X(GENFRAMEBUFFERS, GenFramebuffers)                                                 \
   X(DELETEFRAMEBUFFERS, DeleteFramebuffers)                                           \
@@ -58,17 +56,14 @@ namespace phonoscope::render::gl {
   X(CREATEPROGRAM, CreateProgram)                                                     \
   X(DELETEPROGRAM, DeleteProgram)                                                     \
   X(ATTACHSHADER, AttachShader)                                                       \
-  X(BINDATTRIBLOCATION, BindAttribLocation)                                           \
   X(LINKPROGRAM, LinkProgram)                                                         \
   X(GETPROGRAMIV, GetProgramiv)                                                       \
   X(GETPROGRAMINFOLOG, GetProgramInfoLog)                                             \
   X(USEPROGRAM, UseProgram)                                                           \
   X(GETUNIFORMLOCATION, GetUniformLocation)                                           \
   X(UNIFORMMATRIX4FV, UniformMatrix4fv)                                               \
-  X(UNIFORMMATRIX3FV, UniformMatrix3fv)                                               \
-  X(UNIFORM3FV, Uniform3fv)                                                           \
   X(UNIFORM4FV, Uniform4fv)                                                           \
-  X(UNIFORM1FV, Uniform1fv)                                                             \
+  X(UNIFORM1FV, Uniform1fv)                                                           \
   X(DRAWELEMENTS, DrawElements)
 
 struct Functions {

@@ -76,6 +76,22 @@ TEST(RenderCommand, ClipWithSoundOnAMachineWithNoDisplay) {
   EXPECT_EQ(strays(folder, {"tracks.json", "clip.mp4"}), std::vector<std::string>{});
 }
 
+// The lip-reading options: half speed with the sound stretched, and a caption.
+TEST(RenderCommand, SlowMotionWithStretchedSoundAndCaption) {
+  fs::path folder = freshFolder("cli_slow");
+  std::string tracks = openingTracks(folder);
+  std::string wav = test::sineWav("cli_slow.wav", 0.4);
+  fs::path out = folder / "slow.mp4";
+  CliRun r = runCli("render " + tracks + " --audio " + wav +
+                    " --speed 0.5 --slow-sound --caption 'a e i' --view mouth --size 96x72 -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  test::StreamInfo video, audio;
+  test::probe(out.string(), video, audio);
+  EXPECT_EQ(video.frames, 20);  // ceil(0.4 s * 25 fps / 0.5)
+  ASSERT_TRUE(audio.present);
+  EXPECT_NEAR(audio.duration_s, 0.8, 0.04);
+}
+
 TEST(RenderCommand, PngFramesFromSpeechMapTracksAtAnotherRate) {
   fs::path folder = freshFolder("cli_frames");
   fs::path tracks = folder / "tracks.json";

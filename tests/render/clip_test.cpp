@@ -138,6 +138,24 @@ TEST(Clip, SlowMotionHoldsFramesAndStretchesTheSoundOnlyWhenAsked) {
   EXPECT_NEAR(a.duration_s, 1.6, 0.05);
 }
 
+// A held pose gives the same mesh: drawn once, written for every frame it is held.
+TEST(Clip, HeldPosesKeepTheirFramesInOrder) {
+  fs::path folder = freshFolder("clip_held");
+  ClipOptions o = smallClip();
+  o.frame_count = 7;
+  o.format = ClipFormat::PngFrames;
+  FrameSource ball = movingBall(7);
+  FrameSource held = [&](int i) { return ball(i < 3 ? 0 : i == 5 ? 4 : i); };  // 0 0 0 3 4 4 6
+  writeClip(held, o, folder.string());
+  Renderer renderer(o.render);
+  for (int i = 0; i < 7; ++i) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.png", i);
+    EXPECT_LT(test::meanDifference(readPng((folder / name).string()), renderer.render(held(i))), 0.01) << name;
+  }
+  EXPECT_FALSE(fs::exists(folder / "000007.png"));
+}
+
 TEST(Clip, CaptionIsBurnedIntoEveryFrame) {
   fs::path plain = freshFolder("clip_plain"), captioned = freshFolder("clip_caption");
   ClipOptions o = smallClip();
