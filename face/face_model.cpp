@@ -69,6 +69,7 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   out.materials = lips.mesh.materials;
   out.triangles = lips.mesh.triangles;
   posed.lips = {0, unsigned(out.positions.size()), 0, out.triangles.size()};
+  posed.lip_ring = lips.outer_ring;
 
   // Skin: the rig on the face, the lids, then its ring on the posed lip boundary.
   std::vector<glm::vec3> skin = head.skin.positions;

@@ -44,6 +44,7 @@ struct PosedFace {
   TriangleMesh mesh;
   // The seams are triangles only: skin to lips (seam), lips to cavity (cavity_seam).
   Part lips, skin, seam, cavity, cavity_seam, linings, upper_teeth, lower_teeth, eyeballs, brows;
+  std::vector<unsigned> lip_ring;   // the lips' outer ring (LipSurface::outer_ring's order)
   std::array<unsigned, 2> pupil{};  // the pupils' centres (left, right eye)
   std::array<std::vector<unsigned>, 2> upper_margin, lower_margin;  // lid margins, per eye
 };

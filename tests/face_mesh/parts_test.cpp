@@ -3,6 +3,7 @@
 #include "mesh_checks.h"
 
 #include "face/eyes.h"
+#include "face/measurements.h"
 
 #include <gtest/gtest.h>
 
@@ -134,6 +135,27 @@ TEST(Eyes, BlinkClosesTheOpenings) {
   // Closed lids leave the mesh closed.
   EdgeCounts c = countEdges(poseMesh(face(), {{"blink", 1}}).triangles);
   EXPECT_EQ(c.boundary + c.non_manifold + c.repeated_directed, 0);
+}
+
+// The rendered lips are the fitted mouth model's: the corners and outer midpoints of the
+// posed mesh are MouthModel's named points (the same jaw, muscles and protrusion).
+TEST(Pose, LipsAgreeWithTheMouthModel) {
+  MouthModel model(face().rig);
+  std::mt19937 rng(21);
+  for (int k = 0; k < 5; ++k) {
+    Pose pose = randomMouthPose(rng);
+    MouthMeasures m = measureMouth(model, pose);
+    PosedFace posed = poseFace(face(), pose);
+    // Outer ring order: right corner (0), upper midpoint (n-1), left corner, lower midpoint.
+    const int n = PoseOptions{}.lip_samples;
+    const std::pair<const char*, int> at[] = {{"corner_r", 0}, {"upper_outer_mid", n - 1},
+                                              {"corner_l", 2 * (n - 1)}, {"lower_outer_mid", 3 * (n - 1)}};
+    ASSERT_EQ(posed.lip_ring.size(), 4u * (n - 1));
+    for (auto [name, index] : at) {
+      const glm::vec3& p = posed.mesh.positions[posed.lip_ring[index]];
+      EXPECT_NEAR((Vec3(p.x, p.y, p.z) - m.points.at(name)).norm(), 0, 1e-4) << name << ", pose " << k;
+    }
+  }
 }
 
 TEST(Pose, RejectsUnknownOrOutOfRangeTensions) {
