@@ -18,12 +18,16 @@ struct ExportArgs {
   std::string tracks, format, output;
   std::optional<double> fps;  // set: resample to this frame rate first
   std::string sound_file;
+  int in_betweens = 1;
 };
 
 int run(const ExportArgs& args) {
   const Exporter& exporter = findExporter(args.format);
   if (args.fps && !(*args.fps > 0 && *args.fps <= 1000))
     throw UsageError("--fps must be in (0, 1000]");
+  if (args.in_betweens < 1 || args.in_betweens > 8) throw UsageError("--in-betweens must be 1..8");
+  if (args.in_betweens > 1 && args.format != "gltf")
+    throw UsageError("--in-betweens applies to --format gltf only");
   requireReadableFile(args.tracks, "tracks file");
   // Refuse an existing output before the work, not after it.
   std::unique_ptr<AtomicOutput> file;
@@ -32,6 +36,7 @@ int run(const ExportArgs& args) {
   ExportInput input = readExportInput(args.tracks);
   if (args.fps) input = resample(input, *args.fps);
   input.sound_file = args.sound_file;
+  input.in_betweens = args.in_betweens;
   Progress progress("export " + exporter.name());
   input.progress = [&progress](double f) { progress.update(f); };
   std::string bytes = exporter.write(input);
@@ -64,6 +69,10 @@ Runner setup(CLI::App& app) {
   app.add_option("--fps", args->fps,
                  "Resample to this frame rate first (e.g. the Moho document's); default: the tracks'");
   app.add_option("--sound-file", args->sound_file, "Sound file named in Rhubarb JSON metadata");
+  app.add_option("--in-betweens", args->in_betweens,
+                 "glTF: K morph targets (in-betweens at tension 1/K, 2/K, .., 1) for each parameter "
+                 "the face does not follow linearly (jaw, blink, brows); 1: one target per parameter")
+      ->capture_default_str();
   return [args] { return run(*args); };
 }
 

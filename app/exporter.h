@@ -23,6 +23,8 @@ struct ExportInput {
   std::vector<std::string> visemes;  // per frame viseme class, phone or "rhubarb:G" label
                                      // (a hint for the G and H shapes); empty when absent
   std::string sound_file;            // named in Rhubarb JSON metadata; may be empty
+  int in_betweens = 1;               // glTF: morph targets per parameter that is not linear
+                                     // in its tension (1: one target per parameter)
   std::function<void(double)> progress;  // 0..1 during long exports; may be empty
 
   double duration_s() const { return frame_count / fps; }

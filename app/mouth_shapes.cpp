@@ -56,24 +56,72 @@ std::vector<char> frameShapes(const ExportInput& input, const MouthShapeOptions&
   return shapes;
 }
 
+namespace {
+
+// How much a shape must be seen, for resolving short cues: closures first (a /p/ that is
+// never closed reads as wrong), then the extremes of f/v, pucker and opening, down to rest.
+int salience(char shape) {
+  static const std::string order = "XBCEHDFGA";
+  return int(order.find(shape));
+}
+
+int length(const MouthCue& c) { return c.end - c.start; }
+
+// Merges cue i into its neighbour j, which keeps its shape.
+void mergeInto(std::vector<MouthCue>& cues, size_t i, size_t j) {
+  cues[j].start = std::min(cues[i].start, cues[j].start);
+  cues[j].end = std::max(cues[i].end, cues[j].end);
+  cues.erase(cues.begin() + i);
+}
+
+void mergeEqualNeighbours(std::vector<MouthCue>& cues) {
+  for (size_t i = 1; i < cues.size();)
+    if (cues[i].shape == cues[i - 1].shape) mergeInto(cues, i, i - 1);
+    else ++i;
+}
+
+}  // namespace
+
 std::vector<MouthCue> mouthCues(const std::vector<char>& shapes, int min_cue_frames) {
-  std::vector<MouthCue> runs;
-  for (int f = 0; f < int(shapes.size()); ++f) {
-    if (runs.empty() || runs.back().shape != shapes[f]) runs.push_back({f, f, shapes[f]});
-    runs.back().end = f + 1;
-  }
-  // Hold each short run into the cue before it (the first run into the next), merging
-  // neighbours that end up equal.
   std::vector<MouthCue> cues;
-  for (const MouthCue& run : runs) {
-    bool shortRun = run.end - run.start < min_cue_frames;
-    if (!cues.empty() && (shortRun || cues.back().shape == run.shape)) {
-      cues.back().end = run.end;
-    } else if (!cues.empty() && cues.back().end - cues.back().start < min_cue_frames) {
-      cues.back() = {cues.back().start, run.end, run.shape};  // a short first cue
-    } else {
-      cues.push_back(run);
+  for (int f = 0; f < int(shapes.size()); ++f) {
+    if (cues.empty() || cues.back().shape != shapes[f]) cues.push_back({f, f, shapes[f]});
+    cues.back().end = f + 1;
+  }
+  // Each short cue, left to right: one more salient than its neighbours takes the frames
+  // it lacks from a neighbour that can spare them; otherwise it merges with its more
+  // salient neighbour (the earlier one on a tie), the merged cue showing the more salient
+  // of the two shapes.
+  for (size_t i = 0; i < cues.size() && cues.size() > 1;) {
+    const int lack = min_cue_frames - length(cues[i]);
+    if (lack <= 0) {
+      ++i;
+      continue;
     }
+    const bool hasPrev = i > 0, hasNext = i + 1 < cues.size();
+    const int own = salience(cues[i].shape);
+    const int prevS = hasPrev ? salience(cues[i - 1].shape) : -1;
+    const int nextS = hasNext ? salience(cues[i + 1].shape) : -1;
+    if (own > std::max(prevS, nextS)) {
+      const bool fromNext = hasNext && length(cues[i + 1]) - lack >= min_cue_frames;
+      const bool fromPrev = hasPrev && length(cues[i - 1]) - lack >= min_cue_frames;
+      if (fromNext || fromPrev) {
+        if (fromNext && (!fromPrev || length(cues[i + 1]) >= length(cues[i - 1]))) {
+          cues[i].end += lack;
+          cues[i + 1].start += lack;
+        } else {
+          cues[i].start -= lack;
+          cues[i - 1].end -= lack;
+        }
+        ++i;
+        continue;
+      }
+    }
+    size_t into = (hasPrev && prevS >= nextS) ? i - 1 : i + 1;
+    if (own > salience(cues[into].shape)) cues[into].shape = cues[i].shape;
+    mergeInto(cues, i, into);
+    mergeEqualNeighbours(cues);
+    i = into < i ? into : i;  // the grown cue may still be short: look at it again
   }
   return cues;
 }

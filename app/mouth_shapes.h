@@ -13,20 +13,21 @@
 
 namespace phonoscope::app {
 
-// Thresholds on the measured mouth. Defaults are set on the default face (rest width
-// 50 mm; jaw 0.2 opens 7.5 mm, jaw 0.35 about 13 mm) so that the presets of the viseme
-// table's Rhubarb classes classify as their own shape.
+// Thresholds on the measured mouth, set on the default face (rest width 50 mm). The
+// opening bands follow Fromkin's lip heights (SPEC 8) as the viseme table scales them
+// (/a/ at jaw 0.35: a 12.9, e 10.6, i 9.4, o 7.0, u 4.7 mm), cut halfway between the
+// vowels Rhubarb tells apart: i (EE) is B, e (EH) is C, a (AA) is D.
 struct MouthShapeOptions {
-  double closed_height_mm = 1.0;      // A: inner opening below this
-  double open_height_mm = 8.0;        // C from this opening (B below it: slightly open)
-  double wide_open_height_mm = 12.0;  // D from this opening
-  double rounded_width = 0.8;         // E: width below this fraction of the rest width
-  double puckered_width = 0.6;        // F: width below this fraction
+  double closed_height_mm = 1.0;       // A: inner opening below this
+  double open_height_mm = 10.0;        // C from this opening (B below it: slightly open)
+  double wide_open_height_mm = 11.75;  // D from this opening
+  double rounded_width = 0.8;          // E: width below this fraction of the rest width
+  double puckered_width = 0.55;        // F: width below this fraction
   // X, the mouth at rest: width within this of the rest width (mm), opening and
   // protrusion within these of zero (mm).
   double rest_width_tolerance_mm = 1.0, rest_height_tolerance_mm = 0.5,
          rest_protrusion_tolerance_mm = 0.5;
-  int min_cue_frames = 2;  // a shorter cue is held into its neighbour (flicker)
+  int min_cue_frames = 2;  // shorter cues are lengthened or merged (no flicker)
 };
 
 // The shape of one measured mouth: X at rest, F puckered, E rounded, A closed, D wide open,
@@ -48,8 +49,11 @@ struct MouthCue {
   char shape = 'X';
 };
 
-// Runs of equal shapes; a run shorter than min_cue_frames is held into the cue before it
-// (the first into the one after), and neighbours left equal are merged.
+// Runs of equal shapes without flicker: a run shorter than min_cue_frames that is more
+// salient than both neighbours (A, then G, F, D, H, E, C, B, X) takes the frames it lacks
+// from a neighbour that can spare them, so a one-frame closure or peak stays seen;
+// otherwise it merges with its more salient neighbour into a cue of the more salient of
+// the two shapes. Neighbours left equal are merged.
 std::vector<MouthCue> mouthCues(const std::vector<char>& shapes, int min_cue_frames);
 
 // frameShapes then mouthCues.
