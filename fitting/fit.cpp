@@ -189,16 +189,19 @@ ceres::Problem::Options problemOptions() {
 // tension that reaches a bound while the gradient presses it outward is held there and the
 // others are solved again, in phases of a few iterations, until the solution converges with
 // a consistent set (the Karush-Kuhn-Tucker conditions: every held tension presses outward).
+// `held` (per block, tension indices) starts from a guess, such as the previous key's set,
+// and ends as the set found.
 SolveStats solveWithinBounds(const std::function<void(ceres::Problem&)>& build, const std::vector<double*>& blocks,
-                             const FitOptions& options, ceres::LinearSolverType solver) {
-  constexpr int kPhaseIterations = 8;
-  constexpr double kAtBound = 1e-10;
+                             std::vector<std::vector<int>>& held, const FitOptions& options,
+                             ceres::LinearSolverType solver) {
+  constexpr int kPhaseIterations = 4;
+  constexpr double kAtBound = 1e-4;  // closer than this to a bound counts as on it
   ceres::Solver::Options o;
   o.linear_solver_type = solver;
   o.num_threads = 1;
   o.logging_type = ceres::SILENT;
   o.minimizer_progress_to_stdout = false;
-  std::vector<std::vector<int>> held(blocks.size());
+  held.resize(blocks.size());
   SolveStats stats;
   ceres::Problem::EvaluateOptions evaluate;
   evaluate.parameter_blocks = blocks;
@@ -206,6 +209,7 @@ SolveStats solveWithinBounds(const std::function<void(ceres::Problem&)>& build, 
     ceres::Problem problem(problemOptions());
     build(problem);
     for (size_t b = 0; b < blocks.size(); ++b) {
+      for (int i : held[b]) blocks[b][i] = blocks[b][i] < 0.5 ? 0.0 : 1.0;  // a held tension sits on its bound
       if (held[b].size() == kTensions) problem.SetParameterBlockConstant(blocks[b]);
       else if (!held[b].empty()) problem.SetManifold(blocks[b], new ceres::SubsetManifold(kTensions, held[b]));
     }
@@ -248,9 +252,12 @@ void record(KeyFit& fit, const SolveStats& stats) {
   fit.problem = stats.problem;
 }
 
-SolveStats solveKey(const KeyCost& cost, Tensions& t, const FitOptions& options) {
-  return solveWithinBounds([&](ceres::Problem& p) { cost.addTo(p, t.data()); }, {t.data()}, options,
-                           ceres::DENSE_QR);
+SolveStats solveKey(const KeyCost& cost, Tensions& t, std::vector<int>& held, const FitOptions& options) {
+  std::vector<std::vector<int>> sets = {held};
+  SolveStats stats = solveWithinBounds([&](ceres::Problem& p) { cost.addTo(p, t.data()); }, {t.data()}, sets,
+                                       options, ceres::DENSE_QR);
+  held = sets[0];
+  return stats;
 }
 
 void finish(KeyFit& fit, const Tensions& t, const KeyResiduals& residuals, const face::MouthModel& model) {
@@ -286,10 +293,11 @@ KeyFit fitKey(const ModelKey& key, const face::MouthModel& model, const FitOptio
   KeyResiduals residuals(model, data, options.loss_scale_mm);
   KeyCost cost(residuals, options);
   Tensions t = startingPoint(start);
+  std::vector<int> held;
   KeyFit fit;
   fit.frame = key.frame;
   fit.time_s = key.time_s;
-  record(fit, solveKey(cost, t, options));
+  record(fit, solveKey(cost, t, held, options));
   finish(fit, t, residuals, model);
   return fit;
 }
@@ -340,14 +348,17 @@ FitResult fitKeys(const KeySet& keys, const face::MouthModel& model, const FitOp
   std::vector<KeyCost> costs;
   for (const KeyData& d : data) residuals.emplace_back(model, d, options.loss_scale_mm);
   for (const KeyResiduals& r : residuals) costs.emplace_back(r, options);
-  // Independent fits, each warm started from the previous key.
+  // Independent fits, each warm started from the previous key: its tensions and the
+  // tensions it held on their bounds.
   std::vector<Tensions> t(space.keys.size());
+  std::vector<std::vector<int>> held(t.size());
   for (size_t i = 0; i < t.size(); ++i) {
     t[i] = i ? t[i - 1] : Tensions{};
+    if (i) held[i] = held[i - 1];
     KeyFit fit;
     fit.frame = space.keys[i].frame;
     fit.time_s = space.keys[i].time_s;
-    record(fit, solveKey(costs[i], t[i], options));
+    record(fit, solveKey(costs[i], t[i], held[i], options));
     result.keys.push_back(fit);
   }
   // Smoothing: all keys together, neighbours tied by the smoothing weight.
@@ -359,7 +370,7 @@ FitResult fitKeys(const KeySet& keys, const face::MouthModel& model, const FitOp
       for (size_t i = 0; i < t.size(); ++i) costs[i].addTo(p, blocks[i]);
       for (size_t i = 1; i < t.size(); ++i) p.AddResidualBlock(&smooth, nullptr, blocks[i - 1], blocks[i]);
     };
-    SolveStats joint = solveWithinBounds(build, blocks, options, ceres::SPARSE_NORMAL_CHOLESKY);
+    SolveStats joint = solveWithinBounds(build, blocks, held, options, ceres::SPARSE_NORMAL_CHOLESKY);
     for (KeyFit& fit : result.keys) record(fit, joint);
   }
   for (size_t i = 0; i < t.size(); ++i) finish(result.keys[i], t[i], residuals[i], model);

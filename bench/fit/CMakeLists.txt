@@ -2,4 +2,5 @@
 find_package(Ceres REQUIRED)
 add_executable(bench_fit bench_fit.cpp ${CMAKE_SOURCE_DIR}/tests/fitting_fit/synthetic.cpp)
 target_include_directories(bench_fit PRIVATE ${CMAKE_SOURCE_DIR}/tests/fitting_fit)
+target_compile_definitions(bench_fit PRIVATE PHONOSCOPE_SHARED_DIR="${PHONOSCOPE_SHARED_DIR}")
 target_link_libraries(bench_fit PRIVATE phonoscope_fitting phonoscope_face Ceres::ceres benchmark::benchmark_main)

@@ -1,11 +1,13 @@
 // The fit's speed: keys per second on one core and Levenberg-Marquardt iterations per key,
 // on a thesis-sized sequence (Investigation 4: 75 keys) of synthetic dlib-style keys.
 #include "fitting/fit.h"
+#include "fitting/trace.h"
 #include "synthetic.h"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <filesystem>
 
 namespace phonoscope::fitting {
 namespace {
@@ -93,6 +95,26 @@ void BM_FitSequenceSmoothed(benchmark::State& state) {
   report(state, last, keys.keys.size());
 }
 BENCHMARK(BM_FitSequenceSmoothed)->Arg(75)->Unit(benchmark::kMillisecond);
+
+// Real keys: a GRID clip traced with dlib, every frame a key (75), when the clip is there.
+void BM_FitGridClip(benchmark::State& state) {
+  const std::string clip = PHONOSCOPE_SHARED_DIR "/corpora/grid/bbaf2n.mpg";
+  if (!std::filesystem::exists(clip)) {
+    state.SkipWithError("GRID clip bbaf2n.mpg not found");
+    return;
+  }
+  static const KeySet keys = [&] {
+    Trace trace = traceVideo(clip, LandmarkModel());
+    return keysFromTrace(trace, allFaceFrames(trace));
+  }();
+  FitResult last;
+  for (auto _ : state) {
+    last = fitKeys(keys, model(), FitOptions{}, clip);
+    benchmark::DoNotOptimize(last);
+  }
+  report(state, last, keys.keys.size());
+}
+BENCHMARK(BM_FitGridClip)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace phonoscope::fitting

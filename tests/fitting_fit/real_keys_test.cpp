@@ -39,7 +39,7 @@ const KeySet& tracedKeys(const std::string& name) {
 
 TEST(RealKeys, GridClipsFitWithinFivePercentEveryKeyConverged) {
   SKIP_WITHOUT_GRID();
-  for (const char* name : {"bbaf2n", "pwij3p"}) {
+  for (const char* name : {"bbaf2n", "lbax4n", "pwij3p", "sbwe5n", "swiz3n"}) {
     SCOPED_TRACE(name);
     const KeySet& keys = tracedKeys(name);
     FitResult fit = fitKeys(keys, model(), FitOptions{}, clip(name));
