@@ -65,7 +65,7 @@ int run(const AnalyseArgs& args) {
   Progress progress("analyse");
   audio::ReadOptions read;
   read.raw_rate_hz = args.raw_rate_hz.value_or(0);
-  audio::Audio sound = audio::readAudio(args.audio, read);
+  audio::Audio sound = args.raw_rate_hz ? audio::readAudio(args.audio, read) : audio::readSoundTrack(args.audio);
   progress.update(0.3);
   audio::Analysis analysis = audio::analyse(sound, args.fps);
   progress.update(0.9);

@@ -172,7 +172,7 @@ int run(const SyncArgs& args) {
   Progress progress("sync");
   audio::ReadOptions read;
   read.raw_rate_hz = args.raw_rate_hz.value_or(0);
-  const audio::Audio sound = audio::readAudio(args.audio, read);
+  const audio::Audio sound = args.raw_rate_hz ? audio::readAudio(args.audio, read) : audio::readSoundTrack(args.audio);
   const int frameCount = audio::frameCount(sound.duration_s(), fps);
   progress.update(0.1);
 

@@ -6,6 +6,7 @@
 // Frames are counted from 0; frame n spans [n / fps, (n + 1) / fps) seconds.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,16 @@ struct ReadOptions {
 // for a missing, empty, truncated or non-audio file, a sample rate of 0 or out of range, no
 // samples, or non-finite samples.
 Audio readAudio(const std::string& path, const ReadOptions& options = {});
+
+// Thrown by readAudio when libsndfile does not know the file's format at all.
+struct UnknownFormatError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The sound of any file: readAudio's formats, else the first audio stream of anything the
+// ffmpeg program decodes (video files such as the actor's .mpg or .mp4), at 16 kHz mono.
+// Throws "path: problem" when neither can read it.
+Audio readSoundTrack(const std::string& path);
 
 // Averages interleaved channels into one: out[i] = sum_c in[i * channels + c] / channels.
 std::vector<float> downmix(const std::vector<float>& interleaved, int channels);

@@ -85,9 +85,8 @@ SndfilePtr open(const std::string& path, const ReadOptions& options, SF_INFO& in
   SndfilePtr file(sf_open(path.c_str(), SFM_READ, &info));
   if (!file) {
     std::string problem = options.raw_rate_hz != 0 ? "" : wavFormatProblem(path);
-    if (problem.empty())
-      problem = std::string("not a readable audio file (") + sf_strerror(nullptr) + ")";
-    fail(path, problem);
+    if (!problem.empty()) fail(path, problem);
+    throw UnknownFormatError(path + ": not a readable audio file (" + sf_strerror(nullptr) + ")");
   }
   return file;
 }
