@@ -1,0 +1,47 @@
+// Export speed on speech-like tracks at 25 fps: Rhubarb TSV (every frame's mouth measured
+// through the face model) and binary glTF (targets baked, every frame's blend checked
+// against face::poseMesh, up to 250 frames). Reported per second of dialogue: the
+// real-time factor is 1 / (seconds per second of dialogue).
+#include "app/exporter.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace phonoscope::app {
+namespace {
+
+ExportInput speechTracks(double seconds) {
+  ExportInput in;
+  in.source = "bench";
+  in.fps = 25;
+  in.frame_count = int(seconds * in.fps);
+  in.parameters = {"jaw", "orbicularis_oris", "risorius_l", "risorius_r"};
+  for (int f = 0; f < in.frame_count; ++f) {  // syllables at ~4 Hz, rounding at ~1 Hz
+    double t = f / in.fps;
+    in.tracks["jaw"].push_back(0.35 * std::pow(std::sin(M_PI * 4 * t), 2));
+    in.tracks["orbicularis_oris"].push_back(0.6 * std::max(0.0, std::sin(2 * M_PI * t)));
+    in.tracks["risorius_l"].push_back(0.3 * std::max(0.0, -std::sin(2 * M_PI * t)));
+    in.tracks["risorius_r"].push_back(in.tracks["risorius_l"].back());
+  }
+  return in;
+}
+
+void exportBench(benchmark::State& state, const char* format) {
+  const double seconds = double(state.range(0));
+  ExportInput in = speechTracks(seconds);
+  const Exporter& exporter = findExporter(format);
+  std::size_t bytes = 0;
+  for (auto _ : state) bytes = exporter.write(in).size();
+  state.counters["bytes"] = double(bytes);
+  state.counters["dialogue_s_per_s"] = benchmark::Counter(seconds, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_RhubarbTsv(benchmark::State& state) { exportBench(state, "rhubarb-tsv"); }
+void BM_Gltf(benchmark::State& state) { exportBench(state, "gltf"); }
+
+BENCHMARK(BM_RhubarbTsv)->Arg(10)->Arg(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Gltf)->Arg(10)->Arg(60)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace phonoscope::app
