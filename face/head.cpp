@@ -418,7 +418,6 @@ Skin GridBuilder::build() {
       for (int k = 0; k <= 6; ++k) {
         eye.lid.push_back(vertex(row - k, c, false));
         eye.lid_column.push_back(j);
-        eye.lid_weight.push_back(float(std::pow(std::cos(M_PI / 2 * k / 7.0), 2)));
       }
     }
     lo.push_back({row - 7, slit.first - 5});
@@ -428,6 +427,14 @@ Skin GridBuilder::build() {
   addTriangles(skin);
   relax(skin, lo, hi);
   softenJawBehind(skin);
+  // The upper lid closes fully at the margin, less and less up to 9 mm above it; the brow
+  // stays.
+  for (EyeOpening& eye : skin.eyes)
+    for (size_t i = 0; i < eye.lid.size(); ++i) {
+      const unsigned margin = eye.upper[eye.lid_column[i]];
+      float above = std::clamp((skin.mesh.positions[eye.lid[i]].y - skin.mesh.positions[margin].y) / 9.f, 0.f, 1.f);
+      eye.lid_weight.push_back(eye.lid[i] == margin ? 1.f : float(std::pow(std::cos(M_PI / 2 * above), 2)));
+    }
   // Outward winding (away from the ray origin).
   const auto& pos = skin.mesh.positions;
   const glm::uvec3 probe = skin.mesh.triangles[skin.mesh.triangles.size() / 2];
