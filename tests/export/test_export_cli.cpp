@@ -338,6 +338,8 @@ TEST_F(ExportCli, BadInputGetsAOneLineErrorAndWritesNothing) {
     Result r = exportTo(path("tracks.json"), "moho", path("out.dat"), std::string("--fps ") + fps);
     EXPECT_EQ(r.status, 2) << fps << ": " << r.output;
   }
+  EXPECT_EQ(exportTo(path("tracks.json"), "gltf", path("out.glb"), "--in-betweens 0").status, 2);
+  EXPECT_EQ(exportTo(path("tracks.json"), "csv", path("out.csv"), "--in-betweens 2").status, 2);
 
   writeFile(path("broken.json"), "{\"fps\": 25, \"frames\": [");
   Result broken = exportTo(path("broken.json"), "tsv", path("out.tsv"));
