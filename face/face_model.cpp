@@ -72,12 +72,17 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   posed.lip_ring = lips.outer_ring;
 
   // Skin: the rig on the face, the lids, then its ring on the posed lip boundary.
-  std::vector<glm::vec3> skin = head.skin.positions;
+  std::vector<glm::vec3> skin(head.skin.positions.size());
   {
-    std::vector<Vec3> moved(rigging.skin.size());
-    rigging.skin.deform(params.data(), moved.data());
-    rigging.skin.protrude(protrusion, moved.data());
-    for (size_t i = 0; i < moved.size(); ++i) skin[head.skin_movable[i]] = toGlm(moved[i]);
+    std::vector<Vec3> jaw(rigging.skin_jaw.size()), full(rigging.skin.size());
+    rigging.skin_jaw.deform(params.data(), jaw.data());
+    rigging.skin.deform(params.data(), full.data());
+    for (size_t i = 0; i < full.size(); ++i) {
+      const unsigned v = head.skin_muscled[i];
+      jaw[v] += head.skin_muscle_share[v] * (full[i] - jaw[v]);
+    }
+    rigging.skin_jaw.protrude(protrusion, jaw.data());
+    for (size_t v = 0; v < jaw.size(); ++v) skin[v] = toGlm(jaw[v]);
   }
   for (const EyeOpening& eye : head.eyes) closeLid(eye, params[rigging.blink], skin);
   // At the ring's own rate the ring is the lips' outer ring; at another, the skin's next

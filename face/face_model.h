@@ -47,7 +47,8 @@ struct Head {
   size_t cavity_front_triangles = 0;
   std::array<EyeOpening, 2> eyes;     // left (+x), right: lid margins and the lids' blink
   std::vector<double> skin_jaw_weight, skin_protrusion_weight;  // per skin vertex
-  std::vector<unsigned> skin_movable;   // skin vertices the rig can move
+  std::vector<double> skin_muscle_share;  // per skin vertex: 1 where the muscles act .. 0
+  std::vector<unsigned> skin_muscled;     // the skin vertices with a share above 0
   std::vector<double> cavity_jaw_weight, cavity_protrusion_weight, cavity_muscle_share;
   TriangleMesh brows;                     // material Brow, on the skin above the eyes
   std::map<std::string, Vec3> landmarks;  // the head's own, under the rig's names

@@ -271,9 +271,9 @@ void softenJawBehind(Skin& skin) {
   for (const auto& t : skin.mesh.triangles)
     for (int e = 0; e < 3; ++e) neighbours[t[e]].push_back(t[(e + 1) % 3]), neighbours[t[(e + 1) % 3]].push_back(t[e]);
   std::vector<double> share(pos.size());
+  std::vector<double>& w = skin.jaw_weight;
   for (size_t v = 0; v < pos.size(); ++v)
     share[v] = std::max(smoothstep(-25, -45, pos[v].z), smoothstep(-42, -55, pos[v].y));
-  std::vector<double>& w = skin.jaw_weight;
   for (int pass = 0; pass < 40; ++pass) {
     std::vector<double> next = w;
     for (size_t v = 0; v < pos.size(); ++v) {
@@ -447,12 +447,13 @@ Skin GridBuilder::build() {
     eye.forward = hasDirectedEdge(skin.mesh.triangles, eye.upper[0], eye.upper[1]);
   findMouthBand(skin);
 
-  // Material Skin; the rig moves the front of the head.
+  // Material Skin. The muscles act on the face, fading out from the jaw joints back (the
+  // sphincter's field has no depth of its own, so it must not reach the back of the head).
   skin.mesh.materials.assign(pos.size(), Material::Skin);
   const double jointZ = std::min(rig_.jaw.joint_l.z(), rig_.jaw.joint_r.z());
   for (unsigned v = 0; v < pos.size(); ++v) {
-    V q = V(pos[v].x, pos[v].y, pos[v].z);
-    if (q.z() > jointZ - 10) skin.movable.push_back(v);
+    skin.muscle_share.push_back(smoothstep(jointZ - 20, jointZ + 10, pos[v].z));
+    if (skin.muscle_share.back() > 0) skin.muscled.push_back(v);
   }
   computeNormals(skin.mesh);
   return skin;

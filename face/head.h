@@ -46,7 +46,10 @@ struct Skin {
   bool band_forward = true;          // the remaining skin runs along mouth_band in its order
   std::array<EyeOpening, 2> eyes;    // left (+x), right
   std::vector<double> jaw_weight, protrusion_weight;  // per vertex, the lips' at the ring
-  std::vector<unsigned> movable;     // vertices the rig can move (the face; not the back)
+  // Where the muscles act (the face, fading out toward the ears): per vertex 1 .. 0, and
+  // the vertices where it is above 0. Behind, the jaw alone moves the skin.
+  std::vector<double> muscle_share;
+  std::vector<unsigned> muscled;
 };
 
 // The skin of `shape` with its mouth ring on `rig`'s rest lips. Throws on options out of

@@ -47,8 +47,9 @@ int parameterIndex(const Rig& rig, const std::string& name) {
 
 HeadRigging::HeadRigging(const Head& head, const Rig& rig)
     : lips(rig, rig.lips.control, rig.lip_jaw_weight, rig.lip_protrusion_weight),
-      skin(rig, restOf(head.skin, &head.skin_movable), pick(head.skin_jaw_weight, head.skin_movable),
-           pick(head.skin_protrusion_weight, head.skin_movable)),
+      skin(rig, restOf(head.skin, &head.skin_muscled), pick(head.skin_jaw_weight, head.skin_muscled),
+           pick(head.skin_protrusion_weight, head.skin_muscled)),
+      skin_jaw(jawOnly(rig), restOf(head.skin), head.skin_jaw_weight, head.skin_protrusion_weight),
       cavity(rig, restOf(head.cavity), head.cavity_jaw_weight, head.cavity_protrusion_weight),
       cavity_jaw(jawOnly(rig), restOf(head.cavity), head.cavity_jaw_weight, head.cavity_protrusion_weight),
       lower_teeth(jawOnly(rig), restOf(head.lower_teeth),
@@ -107,7 +108,8 @@ Head buildHead(const HeadOptions& options, const Rig& rig) {
   head.eyes = std::move(skin.eyes);
   head.skin_jaw_weight = std::move(skin.jaw_weight);
   head.skin_protrusion_weight = std::move(skin.protrusion_weight);
-  head.skin_movable = std::move(skin.movable);
+  head.skin_muscle_share = std::move(skin.muscle_share);
+  head.skin_muscled = std::move(skin.muscled);
   Teeth teeth = buildTeeth(rig);
   head.upper_teeth = std::move(teeth.upper);
   head.lower_teeth = std::move(teeth.lower);

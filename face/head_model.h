@@ -14,12 +14,13 @@
 
 namespace phonoscope::face {
 
-// The head's parts bound to one rig (SPEC 2.5): the lips' control points, the skin, the
-// cavity (all muscles near the lips, the jaw alone deeper in) and the lower teeth (the jaw,
-// weight 1) each move by a Deformer; the upper teeth stay.
+// The head's parts bound to one rig (SPEC 2.5): the lips' control points, the skin (all
+// muscles over the face, the jaw alone toward the back), the cavity (all muscles near the
+// lips, the jaw alone deeper in), the brows and the lower teeth (the jaw, weight 1) each
+// move by a Deformer; the upper teeth stay.
 struct HeadRigging {
   HeadRigging(const Head& head, const Rig& rig);
-  Deformer lips, skin, cavity, cavity_jaw, lower_teeth, brows;
+  Deformer lips, skin, skin_jaw, cavity, cavity_jaw, lower_teeth, brows;
   double rest_width;                 // corner to corner at rest
   LipTessellation tessellation;      // at PoseOptions{}.lip_samples
   int blink, pupil;                  // indices in rig.parameters()

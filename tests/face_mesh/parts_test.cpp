@@ -158,6 +158,27 @@ TEST(Pose, LipsAgreeWithTheMouthModel) {
   }
 }
 
+// The jaw and the lids stretch the skin but never fold it: no skin triangle turns over (its
+// normal more than 90 degrees from the rest one) as the jaw opens, the eyes shut, or in the
+// expressions of thesis 4.6. (Strong depressor and risorius together, above ~0.8 each, can
+// turn a cheek triangle by the muscle fields themselves.)
+TEST(Pose, SkinDoesNotFold) {
+  const PosedFace rest = poseFace(face(), {});
+  auto normal = [](const TriangleMesh& m, const glm::uvec3& t) {
+    return glm::cross(m.positions[t.y] - m.positions[t.x], m.positions[t.z] - m.positions[t.x]);
+  };
+  std::vector<Pose> poses = {{{"jaw", 0.5}}, {{"jaw", 1.0}}, {{"blink", 1.0}}};
+  for (const char* name : {"happy", "sad", "angry", "surprise", "fear"}) poses.push_back(expressionPose(name));
+  for (const Pose& pose : poses) {
+    PosedFace posed = poseFace(face(), pose);
+    ASSERT_EQ(posed.skin.end_triangle, rest.skin.end_triangle);
+    int folded = 0;
+    for (size_t t = posed.skin.first_triangle; t < posed.skin.end_triangle; ++t)
+      folded += glm::dot(normal(rest.mesh, rest.mesh.triangles[t]), normal(posed.mesh, posed.mesh.triangles[t])) < 0;
+    EXPECT_EQ(folded, 0) << (pose.empty() ? "" : pose.begin()->first);
+  }
+}
+
 TEST(Pose, RejectsUnknownOrOutOfRangeTensions) {
   EXPECT_THROW(poseMesh(face(), {{"jaww", 0.5}}), std::runtime_error);
   EXPECT_THROW(poseMesh(face(), {{"jaw", 1.5}}), std::runtime_error);
