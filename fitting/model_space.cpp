@@ -14,14 +14,6 @@ Vector2d Similarity::apply(const Vector2d& p) const {
   return scale * Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y()) + offset;
 }
 
-Similarity Similarity::then(const Similarity& next) const {
-  Similarity out;
-  out.scale = scale * next.scale;
-  out.angle_rad = angle_rad + next.angle_rad;
-  out.offset = next.apply(offset);
-  return out;
-}
-
 Similarity fitSimilarity(const std::vector<Vector2d>& from, const std::vector<Vector2d>& to,
                          const std::vector<double>& weights) {
   using C = std::complex<double>;
@@ -97,7 +89,7 @@ std::vector<std::pair<Vector2d, Vector2d>> landmarkPairs(const MouthKey& key, co
   return pairs;
 }
 
-// Image -> model for one key, and the scale its measures take.
+// Image -> model plane for one key: its head motion removed, then the neutral mouth's map.
 struct KeyMap {
   Similarity head;  // image -> the neutral key's image (head motion removed)
   Similarity mouth; // flipped neutral image -> model plane

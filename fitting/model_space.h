@@ -20,7 +20,6 @@ struct Similarity {
   double scale = 1, angle_rad = 0;
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();
   Eigen::Vector2d apply(const Eigen::Vector2d& p) const;
-  Similarity then(const Similarity& next) const;  // next after this
 };
 
 // Least-squares similarity carrying `from` onto `to` (Umeyama, closed form in the complex
@@ -83,8 +82,8 @@ ModelSpace toModelSpace(const KeySet& keys, const face::MouthModel& model, const
                         const std::string& origin);
 
 // The neutral key's index: options.neutral_frame's key, else the first closed key (see
-// closed_opening), else the key with the smallest inner opening relative to its width (it
-// must have the corners and inner lips, or measures). A pursed or pressed mouth is closed
+// closed_opening), else the key with the smallest inner opening relative to its width, if
+// within max_neutral_opening (keys need the corners and inner lips, or measures, to count). A pursed or pressed mouth is closed
 // too, so a sequence should start at rest, as speech clips do, or name its neutral key.
 size_t findNeutralKey(const KeySet& keys, const ModelSpaceOptions& options, const std::string& origin);
 

@@ -46,12 +46,6 @@ TEST(Similarity, IsRecoveredFromPointsItCarried) {
   EXPECT_NEAR((two.apply(from[4]) - to[4]).norm(), 0, 1e-9);
 }
 
-TEST(Similarity, ComposesInOrder) {
-  const Similarity a = similarity(2, 0.3, {1, 2}), b = similarity(0.5, -1.1, {-4, 7});
-  const Vector2d p(3, -5);
-  EXPECT_NEAR((a.then(b).apply(p) - b.apply(a.apply(p))).norm(), 0, 1e-12);
-}
-
 TEST(Similarity, NeedsTwoDistinctPoints) {
   EXPECT_THROW(fitSimilarity({{1, 1}}, {{2, 2}}), std::runtime_error);
   EXPECT_THROW(fitSimilarity({{1, 1}, {1, 1}}, {{2, 2}, {3, 3}}), std::runtime_error);

@@ -54,6 +54,19 @@ TEST(RealKeys, GridClipsFitWithinFivePercentEveryKeyConverged) {
   }
 }
 
+// The actor's lips are not the model's: fitting the displacement from the neutral key
+// (the default) rather than the mapped points themselves removes that difference.
+TEST(RealKeys, DisplacementsFromTheNeutralFitBetterThanMappedPoints) {
+  SKIP_WITHOUT_GRID();
+  const KeySet& keys = tracedKeys("pwij3p");
+  FitOptions absolute;
+  absolute.space.relative_to_neutral = false;
+  FitResult relative = fitKeys(keys, model(), FitOptions{}, "pwij3p"), mapped = fitKeys(keys, model(), absolute, "pwij3p");
+  std::cout << "pwij3p median residual: " << relative.summary.median_residual_pct << " % relative to the neutral, "
+            << mapped.summary.median_residual_pct << " % as mapped\n";
+  EXPECT_LT(relative.summary.median_residual_pct, 0.5 * mapped.summary.median_residual_pct);
+}
+
 // Against frames annotated by eye (tests/fitting_trace): the jaw the fit finds is open on
 // the open vowels of bbaf2n and shut in the final silence.
 TEST(RealKeys, FittedJawOpensOnTheVowelsAndShutsInSilence) {
