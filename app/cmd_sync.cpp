@@ -5,6 +5,8 @@
 #include "app/output.h"
 #include "app/progress.h"
 #include "audio/audio.h"
+#include "face/mouth_model.h"
+#include "fitting/fit.h"
 #include "speechmap/speechmap.h"
 
 #include <cmath>
@@ -90,13 +92,24 @@ std::vector<sm::PhoneInterval> filePhones(const SyncArgs& args, const sm::Viseme
   return phones;
 }
 
+const std::string& fitSource(const SyncArgs& args) { return args.fit.empty() ? args.keys : args.fit; }
+
+// Traced keys fitted here with the default rig (as `phonoscope fit` does).
+std::vector<sm::FittedKey> fitKeysFile(const std::string& path) {
+  face::MouthModel model(face::defaultRig());
+  fitting::FitResult result = fitting::fitKeys(fitting::readKeysFile(path), model, {}, path);
+  if (result.summary.unconverged > 0)
+    note(std::to_string(result.summary.unconverged) + " key(s) did not converge; see phonoscope fit");
+  return sm::parseFittedKeys(fitting::fitJsonText(result), path);
+}
+
 // Fitted keys: checked against the audio and frame rate, the A/V offset reported and,
 // when asked, corrected.
 sm::TrackSet fittedKeyTracks(const SyncArgs& args, const std::vector<sm::FittedKey>& keys,
                              const audio::Analysis& analysis, double fps, int frame_count) {
   for (std::size_t i = 0; i < keys.size(); ++i)
     if (keys[i].frame >= frame_count)
-      throw std::runtime_error(args.fit + ": keys[" + std::to_string(i) + "] at frame " +
+      throw std::runtime_error(fitSource(args) + ": keys[" + std::to_string(i) + "] at frame " +
                                std::to_string(keys[i].frame) + " is past the audio's last frame (" +
                                std::to_string(frame_count - 1) + ")");
   int shift = 0;
@@ -125,8 +138,6 @@ void markAccents(sm::ExposureSheet& sheet, const audio::Analysis& analysis) {
 void checkArgs(const SyncArgs& args) {
   const int sources = !args.fit.empty() + !args.keys.empty() + !args.transcript.empty() + !args.phonemes.empty();
   if (sources > 1) throw UsageError("give one of --fit, --keys, --transcript, --phonemes");
-  if (!args.keys.empty())
-    throw UsageError("--keys needs the fitting stage, which sync does not run yet: fit the keys and pass --fit");
   if (args.fps && !(*args.fps > 0 && *args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
   if (!(args.articulation >= 0 && args.articulation <= 2)) throw UsageError("--articulation must be in 0..2");
   if (!(std::fabs(args.lead_frames) <= 10)) throw UsageError("--lead must be within -10..10 frames");
@@ -152,14 +163,15 @@ int run(const SyncArgs& args) {
   requireReadableFile(args.audio, "audio");
   if (!args.phonemes.empty()) requireReadableFile(args.phonemes, "phoneme file");
   if (!args.fit.empty()) requireReadableFile(args.fit, "fit");
+  if (!args.keys.empty()) requireReadableFile(args.keys, "keys");
   const sm::VisemeTable table = args.visemes.empty() ? sm::defaultVisemeTable() : sm::readVisemeTable(args.visemes);
   std::vector<sm::FittedKey> fitted;
   double fps = args.fps.value_or(25.0);
-  if (!args.fit.empty()) {
-    fitted = sm::readFittedKeys(args.fit);
+  if (!args.fit.empty() || !args.keys.empty()) {
+    fitted = args.fit.empty() ? fitKeysFile(args.keys) : sm::readFittedKeys(args.fit);
     const double traced = sm::fittedKeysFps(fitted);
     if (traced > 0 && args.fps && std::fabs(traced - *args.fps) > 0.005 * traced)
-      throw std::runtime_error(args.fit + ": keys were traced at " + std::to_string(std::lround(traced)) +
+      throw std::runtime_error(fitSource(args) + ": keys were traced at " + std::to_string(std::lround(traced)) +
                                " fps (frame / time_s) but --fps is " + std::to_string(std::lround(*args.fps)));
     if (traced > 0 && !args.fps) fps = traced;
   }
@@ -197,7 +209,7 @@ int run(const SyncArgs& args) {
     keys = sm::phoneticTracks(phones, table, fps, frameCount, phonetic);
     tracks = sm::sampleTracks(keys, fps, frameCount, "phonetic");
     sheet = sm::phoneticExposureSheet(phones, table, fps, frameCount, keys);
-  } else if (!args.fit.empty()) {
+  } else if (!fitted.empty()) {
     keys = fittedKeyTracks(args, fitted, *analysis, fps, frameCount);
     tracks = sm::sampleTracks(keys, fps, frameCount, "fitted");
     for (const auto& [name, track] : keys)
@@ -232,7 +244,7 @@ Runner setup(CLI::App& app) {
   app.add_option("audio", args->audio, "Sound track (WAV, FLAC, OGG, AIFF, ... or raw PCM)")->required();
   app.add_option("-o,--output", args->output, "Tracks file to write (JSON, one value per frame)")->required();
   auto* fit = app.add_option("--fit", args->fit, "Muscle-fitted keys (the fit's JSON)");
-  auto* keys = app.add_option("--keys", args->keys, "Traced mouth keys (needs the fitting stage)");
+  auto* keys = app.add_option("--keys", args->keys, "Traced mouth keys, fitted here to the muscle model");
   auto* transcript = app.add_option("--transcript", args->transcript,
                                     "What is said: a text file, or the text itself (aligned with PocketSphinx)");
   auto* phonemes = app.add_option("--phonemes", args->phonemes,

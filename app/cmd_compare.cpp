@@ -1,0 +1,186 @@
+// phonoscope compare: scores syncs against the actor's traced mouth (SPEC 7). Each tracks
+// file is measured through the face model (width and opening per frame) and compared with
+// the reference keys carried into model space: errors, correlation, lag, closures and
+// over-articulation, as a table, a JSON report and a plot of the openings.
+#include "app/command.h"
+#include "app/output.h"
+#include "audio/audio.h"
+#include "face/measurements.h"
+#include "fitting/model_space.h"
+#include "speechmap/align.h"
+#include "speechmap/compare.h"
+#include "speechmap/speechmap.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <set>
+
+namespace phonoscope::app {
+namespace {
+
+struct CompareArgs {
+  std::string reference, phonemes, transcript, audio, report, plot;
+  std::vector<std::string> tracks, names;
+};
+
+// The traced mouth on every frame, in model millimetres.
+speechmap::MouthSeries referenceSeries(const std::string& path, const face::MouthModel& model) {
+  fitting::KeySet keys = fitting::readKeysFile(path);
+  fitting::ModelSpace space = fitting::toModelSpace(keys, model, {}, path);
+  speechmap::MouthSeries s;
+  s.fps = keys.fps;
+  int last = keys.keys.empty() ? -1 : keys.keys.back().frame;
+  s.width_mm.assign(last + 1, std::nan(""));
+  s.opening_mm.assign(last + 1, std::nan(""));
+  for (const fitting::ModelKey& k : space.keys) {
+    auto at = [&](const char* name) -> const Eigen::Vector2d* {
+      auto it = k.points.find(name);
+      return it == k.points.end() ? nullptr : &it->second;
+    };
+    const Eigen::Vector2d *cl = at("outer_6"), *cr = at("outer_0"), *up = at("inner_2"), *lo = at("inner_6");
+    if (cl && cr) s.width_mm[k.frame] = (*cl - *cr).norm();
+    else if (k.width_mm) s.width_mm[k.frame] = *k.width_mm;
+    if (up && lo) s.opening_mm[k.frame] = std::max(0.0, up->y() - lo->y());
+    else if (k.height_mm) s.opening_mm[k.frame] = *k.height_mm;
+  }
+  // Frames without a key (no face found) hold the previous key's values.
+  for (size_t i = 1; i < s.width_mm.size(); ++i) {
+    if (std::isnan(s.width_mm[i])) s.width_mm[i] = s.width_mm[i - 1];
+    if (std::isnan(s.opening_mm[i])) s.opening_mm[i] = s.opening_mm[i - 1];
+  }
+  for (double v : s.width_mm)
+    if (std::isnan(v)) throw std::runtime_error(path + ": the first frame has no mouth key");
+  return s;
+}
+
+// A sync's tracks measured through the model.
+speechmap::MouthSeries candidateSeries(const speechmap::FrameTracks& tracks, const face::MouthModel& model) {
+  speechmap::MouthSeries s;
+  s.fps = tracks.fps;
+  for (int f = 0; f < tracks.frame_count; ++f) {
+    face::Pose pose;
+    for (const auto& [name, values] : tracks.tracks) pose[name] = values[f];
+    face::MouthMeasures m = face::measureMouth(model, pose);
+    s.width_mm.push_back(m.width_mm);
+    s.opening_mm.push_back(m.height_mm);
+  }
+  return s;
+}
+
+bool isBilabial(const std::string& phone) { return phone == "M" || phone == "B" || phone == "P"; }
+
+std::vector<int> bilabialFrames(const std::vector<speechmap::PhoneInterval>& phones, double fps) {
+  std::vector<int> frames;
+  for (const auto& p : phones)
+    if (isBilabial(p.phone)) frames.push_back(static_cast<int>(std::floor(0.5 * (p.start_s + p.end_s) * fps)));
+  return frames;
+}
+
+void drawPlot(const std::string& path, const speechmap::MouthSeries& reference,
+              const std::vector<speechmap::MouthSeries>& candidates, const std::vector<std::string>& names,
+              const std::vector<int>& accents, bool force) {
+  const int width = 1000, height = 360, left = 50, right = 20, top = 30, bottom = 40;
+  cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  size_t frames = reference.opening_mm.size();
+  double top_mm = 1;
+  for (double v : reference.opening_mm) top_mm = std::max(top_mm, v);
+  for (const auto& c : candidates) for (double v : c.opening_mm) top_mm = std::max(top_mm, v);
+  top_mm = std::ceil(top_mm / 5) * 5;
+  auto x = [&](double f) { return left + int(f / std::max<size_t>(1, frames - 1) * (width - left - right)); };
+  auto y = [&](double mm) { return height - bottom - int(mm / top_mm * (height - top - bottom)); };
+  for (double mm = 0; mm <= top_mm; mm += 5) {
+    cv::line(image, {left, y(mm)}, {width - right, y(mm)}, cv::Scalar(225, 225, 225));
+    cv::putText(image, std::to_string(int(mm)), {8, y(mm) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(80, 80, 80));
+  }
+  for (int a : accents) cv::line(image, {x(a), top}, {x(a), height - bottom}, cv::Scalar(170, 210, 250), 1);
+  const cv::Scalar colours[] = {{200, 90, 30}, {40, 40, 200}, {40, 150, 40}, {150, 40, 150}};
+  auto curve = [&](const std::vector<double>& v, const cv::Scalar& colour, int thickness) {
+    for (size_t i = 1; i < std::min(v.size(), frames); ++i)
+      cv::line(image, {x(i - 1), y(v[i - 1])}, {x(i), y(v[i])}, colour, thickness, cv::LINE_AA);
+  };
+  curve(reference.opening_mm, cv::Scalar(0, 0, 0), 2);
+  cv::putText(image, "reference (traced)", {left + 10, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0));
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    curve(candidates[k].opening_mm, colours[k % 4], 1);
+    cv::putText(image, names[k], {left + 180 + int(k) * 160, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.45, colours[k % 4]);
+  }
+  cv::putText(image, "mouth opening (mm) per frame; accents in orange", {left, height - 12},
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(80, 80, 80));
+  AtomicOutput out(path, force);
+  if (!cv::imwrite(out.temporary().string(), image)) throw std::runtime_error(path + ": cannot write the plot");
+  out.commit();
+}
+
+Runner setup(CLI::App& app) {
+  auto a = std::make_shared<CompareArgs>();
+  app.add_option("--reference", a->reference, "Traced keys of every frame (the actor's mouth)")->required();
+  app.add_option("tracks", a->tracks, "Tracks files (phonoscope sync) to score")->required();
+  app.add_option("--names", a->names, "Names of the tracks files, in order")->delimiter(',');
+  app.add_option("--phonemes", a->phonemes, "Phone timings (TSV, TextGrid, Rhubarb JSON) for closure hits");
+  app.add_option("--transcript", a->transcript, "Transcript aligned to --audio for closure hits");
+  app.add_option("--audio", a->audio, "The sound track (accents on the plot; alignment of --transcript)");
+  app.add_option("-o,--output", a->report, "JSON report");
+  app.add_option("--plot", a->plot, "PNG plot of the openings over time");
+  return [a]() {
+    if (!a->names.empty() && a->names.size() != a->tracks.size())
+      throw UsageError("--names: " + std::to_string(a->names.size()) + " names for " +
+                       std::to_string(a->tracks.size()) + " tracks files");
+    if (!a->transcript.empty() && a->audio.empty()) throw UsageError("--transcript needs --audio");
+    face::MouthModel model(face::defaultRig());
+    speechmap::MouthSeries reference = referenceSeries(a->reference, model);
+    std::optional<audio::Audio> sound;
+    if (!a->audio.empty()) sound = audio::readSoundTrack(a->audio);
+    std::vector<speechmap::PhoneInterval> phones;
+    if (!a->phonemes.empty()) phones = speechmap::readPhoneFile(a->phonemes);
+    else if (!a->transcript.empty()) {
+      speechmap::Aligner aligner;
+      phones = aligner.align(audio::resample(*sound, 16000).samples, 16000, a->transcript).phones;
+    }
+    std::vector<int> bilabials = bilabialFrames(phones, reference.fps);
+    nlohmann::json report = {{"reference", a->reference}, {"frames", reference.opening_mm.size()},
+                             {"bilabials", bilabials.size()}};
+    std::vector<speechmap::MouthSeries> candidates;
+    std::vector<std::string> names;
+    std::printf("%-12s %8s %8s %7s %6s %5s %7s\n", "sync", "width%", "open%", "r", "closed", "lag", "overart");
+    for (size_t k = 0; k < a->tracks.size(); ++k) {
+      speechmap::FrameTracks tracks = speechmap::readFrameTracks(a->tracks[k]);
+      if (std::abs(tracks.fps - reference.fps) > 1e-9)
+        throw std::runtime_error(a->tracks[k] + ": " + std::to_string(tracks.fps) + " fps, the reference has " +
+                                 std::to_string(reference.fps));
+      std::string name = a->names.empty() ? (tracks.method.empty() ? a->tracks[k] : tracks.method) : a->names[k];
+      candidates.push_back(candidateSeries(tracks, model));
+      names.push_back(name);
+      speechmap::CompareOptions options;
+      options.rest_width_mm = model.restWidth();
+      speechmap::SyncScore s = speechmap::compareSync(candidates.back(), reference, bilabials, options);
+      std::printf("%-12s %8.2f %8.2f %7.3f %6.2f %5d %7.2f\n", name.c_str(), s.width_error_pct,
+                  s.opening_error_pct, s.opening_r, s.closure_hit_rate, s.best_lag_frames, s.over_articulation);
+      report["syncs"].push_back({{"name", name}, {"file", a->tracks[k]}, {"method", tracks.method},
+                                 {"width_error_pct", s.width_error_pct}, {"opening_error_pct", s.opening_error_pct},
+                                 {"opening_r", s.opening_r}, {"closure_hit_rate", s.closure_hit_rate},
+                                 {"closures", s.closures}, {"best_lag_frames", s.best_lag_frames},
+                                 {"best_lag_r", s.best_lag_r}, {"over_articulation", s.over_articulation},
+                                 {"frames", s.frames}});
+    }
+    const bool force = commonOptions().force;
+    if (!a->report.empty()) writeTextOutput(a->report, report.dump(1) + "\n", force);
+    if (!a->plot.empty()) {
+      std::vector<int> accents;
+      if (sound)
+        for (const auto& accent : audio::analyse(*sound, reference.fps).accents) accents.push_back(accent.frame);
+      drawPlot(a->plot, reference, candidates, names, accents, force);
+    }
+    return 0;
+  };
+}
+
+}  // namespace
+
+PHONOSCOPE_COMMAND("compare", "Score syncs against the traced mouth: errors, r, lag, closures, over-articulation", setup);
+
+}  // namespace phonoscope::app
