@@ -118,9 +118,8 @@ std::vector<int> keysEvery(const std::vector<double>& opening, int n);
 std::vector<int> keysAtAccents(const std::vector<int>& accent_frames, const std::vector<double>& opening,
                                const KeySelectionOptions& options = {});
 
-// The accents of a video's own sound track, as frame numbers at fps: the sound is
-// extracted with the ffmpeg program to a temporary WAV and analysed by the audio library.
-// Throws "path: problem" when the video has no sound track.
+// The accents of a video's own sound track, as frame numbers at fps (the audio library's
+// readSoundTrack and analyse). Throws "path: problem" when the video has no sound track.
 std::vector<int> videoAccentFrames(const std::string& video, double fps);
 
 // ---- Review contact sheet (review.cpp) ----

@@ -86,7 +86,8 @@ TEST(BadVideo, FramesWithoutAFaceAreSkippedNeverInvented) {
     fit::videoAccentFrames(path.string(), 25);
     ADD_FAILURE() << "accents from a silent video";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": no sound track to find accents in", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no sound track"), std::string::npos) << e.what();
   }
   fs::remove(path);
   EXPECT_EQ(fit::frameRanges(fit::framesWithoutFace(trace)), "10-14");
