@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace phonoscope::face {
 
@@ -50,7 +51,7 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   if (!head.rigging) throw std::runtime_error("face model: the head is not bound to a rig");
   const HeadRigging& rigging = *head.rigging;
   const int n = options.lip_samples, m = head.ring_samples;
-  if (n < 2) throw std::runtime_error("lip_samples must be at least 2");
+  if (n < 2 || n > 64) throw std::runtime_error("lip_samples must be 2..64, got " + std::to_string(n));
   const std::vector<double> params = parameterVector(rig, pose);
 
   // Lip control points: jaw, muscles, then protrusion from the narrowing (as MouthModel).
@@ -59,9 +60,7 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   const double width = (control[rig.corner_l] - control[rig.corner_r]).norm();
   const double protrusion = rig.protrusion.gain * std::max(0.0, rigging.rest_width - width);
   rigging.lips.protrude(protrusion, control.data());
-  LipSurface lips = n == rigging.tessellation.samples()
-                        ? rigging.tessellation.evaluate(control)
-                        : LipTessellation(rig.lips, n).evaluate(control);
+  LipSurface lips = rigging.tessellation(n)->evaluate(control);
 
   PosedFace posed;
   TriangleMesh& out = posed.mesh;

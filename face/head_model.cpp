@@ -58,9 +58,18 @@ HeadRigging::HeadRigging(const Head& head, const Rig& rig)
       brows(rig, restOf(head.brows), std::vector<double>(head.brows.positions.size(), 0.0),
             std::vector<double>(head.brows.positions.size(), 0.0)),
       rest_width((rig.lips.control[rig.corner_l] - rig.lips.control[rig.corner_r]).norm()),
-      tessellation(rig.lips, PoseOptions{}.lip_samples),
       blink(parameterIndex(rig, "blink")),
-      pupil(parameterIndex(rig, "pupil")) {}
+      pupil(parameterIndex(rig, "pupil")),
+      lip_patches_(rig.lips) {
+  tessellation(PoseOptions{}.lip_samples);
+}
+
+std::shared_ptr<const LipTessellation> HeadRigging::tessellation(int n) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& kept = tessellations_[n];
+  if (!kept) kept = std::make_shared<const LipTessellation>(lip_patches_, n);
+  return kept;
+}
 
 namespace {
 

@@ -9,6 +9,9 @@
 #include "face/lips.h"
 
 #include <array>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -22,8 +25,14 @@ struct HeadRigging {
   HeadRigging(const Head& head, const Rig& rig);
   Deformer lips, skin, skin_jaw, cavity, cavity_jaw, lower_teeth, brows;
   double rest_width;                 // corner to corner at rest
-  LipTessellation tessellation;      // at PoseOptions{}.lip_samples
+  // The lips' tessellation at n samples per patch side, made on first use and kept.
+  std::shared_ptr<const LipTessellation> tessellation(int n) const;
   int blink, pupil;                  // indices in rig.parameters()
+
+ private:
+  LipPatches lip_patches_;
+  mutable std::mutex mutex_;
+  mutable std::map<int, std::shared_ptr<const LipTessellation>> tessellations_;
 };
 
 // The head for `options` with its parts placed for `rig` and bound to it.
@@ -50,7 +59,8 @@ struct PosedFace {
   std::array<std::vector<unsigned>, 2> upper_margin, lower_margin;  // lid margins, per eye
 };
 
-// poseMesh with the parts' places. Throws as poseMesh does, and on lip_samples < 2.
+// poseMesh with the parts' places. Throws as poseMesh does, and on lip_samples outside
+// 2..64.
 PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& options = {});
 
 }  // namespace phonoscope::face

@@ -186,6 +186,8 @@ TEST(Pose, RejectsUnknownOrOutOfRangeTensions) {
   PoseOptions options;
   options.lip_samples = 1;
   EXPECT_THROW(poseMesh(face(), {}, options), std::runtime_error);
+  options.lip_samples = 65;
+  EXPECT_THROW(poseMesh(face(), {}, options), std::runtime_error);
 }
 
 TEST(Head, TriangleBudget) {
