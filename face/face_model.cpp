@@ -53,6 +53,9 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   const int n = options.lip_samples, m = head.ring_samples;
   if (n < 2 || n > 64) throw std::runtime_error("lip_samples must be 2..64, got " + std::to_string(n));
   const std::vector<double> params = parameterVector(rig, pose);
+  if (rigging.parameters != rig.parameters() ||
+      rigging.lips.size() != static_cast<int>(rig.lips.control.size()))
+    throw std::runtime_error("face model: the head is bound to another rig (see bindHead)");
 
   // Lip control points: jaw, muscles, then protrusion from the narrowing (as MouthModel).
   std::vector<Vec3> control(rigging.lips.size());

@@ -60,6 +60,7 @@ HeadRigging::HeadRigging(const Head& head, const Rig& rig)
       rest_width((rig.lips.control[rig.corner_l] - rig.lips.control[rig.corner_r]).norm()),
       blink(parameterIndex(rig, "blink")),
       pupil(parameterIndex(rig, "pupil")),
+      parameters(rig.parameters()),
       lip_patches_(rig.lips) {
   tessellation(PoseOptions{}.lip_samples);
 }

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct HeadRigging {
   // The lips' tessellation at n samples per patch side, made on first use and kept.
   std::shared_ptr<const LipTessellation> tessellation(int n) const;
   int blink, pupil;                  // indices in rig.parameters()
+  std::vector<std::string> parameters;  // the bound rig's, to catch a head posed with another
 
  private:
   LipPatches lip_patches_;

@@ -188,6 +188,12 @@ TEST(Pose, RejectsUnknownOrOutOfRangeTensions) {
   EXPECT_THROW(poseMesh(face(), {}, options), std::runtime_error);
   options.lip_samples = 65;
   EXPECT_THROW(poseMesh(face(), {}, options), std::runtime_error);
+  // A head bound to one rig, posed with another that has other muscles.
+  FaceModel mixed = face();
+  mixed.rig.sheets.clear();
+  EXPECT_THROW(poseMesh(mixed, {}), std::runtime_error);
+  bindHead(mixed.head, mixed.rig);
+  EXPECT_NO_THROW(poseMesh(mixed, {}));
 }
 
 TEST(Head, TriangleBudget) {
