@@ -32,6 +32,10 @@ struct UsageError : std::runtime_error {
 std::vector<Command>& commands();
 bool registerCommand(Command command);
 
+// Runs a registered subcommand in this process with the given arguments (after its name),
+// as if from the command line: the pipeline subcommands are their stages in order.
+int runCommand(const std::string& name, const std::vector<std::string>& args);
+
 // Options every subcommand shares.
 struct CommonOptions {
   bool quiet = false;  // no progress output

@@ -18,6 +18,22 @@ bool registerCommand(Command command) {
   return true;
 }
 
+int runCommand(const std::string& name, const std::vector<std::string>& args) {
+  for (const Command& c : commands()) {
+    if (c.name != name) continue;
+    CLI::App app{c.description, c.name};
+    Runner run = c.setup(app);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
+    try {
+      app.parse(reversed);
+    } catch (const CLI::ParseError& e) {
+      throw std::runtime_error(name + ": " + e.what());
+    }
+    return run();
+  }
+  throw std::logic_error("no subcommand " + name);
+}
+
 static CommonOptions gCommon;
 const CommonOptions& commonOptions() { return gCommon; }
 
