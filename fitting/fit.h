@@ -78,7 +78,7 @@ FitSummary summarise(const std::vector<KeyFit>& keys);
 // The fit file (format "phonoscope-fit", version 1; README "fit"): {"keys":[{"frame",
 // "time_s","tensions":{..},"residual_mm","residual_pct","converged","iterations"
 // [,"problem"]}],"summary":{..},"mapping":..[,"neutral_frame"]}. speechmap reads it.
-nlohmann::json fitToJson(const FitResult& result);
+nlohmann::ordered_json fitToJson(const FitResult& result);
 std::string fitJsonText(const FitResult& result);  // one key per line
 
 }  // namespace phonoscope::fitting

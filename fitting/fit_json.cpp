@@ -8,11 +8,15 @@
 
 namespace phonoscope::fitting {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;  // fields in the order written
 
 namespace {
 
-double rounded(double v, double step) { return std::round(v / step) * step; }
+// v to `digits` decimals (dividing, so that the double printed is the short decimal).
+double rounded(double v, int digits) {
+  const double scale = std::pow(10.0, digits);
+  return std::round(v * scale) / scale;
+}
 
 const char* mappingName(Mapping m) {
   switch (m) {
@@ -27,13 +31,13 @@ json keyJson(const KeyFit& k) {
   json tensions = json::object();
   for (const std::string& name : face::mouthParameters()) {
     auto it = k.tensions.find(name);
-    if (it != k.tensions.end()) tensions[name] = rounded(it->second, 1e-5);
+    if (it != k.tensions.end()) tensions[name] = rounded(it->second, 5);
   }
   json j = {{"frame", k.frame},
-            {"time_s", rounded(k.time_s, 1e-6)},
+            {"time_s", rounded(k.time_s, 6)},
             {"tensions", tensions},
-            {"residual_mm", rounded(k.residual_mm, 1e-4)},
-            {"residual_pct", rounded(k.residual_pct, 1e-4)},
+            {"residual_mm", rounded(k.residual_mm, 4)},
+            {"residual_pct", rounded(k.residual_pct, 4)},
             {"converged", k.converged},
             {"iterations", k.iterations}};
   if (!k.problem.empty()) j["problem"] = k.problem;
@@ -42,17 +46,17 @@ json keyJson(const KeyFit& k) {
 
 }  // namespace
 
-json fitToJson(const FitResult& r) {
+nlohmann::ordered_json fitToJson(const FitResult& r) {
   json keys = json::array();
   for (const KeyFit& k : r.keys) keys.push_back(keyJson(k));
   json j = {{"format", "phonoscope-fit"}, {"version", 1}, {"mapping", mappingName(r.mapping)}};
   if (r.neutral_frame) j["neutral_frame"] = *r.neutral_frame;
   j["summary"] = {{"keys", r.keys.size()},
-                  {"median_residual_pct", rounded(r.summary.median_residual_pct, 1e-4)},
-                  {"worst_residual_pct", rounded(r.summary.worst_residual_pct, 1e-4)},
+                  {"median_residual_pct", rounded(r.summary.median_residual_pct, 4)},
+                  {"worst_residual_pct", rounded(r.summary.worst_residual_pct, 4)},
                   {"worst_frame", r.summary.worst_frame},
                   {"unconverged", r.summary.unconverged},
-                  {"mean_iterations", rounded(r.summary.mean_iterations, 1e-3)}};
+                  {"mean_iterations", rounded(r.summary.mean_iterations, 3)}};
   j["keys"] = std::move(keys);
   return j;
 }

@@ -38,7 +38,7 @@ TEST(FitJson, HoldsTheFieldsOfEveryKeyAndTheSummary) {
 TEST(FitJson, AnUnconvergedKeySaysWhy) {
   FitOptions options;
   options.max_iterations = 1;
-  nlohmann::json j = fitToJson(smallFit(options));
+  auto j = fitToJson(smallFit(options));
   bool reported = false;
   for (const auto& k : j["keys"])
     if (!k["converged"].get<bool>()) reported = k["problem"] == "no convergence in 1 iterations";
