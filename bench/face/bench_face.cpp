@@ -63,3 +63,26 @@ void BM_MouthPoseMeasureTessellate(benchmark::State& state) {
 BENCHMARK(BM_MouthPoseMeasureTessellate)->Arg(8)->Arg(16);
 
 }  // namespace
+
+namespace {
+
+// The whole posed head (skin, lips, teeth, cavity, eyes) as one mesh.
+void BM_PoseMesh(benchmark::State& state) {
+  static const FaceModel face = defaultFace();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> t(0, 1);
+  std::vector<Pose> poses(64);
+  for (auto& p : poses)
+    for (const auto& name : mouthParameters()) p[name] = t(rng);
+  PoseOptions options;
+  options.lip_samples = static_cast<int>(state.range(0));
+  size_t k = 0;
+  for (auto _ : state) {
+    TriangleMesh mesh = poseMesh(face, poses[k++ % poses.size()], options);
+    benchmark::DoNotOptimize(mesh.positions.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PoseMesh)->Arg(8)->Arg(16);
+
+}  // namespace
