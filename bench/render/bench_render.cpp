@@ -18,12 +18,15 @@ using namespace phonoscope;
 
 namespace {
 
-// Process CPU seconds (all threads: llvmpipe rasterises on its own threads).
-double processCpu_s() {
+// Process CPU seconds (all threads: llvmpipe rasterises on its own threads). On a shared
+// machine the CPU time per frame says what an idle one would do: cores / CPU per frame.
+double cpu_s(int who) {
   rusage u{};
-  getrusage(RUSAGE_SELF, &u);
+  getrusage(who, &u);
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
+double processCpu_s() { return cpu_s(RUSAGE_SELF); }
+double childrenCpu_s() { return cpu_s(RUSAGE_CHILDREN); }  // ffmpeg, once reaped
 
 render::RenderOptions benchOptions() {
   render::RenderOptions o;  // front, 640x480, 4x MSAA, Phong
@@ -44,10 +47,13 @@ face::Pose talking(int i) {
           {"zygomatic_major_r", 0.2 + 0.2 * std::sin(2 * M_PI * 0.7 * t)}};
 }
 
-// Frames drawn and read back, two in flight (as writeClip does).
-void BM_RenderFront640x480Msaa4(benchmark::State& state) {
+// Frames drawn and read back, two in flight (as writeClip does), at 4x MSAA (the
+// target) and, for the ratio, with multisampling off.
+void BM_RenderFront640x480(benchmark::State& state) {
   face::TriangleMesh mesh = face::poseMesh(model(), talking(0));
-  render::Renderer renderer(benchOptions());
+  render::RenderOptions options = benchOptions();
+  options.samples = int(state.range(0));
+  render::Renderer renderer(options);
   renderer.render(mesh);  // shaders compiled, buffers sized
   double cpu0 = processCpu_s();
   for (auto _ : state) {
@@ -59,7 +65,7 @@ void BM_RenderFront640x480Msaa4(benchmark::State& state) {
   state.counters["cpu_ms_per_frame"] = 1e3 * (processCpu_s() - cpu0) / double(state.iterations());
   state.counters["triangles"] = double(mesh.triangles.size());
 }
-BENCHMARK(BM_RenderFront640x480Msaa4)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_RenderFront640x480)->ArgName("samples")->Arg(4)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // The same with the face posed anew every frame (what a clip costs before encoding).
 void BM_PoseAndRenderFront640x480Msaa4(benchmark::State& state) {
@@ -76,10 +82,15 @@ void BM_PoseAndRenderFront640x480Msaa4(benchmark::State& state) {
 }
 BENCHMARK(BM_PoseAndRenderFront640x480Msaa4)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
-// A 10 s sine tone written to the temporary folder by ffmpeg's lavfi source.
+// Files the benchmark makes, beside its binary in the build folder.
+std::filesystem::path buildFile(const std::string& name) {
+  return std::filesystem::read_symlink("/proc/self/exe").parent_path() / name;
+}
+
+// A 10 s sine tone made by ffmpeg's lavfi source.
 std::string tenSecondWav() {
   static const std::string path = [] {
-    std::string p = (std::filesystem::temp_directory_path() / "phonoscope_bench_10s.wav").string();
+    std::string p = buildFile("bench_10s.wav").string();
     std::string command = "ffmpeg -v error -y -f lavfi -i sine=frequency=220:sample_rate=44100:duration=10 " + p;
     if (std::system(command.c_str()) != 0) return std::string();
     return p;
@@ -94,11 +105,12 @@ void BM_Clip10sAt25FpsWithSound(benchmark::State& state) {
     state.SkipWithError("ffmpeg cannot make the test sound");
     return;
   }
-  std::string out = (std::filesystem::temp_directory_path() / "phonoscope_bench_clip.mp4").string();
+  std::string out = buildFile("bench_clip.mp4").string();
   render::ClipOptions clip;
   clip.render = benchOptions();
   clip.fps = 25;
   clip.audio = wav;
+  double cpu0 = processCpu_s() + childrenCpu_s();
   for (auto _ : state) {
     std::filesystem::remove(out);
     render::writeClip([](int i) { return face::poseMesh(model(), talking(i)); }, clip, out);
@@ -108,6 +120,7 @@ void BM_Clip10sAt25FpsWithSound(benchmark::State& state) {
   state.counters["realtime_factor"] =
       benchmark::Counter(10.0 * double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["frames"] = 250;
+  state.counters["cpu_s_per_clip"] = (processCpu_s() + childrenCpu_s() - cpu0) / double(state.iterations());
 }
 BENCHMARK(BM_Clip10sAt25FpsWithSound)->UseRealTime()->Unit(benchmark::kSecond)->Iterations(3);
 

@@ -28,7 +28,7 @@ CliRun runCli(const std::string& args, const std::string& environment = "") {
 }
 
 fs::path freshFolder(const std::string& name) {
-  fs::path folder = fs::path(::testing::TempDir()) / name;
+  fs::path folder = test::tempPath(name);
   fs::remove_all(folder);
   fs::create_directories(folder);
   return folder;

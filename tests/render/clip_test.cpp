@@ -30,7 +30,7 @@ ClipOptions smallClip() {
 }
 
 fs::path freshFolder(const std::string& name) {
-  fs::path folder = fs::path(::testing::TempDir()) / name;
+  fs::path folder = test::tempPath(name);
   fs::remove_all(folder);
   fs::create_directories(folder);
   return folder;

@@ -28,6 +28,11 @@ inline std::string shellQuoted(const std::string& s) {
   return q + "'";
 }
 
+// A path in the test temporary folder, with a prefix of this suite's own.
+inline std::string tempPath(const std::string& name) {
+  return (std::filesystem::path(::testing::TempDir()) / ("phonoscope_render_" + name)).string();
+}
+
 struct StreamInfo {
   bool present = false;
   std::string codec;
@@ -59,7 +64,7 @@ inline void probe(const std::string& path, StreamInfo& video, StreamInfo& audio)
 
 // A mono sine tone of `duration_s` seconds written as WAV with ffmpeg's lavfi source.
 inline std::string sineWav(const std::string& name, double duration_s, int rate_hz = 16000) {
-  std::string path = (std::filesystem::path(::testing::TempDir()) / name).string();
+  std::string path = tempPath(name);
   shell("ffmpeg -v error -y -f lavfi -i sine=frequency=220:sample_rate=" + std::to_string(rate_hz) +
         ":duration=" + std::to_string(duration_s) + " " + shellQuoted(path));
   return path;

@@ -1,6 +1,7 @@
 // The renderer on meshes of known shape: back ends, determinism, framing and projection,
 // views, anti-aliasing, shading modes, materials, bad options.
 #include "render/render.h"
+#include "probe.h"
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -246,7 +247,7 @@ TEST(Renderer, RejectsBadOptionsAndMeshes) {
 }
 
 TEST(Images, PngRoundTripAndCaption) {
-  std::string path = ::testing::TempDir() + "render_roundtrip.png";
+  std::string path = test::tempPath("roundtrip.png");
   Image im = Renderer(small()).render(test::sphere({0, 55, 0}, 60, 24, Material::Skin));
   writePng(im, path);
   Image back = readPng(path);
