@@ -30,7 +30,7 @@ struct KeyData {
   int count() const { return static_cast<int>(points.size()) + bool(width_mm) + bool(height_mm); }
 };
 
-// The key's residuals for tensions t (fittedParameters() order): per point the frontal
+// The key's residuals for tensions t (face::mouthParameters() order): per point the frontal
 // error (x, y), then the measure errors. For the solver they are robustified (the square
 // root of Huber's rho spread over the two components, so that one residual block serves
 // all points) and divided by the square root of the observation count: the key's cost is
@@ -280,11 +280,6 @@ void requireMouthParameters(const face::MouthModel& model) {
 }
 
 }  // namespace
-
-std::vector<std::string> fittedParameters(const face::MouthModel& model) {
-  requireMouthParameters(model);
-  return face::mouthParameters();
-}
 
 KeyFit fitKey(const ModelKey& key, const face::MouthModel& model, const FitOptions& options,
               const std::vector<double>& start) {

@@ -60,16 +60,13 @@ struct FitResult {
   FitSummary summary;
 };
 
-// The fitted parameters: face::mouthParameters() that the model's rig has, in that order.
-std::vector<std::string> fittedParameters(const face::MouthModel& model);
-
 // Fits every key. Throws "origin: key N (frame F): problem" for a key with too few points
 // (FitOptions::min_points) and any error of validateKeys / toModelSpace.
 FitResult fitKeys(const KeySet& keys, const face::MouthModel& model, const FitOptions& options,
                   const std::string& origin);
 
 // One key in model space on its own (no smoothing), warm started from `start`
-// (fittedParameters() order; empty: rest).
+// (face::mouthParameters() order; empty: rest).
 KeyFit fitKey(const ModelKey& key, const face::MouthModel& model, const FitOptions& options,
               const std::vector<double>& start = {});
 
