@@ -73,13 +73,16 @@ SyncScore compareSync(const MouthSeries& candidate, const MouthSeries& reference
   }
   double reference_variation = totalVariation(b);
   s.over_articulation = reference_variation > 0 ? totalVariation(a) / reference_variation : 0;
+  std::vector<double> sorted = b;
+  std::sort(sorted.begin(), sorted.end());
+  const double closed = sorted[sorted.size() / 20] + options.closed_mm;
   int hits = 0;
   for (int f : bilabial_frames) {
     if (f < 0 || f >= static_cast<int>(n)) continue;
     ++s.closures;
     for (int k = std::max(0, f - options.closure_tolerance);
          k <= std::min<int>(n - 1, f + options.closure_tolerance); ++k)
-      if (a[k] <= options.closed_mm) {
+      if (a[k] <= closed) {
         ++hits;
         break;
       }

@@ -18,7 +18,8 @@ struct MouthSeries {
 struct CompareOptions {
   double rest_width_mm = 50;  // errors are given in % of this
   int max_lag_frames = 5;     // the lag search runs over -max..+max
-  double closed_mm = 1.5;     // an opening at or below this counts as closed
+  double closed_mm = 1.5;     // an opening at most this far above the reference's own closed
+                              // level (its 5th percentile: traced lips never quite meet) is closed
   int closure_tolerance = 1;  // frames either side of a bilabial that may hold the closure
 };
 
