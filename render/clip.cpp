@@ -232,7 +232,7 @@ void writeClip(const FrameSource& source, const ClipOptions& options, const std:
     if (!repeats.empty() && sameMesh(mesh, previous)) {
       repeats.back() += end - j;
     } else {
-      if (renderer.pending() == 2) collectOne();
+      if (renderer.pending() == renderer.capacity()) collectOne();
       renderer.submit(mesh);
       repeats.push_back(end - j);
       previous = std::move(mesh);

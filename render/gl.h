@@ -22,7 +22,6 @@ namespace phonoscope::render::gl {
   X(CULLFACE, CullFace)                                                               \
   X(PIXELSTOREI, PixelStorei)                                                         \
   X(READPIXELS, ReadPixels)                                                           \
-  X(FLUSH, Flush)                                                                     \
   X(GENFRAMEBUFFERS, GenFramebuffers)                                                 \
   X(DELETEFRAMEBUFFERS, DeleteFramebuffers)                                           \
   X(BINDFRAMEBUFFER, BindFramebuffer)                                                 \
@@ -42,8 +41,6 @@ namespace phonoscope::render::gl {
   X(BINDBUFFER, BindBuffer)                                                           \
   X(BUFFERDATA, BufferData)                                                           \
   X(BUFFERSUBDATA, BufferSubData)                                                     \
-  X(MAPBUFFERRANGE, MapBufferRange)                                                   \
-  X(UNMAPBUFFER, UnmapBuffer)                                                         \
   X(VERTEXATTRIBPOINTER, VertexAttribPointer)                                         \
   X(VERTEXATTRIBIPOINTER, VertexAttribIPointer)                                       \
   X(ENABLEVERTEXATTRIBARRAY, EnableVertexAttribArray)                                 \

@@ -66,8 +66,9 @@ void drawCaption(Image& image, const std::string& text) {
 
 void renderStill(const face::TriangleMesh& mesh, const RenderOptions& options,
                  const std::string& png_path, const std::string& caption) {
-  Renderer renderer(options);
-  Image image = renderer.render(mesh);
+  RenderOptions one = options;
+  one.threads = 1;  // a single frame: one context is enough
+  Image image = Renderer(one).render(mesh);
   drawCaption(image, caption);
   writePng(image, png_path);
 }

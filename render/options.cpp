@@ -31,6 +31,8 @@ void validate(const RenderOptions& o) {
   if (o.samples != 1 && o.samples != 2 && o.samples != 4 && o.samples != 8)
     throw std::runtime_error("multisample count " + std::to_string(o.samples) +
                              " must be 1, 2, 4 or 8");
+  if (o.threads < 1 || o.threads > 8)
+    throw std::runtime_error("render threads " + std::to_string(o.threads) + " must be 1..8");
   for (int i = 0; i < 3; ++i)
     if (!(o.background[i] >= 0.f && o.background[i] <= 1.f))
       throw std::runtime_error("background colour components must be in 0..1");

@@ -38,6 +38,9 @@ struct RenderOptions {
   int samples = 4;                            // multisample anti-aliasing: 1 (off), 2, 4 or 8
   glm::vec3 background{0.78f, 0.80f, 0.83f};  // RGB in 0..1
   Backend backend = Backend::Auto;
+  int threads = 2;  // GL contexts drawing frames in parallel, each on a thread of its own
+                    // (llvmpipe waits for each frame's resolve; a second context keeps the
+                    // rasterizer busy meanwhile); 1..8
 };
 
 // The command line's forms: "phong"/"gouraud", "640x480", "#c8ccd4" or "0.78,0.8,0.83".
@@ -69,9 +72,9 @@ std::vector<ViewCamera> viewCameras(const RenderOptions& options);
 // Pixel position (x right, y down, top-left origin) of a face-frame point seen by `camera`.
 glm::vec2 projectToImage(const ViewCamera& camera, const glm::vec3& point_mm);
 
-// Draws meshes into an offscreen multisampled framebuffer and reads the pixels back. Its
-// GL context is current on the thread that made it; use it from that thread. The same
-// mesh and options give the same pixels on the same machine.
+// Draws meshes into an offscreen multisampled framebuffer and reads the pixels back, on
+// threads of its own (use one Renderer from one thread at a time). The same mesh and
+// options give the same pixels on the same machine.
 class Renderer {
  public:
   explicit Renderer(const RenderOptions& options);  // throws on a bad option or no context
@@ -81,12 +84,14 @@ class Renderer {
 
   Image render(const face::TriangleMesh& mesh);  // submit + collect
 
-  // Pipelined use, to overlap the CPU's work on the next mesh with the drawing:
-  // submit() queues a frame (at most two in flight: collect() before a third),
-  // collect() returns the oldest submitted frame. render() wants none pending.
+  // Pipelined use, to draw frames in parallel and overlap the caller's work on the next
+  // mesh: submit() queues a copy of the mesh (at most capacity() in flight: collect()
+  // first), collect() waits for and returns the oldest submitted frame. render() wants
+  // none pending. A bad mesh throws from submit(), a drawing failure from collect().
   void submit(const face::TriangleMesh& mesh);
   Image collect();
   int pending() const;
+  int capacity() const;
 
   const RenderOptions& options() const;
   const std::string& description() const;  // back end and GL renderer, e.g. "EGL surfaceless, llvmpipe ..."

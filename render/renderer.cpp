@@ -1,5 +1,7 @@
 // The offscreen renderer: the mesh drawn into a multisampled framebuffer object, resolved
-// with a blit and read back through pixel-buffer objects, two frames in flight.
+// with a blit and read back. llvmpipe finishes each frame before the resolve returns, so
+// frames are drawn by "lanes": GL contexts on threads of their own, one frame each at a
+// time, so that one lane's drawing fills the other's waits.
 #include "render/context.h"
 #include "render/render.h"
 
@@ -7,9 +9,13 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <array>
+#include <condition_variable>
 #include <cstdio>
-#include <cstring>
+#include <deque>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 namespace phonoscope::render {
 namespace {
@@ -137,95 +143,111 @@ std::string glError(const char* what, GLenum code) {
   return std::string("OpenGL: ") + what + " (error " + hex + ")";
 }
 
-}  // namespace
-
-struct Renderer::Impl {
-  RenderOptions options;
-  std::vector<ViewCamera> cameras;
-  std::unique_ptr<GlContext> context;
-  const gl::Functions* gl = nullptr;
-
-  GLuint program = 0;
-  GLint uView = -1, uProjection = -1;
-  GLuint drawFbo = 0, resolveFbo = 0;
-  std::vector<GLuint> renderbuffers;
-
-  // Buffers of one frame in flight; reused two frames later, after collect() read it.
-  struct Slot {
-    GLuint vao = 0, positions = 0, normals = 0, materials = 0, indices = 0, pixels = 0;
-    std::size_t vertices = 0;
-    std::vector<glm::uvec3> triangles;  // as given; uploaded in culling order
-    std::size_t oneSided = 0;           // the first triangles uploaded, drawn back-face culled
-    std::vector<Material> materialData;
-  };
-  std::array<Slot, 2> slots;
-  int next = 0, inFlight = 0;
-  std::vector<glm::vec3> normalScratch;
-
-  explicit Impl(const RenderOptions& o) : options(o), cameras(viewCameras(o)) {
-    context = createContext(o.backend);
-    gl = &context->gl();
+// One GL context with its framebuffers and mesh buffers; draws synchronously. Lives and
+// is used on one thread (its lane's).
+class Canvas {
+ public:
+  explicit Canvas(const RenderOptions& o) : options_(o), cameras_(viewCameras(o)) {
+    context_ = createContext(o.backend);
+    gl_ = &context_->gl();
     buildProgram();
     buildFramebuffers();
-    for (Slot& s : slots) buildSlot(s);
+    buildBuffers();
     check("setting up");
   }
 
-  ~Impl() {
-    context->makeCurrent();
-    for (Slot& s : slots) {
-      GLuint buffers[] = {s.positions, s.normals, s.materials, s.indices, s.pixels};
-      gl->DeleteBuffers(5, buffers);
-      gl->DeleteVertexArrays(1, &s.vao);
-    }
-    gl->DeleteFramebuffers(1, &drawFbo);
-    if (resolveFbo != drawFbo) gl->DeleteFramebuffers(1, &resolveFbo);
-    gl->DeleteRenderbuffers(GLsizei(renderbuffers.size()), renderbuffers.data());
-    gl->DeleteProgram(program);
+  ~Canvas() {
+    GLuint buffers[] = {positions_, normals_, materials_, indices_};
+    gl_->DeleteBuffers(4, buffers);
+    gl_->DeleteVertexArrays(1, &vao_);
+    gl_->DeleteFramebuffers(1, &drawFbo_);
+    if (resolveFbo_ != drawFbo_) gl_->DeleteFramebuffers(1, &resolveFbo_);
+    gl_->DeleteRenderbuffers(GLsizei(renderbuffers_.size()), renderbuffers_.data());
+    gl_->DeleteProgram(program_);
   }
 
+  const std::string& description() const { return context_->description(); }
+
+  Image draw(const face::TriangleMesh& mesh) {
+    upload(mesh);
+    gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
+    gl_->Viewport(0, 0, options_.width, options_.height);
+    gl_->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl_->UseProgram(program_);
+    gl_->BindVertexArray(vao_);
+    // Rows are drawn top-down (y flipped) so the read-back image needs no flip.
+    glm::mat4 flip = glm::scale(glm::mat4(1.f), glm::vec3(1.f, -1.f, 1.f));
+    for (const ViewCamera& c : cameras_) {
+      gl_->Viewport(c.x, c.y, c.width, c.height);
+      glm::mat4 projection = flip * c.projection;
+      gl_->UniformMatrix4fv(uView_, 1, GL_FALSE, glm::value_ptr(c.view));
+      gl_->UniformMatrix4fv(uProjection_, 1, GL_FALSE, glm::value_ptr(projection));
+      gl_->Enable(GL_CULL_FACE);
+      if (oneSided_ > 0) gl_->DrawElements(GL_TRIANGLES, GLsizei(oneSided_ * 3), GL_UNSIGNED_INT, nullptr);
+      gl_->Disable(GL_CULL_FACE);
+      if (triangles_.size() > oneSided_)
+        gl_->DrawElements(GL_TRIANGLES, GLsizei((triangles_.size() - oneSided_) * 3), GL_UNSIGNED_INT,
+                          reinterpret_cast<const void*>(oneSided_ * sizeof(glm::uvec3)));
+    }
+    gl_->BindVertexArray(0);
+    if (resolveFbo_ != drawFbo_) {
+      gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
+      gl_->BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
+      gl_->BlitFramebuffer(0, 0, options_.width, options_.height, 0, 0, options_.width, options_.height,
+                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    Image image;
+    image.width = options_.width, image.height = options_.height;
+    image.rgb.resize(std::size_t(options_.width) * options_.height * 3);
+    gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+    gl_->ReadPixels(0, 0, options_.width, options_.height, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+    check("drawing");
+    return image;
+  }
+
+ private:
   void check(const char* what) const {
-    GLenum code = gl->GetError();
+    GLenum code = gl_->GetError();
     if (code != GL_NO_ERROR) throw std::runtime_error(glError(what, code));
   }
 
   GLuint compile(GLenum type, const std::string& source) const {
-    GLuint shader = gl->CreateShader(type);
+    GLuint shader = gl_->CreateShader(type);
     const char* text = source.c_str();
-    gl->ShaderSource(shader, 1, &text, nullptr);
-    gl->CompileShader(shader);
+    gl_->ShaderSource(shader, 1, &text, nullptr);
+    gl_->CompileShader(shader);
     GLint ok = 0;
-    gl->GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    gl_->GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
       char log[2048] = {};
-      gl->GetShaderInfoLog(shader, sizeof log, nullptr, log);
+      gl_->GetShaderInfoLog(shader, sizeof log, nullptr, log);
       throw std::runtime_error(std::string("OpenGL: shader does not compile: ") + log);
     }
     return shader;
   }
 
   void buildProgram() {
-    bool phong = options.shading == Shading::Phong;
+    bool phong = options_.shading == Shading::Phong;
     std::string vertex = std::string(kVertexInputs) + kLighting + (phong ? kPhongVertex : kGouraudVertex);
     std::string fragment = phong ? std::string("#version 330 core\n") + kLighting + kPhongFragment
                                  : std::string(kGouraudFragment);
     GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
-    program = gl->CreateProgram();
-    gl->AttachShader(program, vs);
-    gl->AttachShader(program, fs);
-    gl->LinkProgram(program);
-    gl->DeleteShader(vs);
-    gl->DeleteShader(fs);
+    program_ = gl_->CreateProgram();
+    gl_->AttachShader(program_, vs);
+    gl_->AttachShader(program_, fs);
+    gl_->LinkProgram(program_);
+    gl_->DeleteShader(vs);
+    gl_->DeleteShader(fs);
     GLint ok = 0;
-    gl->GetProgramiv(program, GL_LINK_STATUS, &ok);
+    gl_->GetProgramiv(program_, GL_LINK_STATUS, &ok);
     if (!ok) {
       char log[2048] = {};
-      gl->GetProgramInfoLog(program, sizeof log, nullptr, log);
+      gl_->GetProgramInfoLog(program_, sizeof log, nullptr, log);
       throw std::runtime_error(std::string("OpenGL: shaders do not link: ") + log);
     }
-    gl->UseProgram(program);
-    uView = gl->GetUniformLocation(program, "uView");
-    uProjection = gl->GetUniformLocation(program, "uProjection");
+    gl_->UseProgram(program_);
+    uView_ = gl_->GetUniformLocation(program_, "uView");
+    uProjection_ = gl_->GetUniformLocation(program_, "uProjection");
     std::array<glm::vec4, face::kMaterialCount> material;
     std::array<float, face::kMaterialCount> shininess;
     for (int i = 0; i < face::kMaterialCount; ++i) {
@@ -233,199 +255,272 @@ struct Renderer::Impl {
       material[i] = {linear(s.colour.r), linear(s.colour.g), linear(s.colour.b), s.specular};
       shininess[i] = s.shininess;
     }
-    gl->Uniform4fv(gl->GetUniformLocation(program, "uMaterial"), face::kMaterialCount,
-                   glm::value_ptr(material[0]));
-    gl->Uniform1fv(gl->GetUniformLocation(program, "uShininess"), face::kMaterialCount,
-                   shininess.data());
+    gl_->Uniform4fv(gl_->GetUniformLocation(program_, "uMaterial"), face::kMaterialCount,
+                    glm::value_ptr(material[0]));
+    gl_->Uniform1fv(gl_->GetUniformLocation(program_, "uShininess"), face::kMaterialCount,
+                    shininess.data());
   }
 
   GLuint renderbuffer(GLenum format, int samples) {
     GLuint rb = 0;
-    gl->GenRenderbuffers(1, &rb);
-    gl->BindRenderbuffer(GL_RENDERBUFFER, rb);
+    gl_->GenRenderbuffers(1, &rb);
+    gl_->BindRenderbuffer(GL_RENDERBUFFER, rb);
     if (samples > 1)
-      gl->RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, options.width, options.height);
+      gl_->RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, options_.width, options_.height);
     else
-      gl->RenderbufferStorage(GL_RENDERBUFFER, format, options.width, options.height);
-    renderbuffers.push_back(rb);
+      gl_->RenderbufferStorage(GL_RENDERBUFFER, format, options_.width, options_.height);
+    renderbuffers_.push_back(rb);
     return rb;
   }
 
   GLuint framebuffer(GLuint colour, GLuint depth) {
     GLuint fb = 0;
-    gl->GenFramebuffers(1, &fb);
-    gl->BindFramebuffer(GL_FRAMEBUFFER, fb);
-    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-    if (depth) gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-    if (gl->CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw std::runtime_error("OpenGL: the " + std::to_string(options.samples) +
+    gl_->GenFramebuffers(1, &fb);
+    gl_->BindFramebuffer(GL_FRAMEBUFFER, fb);
+    gl_->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    if (depth) gl_->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (gl_->CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("OpenGL: the " + std::to_string(options_.samples) +
                                "-sample framebuffer is not complete");
     return fb;
   }
 
   void buildFramebuffers() {
-    int samples = options.samples;
+    int samples = options_.samples;
     GLint maxSamples = 1;
-    gl->GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    gl_->GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     if (samples > maxSamples)
       throw std::runtime_error("OpenGL: " + std::to_string(samples) + " samples asked, " +
                                std::to_string(maxSamples) + " supported");
-    drawFbo = framebuffer(renderbuffer(GL_RGBA8, samples), renderbuffer(GL_DEPTH_COMPONENT24, samples));
-    resolveFbo = samples > 1 ? framebuffer(renderbuffer(GL_RGBA8, 1), 0) : drawFbo;
-    gl->Enable(GL_DEPTH_TEST);
-    gl->FrontFace(GL_CW);  // counter-clockwise from outside, seen through the y-flip
-    gl->CullFace(GL_BACK);
-    gl->DepthFunc(GL_LESS);
-    if (samples > 1) gl->Enable(GL_MULTISAMPLE);
-    gl->PixelStorei(GL_PACK_ALIGNMENT, 1);
-    const glm::vec3& bg = options.background;
-    gl->ClearColor(bg.r, bg.g, bg.b, 1.f);
+    drawFbo_ = framebuffer(renderbuffer(GL_RGBA8, samples), renderbuffer(GL_DEPTH_COMPONENT24, samples));
+    resolveFbo_ = samples > 1 ? framebuffer(renderbuffer(GL_RGBA8, 1), 0) : drawFbo_;
+    gl_->Enable(GL_DEPTH_TEST);
+    gl_->DepthFunc(GL_LESS);
+    gl_->FrontFace(GL_CW);  // counter-clockwise from outside, seen through the y-flip
+    gl_->CullFace(GL_BACK);
+    if (samples > 1) gl_->Enable(GL_MULTISAMPLE);
+    gl_->PixelStorei(GL_PACK_ALIGNMENT, 1);
+    const glm::vec3& bg = options_.background;
+    gl_->ClearColor(bg.r, bg.g, bg.b, 1.f);
   }
 
-  void buildSlot(Slot& s) {
-    gl->GenVertexArrays(1, &s.vao);
-    gl->BindVertexArray(s.vao);
-    GLuint buffers[5];
-    gl->GenBuffers(5, buffers);
-    s.positions = buffers[0], s.normals = buffers[1], s.materials = buffers[2];
-    s.indices = buffers[3], s.pixels = buffers[4];
-    gl->BindBuffer(GL_ARRAY_BUFFER, s.positions);
-    gl->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    gl->EnableVertexAttribArray(0);
-    gl->BindBuffer(GL_ARRAY_BUFFER, s.normals);
-    gl->VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    gl->EnableVertexAttribArray(1);
-    gl->BindBuffer(GL_ARRAY_BUFFER, s.materials);
-    gl->VertexAttribIPointer(2, 1, GL_UNSIGNED_BYTE, 0, nullptr);
-    gl->EnableVertexAttribArray(2);
-    gl->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.indices);
-    gl->BindBuffer(GL_PIXEL_PACK_BUFFER, s.pixels);
-    gl->BufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(options.width) * options.height * 3, nullptr,
-                   GL_STREAM_READ);
-    gl->BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    gl->BindVertexArray(0);
+  void buildBuffers() {
+    gl_->GenVertexArrays(1, &vao_);
+    gl_->BindVertexArray(vao_);
+    GLuint buffers[4];
+    gl_->GenBuffers(4, buffers);
+    positions_ = buffers[0], normals_ = buffers[1], materials_ = buffers[2], indices_ = buffers[3];
+    gl_->BindBuffer(GL_ARRAY_BUFFER, positions_);
+    gl_->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl_->EnableVertexAttribArray(0);
+    gl_->BindBuffer(GL_ARRAY_BUFFER, normals_);
+    gl_->VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl_->EnableVertexAttribArray(1);
+    gl_->BindBuffer(GL_ARRAY_BUFFER, materials_);
+    gl_->VertexAttribIPointer(2, 1, GL_UNSIGNED_BYTE, 0, nullptr);
+    gl_->EnableVertexAttribArray(2);
+    gl_->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
+    gl_->BindVertexArray(0);
   }
 
-  // Uploads into a vertex buffer: in place when the size is unchanged.
-  void upload(GLenum target, GLuint buffer, std::size_t bytes, std::size_t oldBytes, const void* data) {
-    gl->BindBuffer(target, buffer);
+  // Uploads into a buffer of the bound vertex array: in place when the size is unchanged.
+  void fill(GLenum target, GLuint buffer, std::size_t bytes, std::size_t oldBytes, const void* data) {
+    gl_->BindBuffer(target, buffer);
     if (bytes == oldBytes)
-      gl->BufferSubData(target, 0, GLsizeiptr(bytes), data);
+      gl_->BufferSubData(target, 0, GLsizeiptr(bytes), data);
     else
-      gl->BufferData(target, GLsizeiptr(bytes), data, GL_STREAM_DRAW);
+      gl_->BufferData(target, GLsizeiptr(bytes), data, GL_STREAM_DRAW);
   }
 
-  void uploadMesh(Slot& s, const face::TriangleMesh& mesh) {
+  // Positions and normals every frame; materials and triangles only when they change.
+  void upload(const face::TriangleMesh& mesh) {
     std::size_t n = mesh.positions.size();
-    for (const glm::uvec3& t : mesh.triangles)
-      if (t.x >= n || t.y >= n || t.z >= n)
-        throw std::runtime_error("mesh: a triangle indexes a vertex that does not exist");
-    if (!mesh.materials.empty() && mesh.materials.size() != n)
-      throw std::runtime_error("mesh: material count differs from the vertex count");
     const std::vector<glm::vec3>* normals = &mesh.normals;
     if (mesh.normals.size() != n) {
       face::TriangleMesh copy{mesh.positions, {}, {}, mesh.triangles};
       face::computeNormals(copy);
-      normalScratch = std::move(copy.normals);
-      normals = &normalScratch;
+      normalScratch_ = std::move(copy.normals);
+      normals = &normalScratch_;
     }
-    gl->BindVertexArray(s.vao);
-    upload(GL_ARRAY_BUFFER, s.positions, n * sizeof(glm::vec3), s.vertices * sizeof(glm::vec3),
-           mesh.positions.data());
-    upload(GL_ARRAY_BUFFER, s.normals, n * sizeof(glm::vec3), s.vertices * sizeof(glm::vec3),
-           normals->data());
-    bool materialsChanged = n != s.vertices || (mesh.materials.empty()
-                                                    ? s.materialData != std::vector<Material>(n, Material::Skin)
-                                                    : mesh.materials != s.materialData);
+    gl_->BindVertexArray(vao_);
+    fill(GL_ARRAY_BUFFER, positions_, n * sizeof(glm::vec3), vertices_ * sizeof(glm::vec3), mesh.positions.data());
+    fill(GL_ARRAY_BUFFER, normals_, n * sizeof(glm::vec3), vertices_ * sizeof(glm::vec3), normals->data());
+    bool materialsChanged = n != vertices_ || (mesh.materials.empty()
+                                                   ? materialData_ != std::vector<Material>(n, Material::Skin)
+                                                   : mesh.materials != materialData_);
     if (materialsChanged) {
-      s.materialData = mesh.materials.empty() ? std::vector<Material>(n, Material::Skin) : mesh.materials;
-      upload(GL_ARRAY_BUFFER, s.materials, n, s.vertices, s.materialData.data());
+      materialData_ = mesh.materials.empty() ? std::vector<Material>(n, Material::Skin) : mesh.materials;
+      fill(GL_ARRAY_BUFFER, materials_, n, vertices_, materialData_.data());
     }
-    if (materialsChanged || mesh.triangles != s.triangles) {
-      std::size_t oldBytes = s.triangles.size() * sizeof(glm::uvec3);
-      s.triangles = mesh.triangles;
-      std::vector<glm::uvec3> ordered = cullingOrder(s.triangles, s.materialData, s.oneSided);
-      upload(GL_ELEMENT_ARRAY_BUFFER, s.indices, ordered.size() * sizeof(glm::uvec3), oldBytes,
-             ordered.data());
+    if (materialsChanged || mesh.triangles != triangles_) {
+      std::size_t oldBytes = triangles_.size() * sizeof(glm::uvec3);
+      triangles_ = mesh.triangles;
+      std::vector<glm::uvec3> ordered = cullingOrder(triangles_, materialData_, oneSided_);
+      fill(GL_ELEMENT_ARRAY_BUFFER, indices_, ordered.size() * sizeof(glm::uvec3), oldBytes, ordered.data());
     }
-    s.vertices = n;
+    vertices_ = n;
   }
 
-  void submit(const face::TriangleMesh& mesh) {
-    context->makeCurrent();
-    if (inFlight == int(slots.size())) throw std::logic_error("Renderer: collect() before submitting a third frame");
-    Slot& s = slots[next];
-    uploadMesh(s, mesh);
-    gl->BindFramebuffer(GL_FRAMEBUFFER, drawFbo);
-    gl->Viewport(0, 0, options.width, options.height);
-    gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    gl->UseProgram(program);
-    // Rows are drawn top-down (y flipped) so the read-back image needs no flip.
-    glm::mat4 flip = glm::scale(glm::mat4(1.f), glm::vec3(1.f, -1.f, 1.f));
-    for (const ViewCamera& c : cameras) {
-      gl->Viewport(c.x, c.y, c.width, c.height);
-      glm::mat4 projection = flip * c.projection;
-      gl->UniformMatrix4fv(uView, 1, GL_FALSE, glm::value_ptr(c.view));
-      gl->UniformMatrix4fv(uProjection, 1, GL_FALSE, glm::value_ptr(projection));
-      gl->Enable(GL_CULL_FACE);
-      if (s.oneSided > 0) gl->DrawElements(GL_TRIANGLES, GLsizei(s.oneSided * 3), GL_UNSIGNED_INT, nullptr);
-      gl->Disable(GL_CULL_FACE);
-      if (s.triangles.size() > s.oneSided)
-        gl->DrawElements(GL_TRIANGLES, GLsizei((s.triangles.size() - s.oneSided) * 3), GL_UNSIGNED_INT,
-                         reinterpret_cast<const void*>(s.oneSided * sizeof(glm::uvec3)));
-    }
-    gl->BindVertexArray(0);
-    if (resolveFbo != drawFbo) {
-      gl->BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo);
-      gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
-      gl->BlitFramebuffer(0, 0, options.width, options.height, 0, 0, options.width, options.height,
-                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
-    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo);
-    gl->BindBuffer(GL_PIXEL_PACK_BUFFER, s.pixels);
-    gl->ReadPixels(0, 0, options.width, options.height, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
-    gl->BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    gl->Flush();
-    check("drawing");
-    next = (next + 1) % int(slots.size());
-    ++inFlight;
-  }
-
-  Image collect() {
-    if (inFlight == 0) throw std::logic_error("Renderer: collect() with no frame submitted");
-    context->makeCurrent();
-    Slot& s = slots[(next - inFlight + int(slots.size())) % int(slots.size())];
-    Image image;
-    image.width = options.width, image.height = options.height;
-    std::size_t bytes = std::size_t(options.width) * options.height * 3;
-    image.rgb.resize(bytes);
-    gl->BindBuffer(GL_PIXEL_PACK_BUFFER, s.pixels);
-    const void* data = gl->MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(bytes), GL_MAP_READ_BIT);
-    if (!data) {
-      gl->BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-      throw std::runtime_error(glError("cannot map the read-back buffer", gl->GetError()));
-    }
-    std::memcpy(image.rgb.data(), data, bytes);
-    gl->UnmapBuffer(GL_PIXEL_PACK_BUFFER);
-    gl->BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    --inFlight;
-    return image;
-  }
+  RenderOptions options_;
+  std::vector<ViewCamera> cameras_;
+  std::unique_ptr<GlContext> context_;
+  const gl::Functions* gl_ = nullptr;
+  GLuint program_ = 0;
+  GLint uView_ = -1, uProjection_ = -1;
+  GLuint drawFbo_ = 0, resolveFbo_ = 0;
+  std::vector<GLuint> renderbuffers_;
+  GLuint vao_ = 0, positions_ = 0, normals_ = 0, materials_ = 0, indices_ = 0;
+  std::size_t vertices_ = 0;
+  std::vector<glm::uvec3> triangles_;  // as given; uploaded in culling order
+  std::size_t oneSided_ = 0;           // the first triangles uploaded, drawn back-face culled
+  std::vector<Material> materialData_;
+  std::vector<glm::vec3> normalScratch_;
 };
 
-Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+void checkMesh(const face::TriangleMesh& mesh) {
+  std::size_t n = mesh.positions.size();
+  for (const glm::uvec3& t : mesh.triangles)
+    if (t.x >= n || t.y >= n || t.z >= n)
+      throw std::runtime_error("mesh: a triangle indexes a vertex that does not exist");
+  if (!mesh.materials.empty() && mesh.materials.size() != n)
+    throw std::runtime_error("mesh: material count differs from the vertex count");
+}
+
+// A thread with its own canvas, drawing the meshes handed to it in order.
+class Lane {
+ public:
+  static constexpr std::size_t kDepth = 2;  // frames a lane may hold (queued or done)
+
+  explicit Lane(const RenderOptions& options) {
+    thread_ = std::thread([this, options] { run(options); });
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return started_; });
+    if (failure_) {
+      lock.unlock();
+      thread_.join();
+      std::rethrow_exception(failure_);
+    }
+  }
+
+  ~Lane() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+  }
+
+  const std::string& description() const { return description_; }
+
+  void submit(const face::TriangleMesh& mesh) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    jobs_.push_back(mesh);
+    changed_.notify_all();
+  }
+
+  // The oldest frame handed in, once drawn; rethrows a drawing failure.
+  Image collect() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return !results_.empty(); });
+    Result r = std::move(results_.front());
+    results_.pop_front();
+    if (r.failure) std::rethrow_exception(r.failure);
+    return std::move(r.image);
+  }
+
+ private:
+  struct Result {
+    Image image;
+    std::exception_ptr failure;
+  };
+
+  void run(const RenderOptions& options) {
+    std::unique_ptr<Canvas> canvas;
+    try {
+      canvas = std::make_unique<Canvas>(options);
+      description_ = canvas->description();
+    } catch (...) {
+      failure_ = std::current_exception();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      started_ = true;
+    }
+    changed_.notify_all();
+    if (!canvas) return;
+    for (;;) {
+      face::TriangleMesh mesh;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
+        if (stopping_) return;
+        mesh = std::move(jobs_.front());
+      }
+      Result r;
+      try {
+        r.image = canvas->draw(mesh);
+      } catch (...) {
+        r.failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex_);
+      jobs_.pop_front();
+      results_.push_back(std::move(r));
+      changed_.notify_all();
+    }
+  }
+
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<face::TriangleMesh> jobs_;
+  std::deque<Result> results_;
+  bool started_ = false, stopping_ = false;
+  std::exception_ptr failure_;
+  std::string description_;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderOptions options;
+  std::vector<std::unique_ptr<Lane>> lanes;
+  std::size_t submitted = 0, collected = 0;  // frame k goes to lane k % lanes
+};
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
+  validate(options);
+  impl_->options = options;
+  for (int i = 0; i < options.threads; ++i) impl_->lanes.push_back(std::make_unique<Lane>(options));
+}
+
 Renderer::~Renderer() = default;
 
 Image Renderer::render(const face::TriangleMesh& mesh) {
-  if (impl_->inFlight > 0) throw std::logic_error("Renderer: render() with frames pending");
-  impl_->submit(mesh);
-  return impl_->collect();
+  if (pending() > 0) throw std::logic_error("Renderer: render() with frames pending");
+  submit(mesh);
+  return collect();
 }
 
-void Renderer::submit(const face::TriangleMesh& mesh) { impl_->submit(mesh); }
-Image Renderer::collect() { return impl_->collect(); }
-int Renderer::pending() const { return impl_->inFlight; }
+void Renderer::submit(const face::TriangleMesh& mesh) {
+  if (pending() == capacity()) throw std::logic_error("Renderer: collect() before submitting more");
+  checkMesh(mesh);
+  Impl& i = *impl_;
+  i.lanes[i.submitted % i.lanes.size()]->submit(mesh);
+  ++i.submitted;
+}
+
+Image Renderer::collect() {
+  Impl& i = *impl_;
+  if (pending() == 0) throw std::logic_error("Renderer: collect() with no frame submitted");
+  Lane& lane = *i.lanes[i.collected % i.lanes.size()];
+  ++i.collected;
+  return lane.collect();
+}
+
+int Renderer::pending() const { return int(impl_->submitted - impl_->collected); }
+int Renderer::capacity() const { return int(impl_->lanes.size() * Lane::kDepth); }
 const RenderOptions& Renderer::options() const { return impl_->options; }
-const std::string& Renderer::description() const { return impl_->context->description(); }
+const std::string& Renderer::description() const { return impl_->lanes.front()->description(); }
 
 }  // namespace phonoscope::render

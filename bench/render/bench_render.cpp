@@ -47,8 +47,8 @@ face::Pose talking(int i) {
           {"zygomatic_major_r", 0.2 + 0.2 * std::sin(2 * M_PI * 0.7 * t)}};
 }
 
-// Frames drawn and read back, two in flight (as writeClip does), at 4x MSAA (the
-// target) and, for the ratio, with multisampling off.
+// Frames drawn and read back, as many in flight as the renderer takes (as writeClip
+// does), at 4x MSAA (the target) and, for the ratio, with multisampling off.
 void BM_RenderFront640x480(benchmark::State& state) {
   face::TriangleMesh mesh = face::poseMesh(model(), talking(0));
   render::RenderOptions options = benchOptions();
@@ -57,7 +57,7 @@ void BM_RenderFront640x480(benchmark::State& state) {
   renderer.render(mesh);  // shaders compiled, buffers sized
   double cpu0 = processCpu_s();
   for (auto _ : state) {
-    if (renderer.pending() == 2) benchmark::DoNotOptimize(renderer.collect());
+    if (renderer.pending() == renderer.capacity()) benchmark::DoNotOptimize(renderer.collect());
     renderer.submit(mesh);
   }
   while (renderer.pending() > 0) renderer.collect();
@@ -74,7 +74,7 @@ void BM_PoseAndRenderFront640x480Msaa4(benchmark::State& state) {
   int i = 0;
   for (auto _ : state) {
     face::TriangleMesh mesh = face::poseMesh(model(), talking(i++));
-    if (renderer.pending() == 2) benchmark::DoNotOptimize(renderer.collect());
+    if (renderer.pending() == renderer.capacity()) benchmark::DoNotOptimize(renderer.collect());
     renderer.submit(mesh);
   }
   while (renderer.pending() > 0) renderer.collect();

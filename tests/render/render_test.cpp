@@ -70,18 +70,32 @@ TEST(Renderer, OSMesaFallbackDrawsTheSameImage) {
   EXPECT_LT(test::meanDifference(egl, osmesa.render(mesh)), 0.5);
 }
 
+// Frames drawn by several contexts in parallel come back in order, each as one context
+// alone draws it.
 TEST(Renderer, PipelinedFramesComeBackInOrder) {
-  Renderer renderer(small());
-  face::TriangleMesh left = test::sphere({-40, 55, 0}, 20, 16, Material::Skin);
-  face::TriangleMesh right = test::sphere({40, 55, 0}, 20, 16, Material::Skin);
-  renderer.submit(left);
-  renderer.submit(right);
-  EXPECT_EQ(renderer.pending(), 2);
-  EXPECT_THROW(renderer.submit(left), std::logic_error);
   RenderOptions o = small();
-  EXPECT_LT(centroid(renderer.collect(), o).x, 80);
-  EXPECT_GT(centroid(renderer.collect(), o).x, 80);
+  o.threads = 3;
+  Renderer renderer(o);
+  ASSERT_GE(renderer.capacity(), 3);
+  std::vector<face::TriangleMesh> balls;
+  for (int i = 0; i < renderer.capacity(); ++i)
+    balls.push_back(test::sphere({-60.f + 120.f * i / renderer.capacity(), 55, 0}, 15, 16, Material::Skin));
+  for (const auto& ball : balls) renderer.submit(ball);
+  EXPECT_EQ(renderer.pending(), renderer.capacity());
+  EXPECT_THROW(renderer.submit(balls[0]), std::logic_error);
+  RenderOptions single = small();
+  single.threads = 1;
+  Renderer alone(single);
+  float previousX = -1;
+  for (const auto& ball : balls) {
+    Image im = renderer.collect();
+    float x = centroid(im, o).x;
+    EXPECT_GT(x, previousX);
+    previousX = x;
+    EXPECT_LT(test::meanDifference(im, alone.render(ball)), 0.01);
+  }
   EXPECT_EQ(renderer.pending(), 0);
+  EXPECT_THROW(renderer.collect(), std::logic_error);
 }
 
 // A small ball lands where the view's camera projects its centre, in every view.
@@ -239,6 +253,9 @@ TEST(Renderer, RejectsBadOptionsAndMeshes) {
   EXPECT_THROW(Renderer{o}, std::runtime_error);
   o = small();
   o.background = {1.5f, 0, 0};
+  EXPECT_THROW(Renderer{o}, std::runtime_error);
+  o = small();
+  o.threads = 0;
   EXPECT_THROW(Renderer{o}, std::runtime_error);
   face::TriangleMesh broken = test::square({0, 0, 0}, 10, 0, Material::Skin);
   broken.triangles.push_back({0, 1, 9});
