@@ -1,5 +1,6 @@
 // Muscle-fitted keys into tracks, the audio-visual offset estimate, the audio-only jaw.
 #include "speechmap/fitted.h"
+#include "error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -14,14 +15,6 @@ const char* kFit = R"({"keys":[
   {"frame":5,"time_s":0.2,"tensions":{"jaw":0.3,"orbicularis_oris":0.2},"residual_mm":0.4,"converged":true},
   {"frame":10,"time_s":0.4,"tensions":{"jaw":0.1,"orbicularis_oris":0.7},"residual_mm":1.1,"converged":false}]})";
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 // A speech-like opening: bumps of varying height at irregular syllable times.
 std::vector<double> syllables(int frames) {

@@ -1,6 +1,7 @@
 // Phoneme timing readers: TSV, Praat TextGrid (long and short text formats, UTF-16),
 // Rhubarb JSON; bad timings are rejected naming the file and line.
 #include "speechmap/phonemes.h"
+#include "error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -13,14 +14,6 @@
 namespace sm = phonoscope::speechmap;
 
 namespace {
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 // The same two-tier grid in both of Praat's text formats.
 const char* kLongGrid = R"(File type = "ooTextFile"

@@ -1,6 +1,7 @@
 // The viseme table: the built-in table covers the recogniser's phone set, presets are
 // tensions in range with the SPEC 6 ordering of mouth shapes, user tables are validated.
 #include "speechmap/visemes.h"
+#include "error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -11,16 +12,6 @@
 
 namespace sm = phonoscope::speechmap;
 
-namespace {
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "no error";
-}
-}  // namespace
 
 TEST(Visemes, BuiltInTableCoversTheDictionaryPhoneSet) {
   std::ifstream dict("/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict");
