@@ -1,0 +1,11 @@
+# Batch tests: the manifest reader (CSV, JSON lines, bad rows, shards) in process, and the
+# batch command end to end on speech synthesised with espeak-ng at test time: one job
+# against two, a killed batch resumed, shards against the unsharded run, bad rows.
+phonoscope_test(batch_manifest_tests
+  SOURCES manifest_test.cpp ${CMAKE_SOURCE_DIR}/app/batch_manifest.cpp ${CMAKE_SOURCE_DIR}/app/output.cpp
+  LIBS phonoscope_render phonoscope_speechmap nlohmann_json::nlohmann_json)
+
+phonoscope_test(batch_cli_tests
+  SOURCES cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(batch_cli_tests phonoscope)

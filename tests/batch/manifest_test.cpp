@@ -1,0 +1,221 @@
+// The batch manifest reader: CSV (quotes, commas and newlines in fields, line numbers) and
+// JSON lines read to the same requests, defaults and ids, every kind of bad row reported
+// with its number while the good rows stay, header errors, and shards that cover the rows.
+#include "app/batch.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace phonoscope::app::batch;
+
+namespace {
+
+fs::path folder() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("phonoscope_manifest_" + std::to_string(::getpid()));
+    fs::create_directories(d / "clips");
+    std::ofstream(d / "clips" / "a.wav") << "not read here";
+    std::ofstream(d / "clips" / "b.wav") << "not read here";
+    std::ofstream(d / "clips" / "a.mpg") << "not read here";
+    std::ofstream(d / "clips" / "a.txt") << "  Bin blue at F two now.\n";
+    return d;
+  }();
+  return dir;
+}
+
+std::string manifest(const std::string& name, const std::string& text) {
+  const fs::path p = folder() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+std::vector<ManifestRow> read(const std::string& name, const std::string& text, ManifestOptions options = {}) {
+  return readManifest(manifest(name, text), options);
+}
+
+// The error of each bad row by number, "" for a good row.
+std::vector<std::string> errors(const std::vector<ManifestRow>& rows) {
+  std::vector<std::string> e;
+  for (const ManifestRow& r : rows) e.push_back(r.clip ? "" : r.error);
+  return e;
+}
+
+}  // namespace
+
+TEST(BatchManifest, CsvFieldsWithQuotesCommasAndNewlines) {
+  auto rows = read("quotes.csv",
+                   "id,audio,transcript,caption,silent\n"
+                   "one,clips/a.wav,\"bin blue, at f two now\",\"say \"\"bin\"\"\nthen blue\",yes\r\n"
+                   "\n"
+                   "two , clips/b.wav ,clips/a.txt,  plain  ,\n");
+  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_TRUE(rows[0].clip) << rows[0].error;
+  ASSERT_TRUE(rows[1].clip) << rows[1].error;
+  EXPECT_EQ(rows[0].line, 2);
+  EXPECT_EQ(rows[1].line, 5);  // after a two-line record and a blank line
+  EXPECT_EQ(rows[0].clip->transcript, "bin blue, at f two now");
+  EXPECT_EQ(rows[0].clip->caption, "say \"bin\"\nthen blue");
+  EXPECT_TRUE(rows[0].clip->silent);
+  EXPECT_EQ(rows[1].clip->id, "two");
+  EXPECT_EQ(rows[1].clip->caption, "plain");
+  EXPECT_FALSE(rows[1].clip->silent);
+  EXPECT_EQ(rows[1].clip->transcript, "Bin blue at F two now.");  // read from the file
+  EXPECT_EQ(rows[1].clip->audio, "clips/b.wav");
+  EXPECT_EQ(rows[1].clip->audio_path, folder() / "clips" / "b.wav");  // relative to the manifest
+}
+
+TEST(BatchManifest, JsonLinesReadToTheSameRequestsAsCsv) {
+  auto csv = read("same.csv",
+                  "audio,transcript,view,size,fps,silent,speed,caption\n"
+                  "clips/a.wav,bin blue,side,320x240,30,true,0.5,hello\n"
+                  "clips/b.wav,lay red,,,,,,\n");
+  auto jsonl = read("same.jsonl",
+                    "{\"audio\":\"clips/a.wav\",\"transcript\":\"bin blue\",\"view\":\"side\",\"size\":\"320x240\","
+                    "\"fps\":30,\"silent\":true,\"speed\":0.5,\"caption\":\"hello\"}\n"
+                    "\n"
+                    "{\"audio\":\"clips/b.wav\",\"transcript\":\"lay red\",\"view\":null}\n");
+  ASSERT_EQ(csv.size(), 2u);
+  ASSERT_EQ(jsonl.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_TRUE(csv[i].clip) << csv[i].error;
+    ASSERT_TRUE(jsonl[i].clip) << jsonl[i].error;
+    EXPECT_EQ(requestJson(*csv[i].clip), requestJson(*jsonl[i].clip)) << "row " << i + 1;
+    EXPECT_EQ(csv[i].clip->id, jsonl[i].clip->id);
+  }
+  EXPECT_EQ(jsonl[1].line, 3);
+  EXPECT_EQ(csv[0].clip->fps, 30);
+  EXPECT_EQ(csv[0].clip->speed, 0.5);
+}
+
+TEST(BatchManifest, EmptyColumnsTakeTheDefaultsAndIdsTheRowNumber) {
+  ManifestOptions defaults;
+  defaults.view = "mouth", defaults.size = "160x120", defaults.fps = 24;
+  auto rows = read("defaults.csv", "audio,transcript,id\nclips/a.wav,bin,\nclips/b.wav,blue,\n", defaults);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const ManifestRow& r : rows) {
+    ASSERT_TRUE(r.clip) << r.error;
+    EXPECT_EQ(r.clip->view, "mouth");
+    EXPECT_EQ(r.clip->size, "160x120");
+    EXPECT_EQ(r.clip->fps, 24);
+    EXPECT_EQ(r.clip->speed, 1);
+  }
+  EXPECT_EQ(rows[0].clip->id, "0001");
+  EXPECT_EQ(rows[1].clip->id, "0002");
+}
+
+TEST(BatchManifest, BadRowsAreKeptWithTheirProblemAndTheOthersRead) {
+  auto rows = read("bad.csv",
+                   "id,audio,transcript,video,view,size,fps,silent,speed\n"
+                   "ok,clips/a.wav,bin blue,,,,,,\n"                 // 1
+                   ",clips/missing.wav,bin blue,,,,,,\n"             // 2
+                   ",clips/a.wav,bin blue,,sideways,,,,\n"           // 3
+                   ",clips/a.wav,bin blue,,,161x120,,,\n"            // 4
+                   ",clips/a.wav,bin blue,,,big,,,\n"                // 5
+                   ",clips/a.wav,bin blue,,,,0,,\n"                  // 6
+                   ",clips/a.wav,bin blue,,,,25fps,,\n"              // 7
+                   ",clips/a.wav,bin blue,,,,,maybe,\n"              // 8
+                   ",clips/a.wav,bin blue,,,,,,30\n"                 // 9
+                   ",clips/a.wav,,,,,,,\n"                           // 10
+                   ",,bin blue,,,,,,\n"                              // 11
+                   "ok,clips/b.wav,bin blue,,,,,,\n"                 // 12
+                   "a/b,clips/b.wav,bin blue,,,,,,\n"                // 13
+                   ",clips/a.wav,bin blue\n"                         // 14
+                   ",clips/a.wav,bin blue,clips/a.mpg,,,,,\n"        // 15
+                   ",clips/a.wav,\"...\",,,,,,\n"                    // 16
+                   "fine,clips/b.wav,lay red,,,,,,\n");              // 17
+  ASSERT_EQ(rows.size(), 17u);
+  const std::vector<std::string> e = errors(rows);
+  EXPECT_EQ(e[0], "");
+  EXPECT_EQ(e[1], "clips/missing.wav: audio not found");
+  EXPECT_NE(e[2].find("unknown view 'sideways'"), std::string::npos) << e[2];
+  EXPECT_NE(e[3].find("even width and height"), std::string::npos) << e[3];
+  EXPECT_NE(e[4].find("size"), std::string::npos) << e[4];
+  EXPECT_EQ(e[5], "fps '0': give a number in (0, 1000]");
+  EXPECT_EQ(e[6], "fps '25fps': give a number in (0, 1000]");
+  EXPECT_EQ(e[7], "silent 'maybe': give true or false");
+  EXPECT_EQ(e[8], "speed '30': give a number in 0.05..20");
+  EXPECT_EQ(e[9], "give a transcript or a video");
+  EXPECT_EQ(e[10], "no audio");
+  EXPECT_EQ(e[11], "id 'ok' is row 1's too");
+  EXPECT_NE(e[12].find("id 'a/b'"), std::string::npos) << e[12];
+  EXPECT_EQ(e[13], "3 fields, the header has 9");
+  EXPECT_EQ(e[14], "video rows are not supported: this phonoscope has no run command");
+  EXPECT_EQ(e[15], "transcript '...' has no words");
+  EXPECT_EQ(e[16], "");
+  EXPECT_EQ(rows[16].clip->id, "fine");
+  EXPECT_EQ(rowLabel(rows[13]), "row 14 (line 15)");
+}
+
+TEST(BatchManifest, VideoRowsWhenTheRunCommandIsThere) {
+  ManifestOptions options;
+  options.video_rows = true;
+  auto rows = read("video.csv", "audio,video\nclips/a.wav,clips/a.mpg\nclips/a.wav,clips/none.mpg\n", options);
+  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_TRUE(rows[0].clip) << rows[0].error;
+  EXPECT_EQ(rows[0].clip->video_path, folder() / "clips" / "a.mpg");
+  EXPECT_EQ(rows[0].clip->transcript, "");
+  EXPECT_EQ(rows[1].error, "clips/none.mpg: video not found");
+}
+
+TEST(BatchManifest, BadJsonLinesAreBadRows) {
+  auto rows = read("bad.jsonl",
+                   "{\"audio\":\"clips/a.wav\",\"transcript\":\"bin\"}\n"
+                   "{\"audio\":\"clips/a.wav\",\"transcript\":\"bin\"\n"
+                   "[1,2]\n"
+                   "{\"audio\":\"clips/a.wav\",\"transcript\":\"bin\",\"colour\":\"red\"}\n"
+                   "{\"audio\":\"clips/a.wav\",\"transcript\":[\"bin\"]}\n"
+                   "{\"audio\":\"clips/b.wav\",\"transcript\":\"blue\"}\n");
+  const std::vector<std::string> e = errors(rows);
+  ASSERT_EQ(e.size(), 6u);
+  EXPECT_EQ(e[0], "");
+  EXPECT_EQ(e[1], "not a JSON object");
+  EXPECT_EQ(e[2], "not a JSON object");
+  EXPECT_NE(e[3].find("unknown key 'colour'"), std::string::npos) << e[3];
+  EXPECT_EQ(e[4], "transcript: give a string, number, boolean or null");
+  EXPECT_EQ(e[5], "");
+  EXPECT_EQ(rows[5].clip->id, "0006");
+}
+
+TEST(BatchManifest, BadHeaderOrFileStopsTheWholeManifest) {
+  auto problem = [](const std::string& name, const std::string& text) {
+    try {
+      read(name, text);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string base = (folder() / "").string();
+  EXPECT_EQ(problem("h1.csv", "audio,colour\nclips/a.wav,red\n"),
+            base + "h1.csv: unknown column 'colour' (columns: id, audio, transcript, video, view, size, fps, silent, "
+                   "caption, speed)");
+  EXPECT_NE(problem("h2.csv", "transcript\nbin\n").find("h2.csv: no audio column"), std::string::npos);
+  EXPECT_EQ(problem("h3.csv", "audio,audio\na,b\n"), base + "h3.csv: column 'audio' given twice");
+  EXPECT_EQ(problem("h4.csv", "audio,transcript\nclips/a.wav,\"bin\nblue\n"), base + "h4.csv:2: quote never closed");
+  EXPECT_EQ(problem("h5.csv", ""), base + "h5.csv: no header line (columns: id, audio, transcript, video, view, "
+                                          "size, fps, silent, caption, speed)");
+  EXPECT_THROW(readManifest((folder() / "none.csv").string(), {}), std::runtime_error);
+}
+
+TEST(BatchManifest, EveryRowIsInExactlyOneShard) {
+  for (int count = 1; count <= 7; ++count)
+    for (int row = 1; row <= 50; ++row) {
+      int shards = 0;
+      for (int index = 0; index < count; ++index) shards += inShard(row, {index, count});
+      EXPECT_EQ(shards, 1) << "row " << row << " of " << count << " shards";
+    }
+  // Neighbouring rows go to different shards, so every shard gets a fair share.
+  EXPECT_TRUE(inShard(1, {0, 3}) && inShard(2, {1, 3}) && inShard(3, {2, 3}) && inShard(4, {0, 3}));
+}
+
+TEST(BatchManifest, ShardText) {
+  EXPECT_EQ(parseShard("3/16").index, 3);
+  EXPECT_EQ(parseShard("3/16").count, 16);
+  EXPECT_EQ(parseShard("0/1").count, 1);
+  for (const char* bad : {"16/16", "-1/4", "1/0", "1", "1/2/3", "a/b", "1/2x", ""})
+    EXPECT_THROW(parseShard(bad), std::runtime_error) << bad;
+}
