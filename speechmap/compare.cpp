@@ -73,19 +73,15 @@ SyncScore compareSync(const MouthSeries& candidate, const MouthSeries& reference
   }
   double reference_variation = totalVariation(b);
   s.over_articulation = reference_variation > 0 ? totalVariation(a) / reference_variation : 0;
-  std::vector<double> sorted = b;
-  std::sort(sorted.begin(), sorted.end());
-  const double closed = sorted[sorted.size() / 20] + options.closed_mm;
   int hits = 0;
   for (int f : bilabial_frames) {
     if (f < 0 || f >= static_cast<int>(n)) continue;
     ++s.closures;
-    for (int k = std::max(0, f - options.closure_tolerance);
-         k <= std::min<int>(n - 1, f + options.closure_tolerance); ++k)
-      if (a[k] <= closed) {
-        ++hits;
-        break;
-      }
+    const int lo = std::max(0, f - options.closure_tolerance);
+    const int hi = std::min<int>(n - 1, f + options.closure_tolerance);
+    const double candidate = *std::min_element(a.begin() + lo, a.begin() + hi + 1);
+    const double actor = *std::min_element(b.begin() + lo, b.begin() + hi + 1);
+    if (candidate <= actor + options.closed_mm) ++hits;
   }
   s.closure_hit_rate = s.closures ? double(hits) / s.closures : 0;
   return s;

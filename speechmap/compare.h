@@ -18,8 +18,9 @@ struct MouthSeries {
 struct CompareOptions {
   double rest_width_mm = 50;  // errors are given in % of this
   int max_lag_frames = 5;     // the lag search runs over -max..+max
-  double closed_mm = 1.5;     // an opening at most this far above the reference's own closed
-                              // level (its 5th percentile: traced lips never quite meet) is closed
+  double closed_mm = 1.5;     // a closure is hit when the candidate's smallest opening near the
+                              // bilabial is at most this far above the actor's smallest there
+                              // (traced lips never quite meet, so the actor's closure is the mark)
   int closure_tolerance = 1;  // frames either side of a bilabial that may hold the closure
 };
 
@@ -27,7 +28,7 @@ struct SyncScore {
   double width_error_pct = 0;    // mean |candidate - reference| width, % of rest width
   double opening_error_pct = 0;  // likewise for the opening height
   double opening_r = 0;          // Pearson r of the openings over the common frames
-  double closure_hit_rate = 0;   // share of bilabials with a closed candidate mouth nearby
+  double closure_hit_rate = 0;   // share of bilabials the candidate closes about as far as the actor
   int closures = 0;              // bilabials scored
   int best_lag_frames = 0;       // shift of the candidate that best matches the reference
                                  // (positive: the candidate lags behind)

@@ -57,9 +57,9 @@ TEST(CompareSync, ClosureHitsNeedAClosedMouthWithinTheTolerance) {
   MouthSeries open = ref;
   for (auto& o : open.opening_mm) o += 5;  // never closes
   EXPECT_EQ(compareSync(open, ref, {0, 12, 24}).closure_hit_rate, 0);
-  // Closed on frames 6..12 of every 12-frame cycle: a bilabial at frame 13 is within one
-  // frame of a closure, one at frame 3 is not.
-  SyncScore s = compareSync(ref, ref, {13, 3});
+  // The actor is closed on frames 6..12 of every 12-frame cycle, a candidate three frames
+  // late on frames 9..15: it closes within one frame of a bilabial at 13, not of one at 7.
+  SyncScore s = compareSync(syllables(60, 3), ref, {13, 7});
   EXPECT_EQ(s.closures, 2);
   EXPECT_EQ(s.closure_hit_rate, 0.5);
 }
@@ -69,4 +69,16 @@ TEST(CompareSync, RejectsMismatchedRatesAndTooFewFrames) {
   b.fps = 24;
   EXPECT_THROW(compareSync(a, b, {}), std::invalid_argument);
   EXPECT_THROW(compareSync(syllables(2), syllables(2), {}), std::invalid_argument);
+}
+
+TEST(CompareSync, AClosureIsMeasuredAgainstTheActorsOwnClosure) {
+  // The traced actor's lips stop 2 mm apart at the bilabial (frame 9): a candidate that
+  // closes to 3 mm there closes about as far; one that stays at 5 mm does not.
+  MouthSeries actor = syllables(24);
+  for (auto& o : actor.opening_mm) o += 2;
+  MouthSeries near = actor, far = actor;
+  for (auto& o : near.opening_mm) o += 1;
+  for (auto& o : far.opening_mm) o += 3;
+  EXPECT_EQ(compareSync(near, actor, {9}).closure_hit_rate, 1);
+  EXPECT_EQ(compareSync(far, actor, {9}).closure_hit_rate, 0);
 }
