@@ -6,7 +6,6 @@
 #include "audio/audio.h"
 #include "speechmap/speechmap.h"
 
-#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <fstream>
@@ -82,6 +81,8 @@ std::vector<std::string> clipOptions(const ClipRequest& clip) {
   return a;
 }
 
+// The row was cleared before; --force lets the stage replace a clip that a worker of a
+// killed batch, still running, may have renamed into place meanwhile.
 void runStage(const std::string& stage, const std::vector<std::string>& arguments) {
   std::vector<std::string> a{"--quiet", "--force", stage};
   a.insert(a.end(), arguments.begin(), arguments.end());

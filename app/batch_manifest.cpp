@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -229,10 +228,13 @@ void checkFile(const fs::path& path, const std::string& written, const std::stri
   }
 }
 
-// A transcript column names a text file (relative to the manifest) or is the text itself.
+// A transcript column names a text file (relative to the manifest) or is the text itself;
+// one word ending in .txt is taken for a file name.
 std::string transcriptText(const fs::path& folder, const std::string& value) {
   std::error_code error;
   const fs::path file = resolved(folder, value);
+  const bool fileName = value.find_first_of(" \t\n") == std::string::npos && lower(file.extension().string()) == ".txt";
+  if (fileName) checkFile(file, value, "transcript file");
   if (!fs::is_regular_file(file, error)) return value;
   std::ifstream in(file, std::ios::binary);
   std::stringstream text;

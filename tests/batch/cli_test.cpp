@@ -141,6 +141,7 @@ VideoStream probe(const fs::path& clip) {
   const std::string command = "ffprobe -v error -count_frames -show_entries stream=codec_type,width,height,"
                               "nb_read_frames -of json " + shellQuoted(clip.string());
   FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return v;
   std::string text;
   char buffer[4096];
   for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);

@@ -14,8 +14,13 @@ using namespace phonoscope::app::batch;
 
 namespace {
 
+struct Folder {
+  fs::path path;
+  ~Folder() { fs::remove_all(path); }
+};
+
 fs::path folder() {
-  static const fs::path dir = [] {
+  static const Folder dir{[] {
     fs::path d = fs::temp_directory_path() / ("phonoscope_manifest_" + std::to_string(::getpid()));
     fs::create_directories(d / "clips");
     std::ofstream(d / "clips" / "a.wav") << "not read here";
@@ -23,8 +28,8 @@ fs::path folder() {
     std::ofstream(d / "clips" / "a.mpg") << "not read here";
     std::ofstream(d / "clips" / "a.txt") << "  Bin blue at F two now.\n";
     return d;
-  }();
-  return dir;
+  }()};
+  return dir.path;
 }
 
 std::string manifest(const std::string& name, const std::string& text) {
@@ -126,8 +131,9 @@ TEST(BatchManifest, BadRowsAreKeptWithTheirProblemAndTheOthersRead) {
                    ",clips/a.wav,bin blue\n"                         // 14
                    ",clips/a.wav,bin blue,clips/a.mpg,,,,,\n"        // 15
                    ",clips/a.wav,\"...\",,,,,,\n"                    // 16
-                   "fine,clips/b.wav,lay red,,,,,,\n");              // 17
-  ASSERT_EQ(rows.size(), 17u);
+                   "fine,clips/b.wav,lay red,,,,,,\n"                // 17
+                   ",clips/a.wav,clips/none.txt,,,,,,\n");           // 18
+  ASSERT_EQ(rows.size(), 18u);
   const std::vector<std::string> e = errors(rows);
   EXPECT_EQ(e[0], "");
   EXPECT_EQ(e[1], "clips/missing.wav: audio not found");
@@ -147,6 +153,7 @@ TEST(BatchManifest, BadRowsAreKeptWithTheirProblemAndTheOthersRead) {
   EXPECT_EQ(e[15], "transcript '...' has no words");
   EXPECT_EQ(e[16], "");
   EXPECT_EQ(rows[16].clip->id, "fine");
+  EXPECT_EQ(e[17], "clips/none.txt: transcript file not found");
   EXPECT_EQ(rowLabel(rows[13]), "row 14 (line 15)");
 }
 
