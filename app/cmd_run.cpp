@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <unistd.h>
 
 namespace phonoscope::app {
@@ -17,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RunArgs {
-  std::string audio, video, transcript, output;
+  std::string audio, video, transcript, output, tracks_out;
   std::string view = "front", size = "640x480", caption;
   double fps = 25, speed = 1;
   bool silent = false;
@@ -56,12 +57,15 @@ Runner setup(CLI::App& app) {
   app.add_flag("--silent", a->silent, "Leave the sound out");
   app.add_option("--caption", a->caption, "Text burned in at the bottom");
   app.add_option("--speed", a->speed, "Playback speed; < 1 is slow motion")->capture_default_str();
+  app.add_option("--tracks-out", a->tracks_out, "Also keep the sync's tension tracks (JSON)");
   return [a]() {
     if (a->video.empty() && a->transcript.empty()) throw UsageError("give --video or --transcript");
     requireReadableFile(a->audio, "audio");
     if (!a->video.empty()) requireReadableFile(a->video, "video");
     if (fs::exists(a->output) && !commonOptions().force)
       throw std::runtime_error(a->output + ": output exists (use --force to overwrite)");
+    std::optional<AtomicOutput> keptTracks;
+    if (!a->tracks_out.empty()) keptTracks.emplace(a->tracks_out, commonOptions().force);
     WorkFolder work;
     const std::string fps = std::to_string(a->fps), tracks = work / "tracks.json";
     if (!a->video.empty()) {
@@ -75,6 +79,10 @@ Runner setup(CLI::App& app) {
     if (a->silent) render.push_back("--silent");
     if (!a->caption.empty()) render.insert(render.end(), {"--caption", a->caption});
     stage("render", render);
+    if (keptTracks) {
+      fs::copy_file(tracks, keptTracks->temporary());
+      keptTracks->commit();
+    }
     return 0;
   };
 }

@@ -55,9 +55,12 @@ std::vector<std::string> ffmpegArguments(const ClipOptions& o, const std::string
                              "-framerate", number(o.fps), "-i", "-"};
   bool sound = withSound(o);
   if (sound) a.insert(a.end(), {"-i", o.audio, "-map", "0:v:0", "-map", "1:a:0"});
-  a.insert(a.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p"});
+  // A fixed encoder thread count and bit-exact muxing: the same frames give the same bytes
+  // on any machine (x264 otherwise splits its work by the number of cores).
+  a.insert(a.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p",
+                     "-threads", "2", "-fflags", "+bitexact", "-flags:v", "+bitexact"});
   if (sound) {
-    a.insert(a.end(), {"-c:a", "aac", "-b:a", "160k"});
+    a.insert(a.end(), {"-c:a", "aac", "-b:a", "160k", "-flags:a", "+bitexact"});
     if (o.speed != 1.0) a.insert(a.end(), {"-filter:a", atempoChain(o.speed)});
   }
   std::string ext = fs::path(path).extension().string();
