@@ -33,10 +33,8 @@ double innerArea(const MouthModel& model, const std::vector<Vec3>& control) {
 MouthMeasures measureMouth(const MouthModel& model, const Pose& pose) {
   std::vector<double> params = parameterVector(model.rig(), pose);
   std::vector<Vec3> control(model.controlCount()), points(model.pointNames().size());
-  std::vector<Vec3> restControl(model.controlCount()), rest(points.size());
-  std::vector<double> zero(params.size(), 0.0);
   model.evaluate(params.data(), control.data(), points.data());
-  model.evaluate(zero.data(), restControl.data(), rest.data());
+  const std::vector<Vec3>& rest = model.restPoints();
   auto at = [&](const std::vector<Vec3>& v, const char* name) { return v[model.pointIndex(name)]; };
   MouthMeasures m;
   for (size_t k = 0; k < points.size(); ++k) m.points[model.pointNames()[k]] = points[k];

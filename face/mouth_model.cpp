@@ -64,6 +64,10 @@ MouthModel::MouthModel(const Rig& rig)
     blends_.emplace_back(sum.begin(), sum.end());
   }
   point_names_.push_back("jaw");
+  std::vector<double> rest(parameters_.size(), 0.0);
+  std::vector<Vec3> control(controlCount());
+  rest_points_.resize(point_names_.size());
+  evaluate(rest.data(), control.data(), rest_points_.data());
 }
 
 int MouthModel::pointIndex(const std::string& name) const {

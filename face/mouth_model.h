@@ -30,6 +30,7 @@ class MouthModel {
   int pointIndex(const std::string& name) const;  // -1 when unknown
   int controlCount() const { return lips_.size(); }
   double restWidth() const { return rest_width_; }
+  const std::vector<Vec3>& restPoints() const { return rest_points_; }  // pointNames() order
 
   // Posed lip control points (jaw, muscles, protrusion; controlCount() of them) and the
   // named points (pointNames() order) from tensions in parameterNames() order.
@@ -42,6 +43,7 @@ class MouthModel {
   Deformer lips_, skin_;  // skin_: skin points that are measured (the jaw extremity)
   std::vector<std::vector<std::pair<int, double>>> blends_;  // per lip point: control, weight
   double rest_width_;
+  std::vector<Vec3> rest_points_;
 };
 
 template <class T>
