@@ -173,13 +173,19 @@ TEST(Align, TestdataRecordings) {
   expectCoversSpeech(al, a);
 }
 
-TEST(Align, WordsMissingFromTheDictionaryAreGuessedAndNamed) {
-  if (!modelInstalled()) GTEST_SKIP() << "pocketsphinx-en-us not installed";
-  const fs::path raw = "/usr/share/pocketsphinx/test/data/goforward.raw";
-  if (!fs::exists(raw)) GTEST_SKIP() << "pocketsphinx-testdata not installed";
+// pocketsphinx-testdata's "go forward ten meters": headerless 16-bit PCM at 16 kHz.
+const fs::path kGoForward = "/usr/share/pocketsphinx/test/data/goforward.raw";
+
+phonoscope::audio::Audio goForward() {
   phonoscope::audio::ReadOptions options;
   options.raw_rate_hz = 16000;
-  phonoscope::audio::Audio go = phonoscope::audio::readAudio(raw.string(), options);
+  return phonoscope::audio::readAudio(kGoForward.string(), options);
+}
+
+TEST(Align, WordsMissingFromTheDictionaryAreGuessedAndNamed) {
+  if (!modelInstalled()) GTEST_SKIP() << "pocketsphinx-en-us not installed";
+  if (!fs::exists(kGoForward)) GTEST_SKIP() << "pocketsphinx-testdata not installed";
+  phonoscope::audio::Audio go = goForward();
   sm::Alignment known = aligner().align(go.samples, go.rate_hz, "go forward ten meters");
   sm::Alignment al = aligner().align(go.samples, go.rate_hz, "go forwerd ten meeterz");
   EXPECT_EQ(al.guessed_words, (std::vector<std::string>{"forwerd", "meeterz"}));
@@ -194,11 +200,8 @@ TEST(Align, WordsMissingFromTheDictionaryAreGuessedAndNamed) {
 
 TEST(Align, TranscriptNotSpokenFailsCleanly) {
   if (!modelInstalled()) GTEST_SKIP() << "pocketsphinx-en-us not installed";
-  const fs::path raw = "/usr/share/pocketsphinx/test/data/goforward.raw";
-  if (!fs::exists(raw)) GTEST_SKIP() << "pocketsphinx-testdata not installed";
-  phonoscope::audio::ReadOptions options;
-  options.raw_rate_hz = 16000;
-  phonoscope::audio::Audio go = phonoscope::audio::readAudio(raw.string(), options);
+  if (!fs::exists(kGoForward)) GTEST_SKIP() << "pocketsphinx-testdata not installed";
+  phonoscope::audio::Audio go = goForward();
   for (const char* text : {"go forward ten meters ball four", "blue", "she sells sea shells on the shore"}) {
     try {
       sm::Alignment al = aligner().align(go.samples, go.rate_hz, text);
