@@ -19,7 +19,7 @@ namespace fit = phonoscope::fitting;
 
 struct FitArgs {
   std::string keys, output, rig, image_size;
-  double smooth = 0;
+  double smooth = 0, opening_weight = fit::FitOptions{}.opening_weight;
   std::optional<int> neutral;
   std::optional<double> fps;
 };
@@ -65,6 +65,8 @@ void reportSummary(const fit::FitResult& r) {
 
 int runFit(const FitArgs& a) {
   if (!(a.smooth >= 0) || !std::isfinite(a.smooth)) throw UsageError("--smooth must be a weight >= 0");
+  if (!(a.opening_weight >= 0) || !std::isfinite(a.opening_weight))
+    throw UsageError("--opening-weight must be a weight >= 0");
   if (a.fps && !(*a.fps > 0 && *a.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
   const fit::CsvOptions csv = csvOptions(a);
   requireReadableFile(a.keys, "keys file");
@@ -78,6 +80,7 @@ int runFit(const FitArgs& a) {
   const face::MouthModel model(a.rig.empty() ? face::defaultRig() : face::readRig(a.rig));
   fit::FitOptions options;
   options.smooth_weight = a.smooth;
+  options.opening_weight = a.opening_weight;
   options.space.neutral_frame = a.neutral;
   const fit::FitResult result = fit::fitKeys(keys, model, options, a.keys);
 
@@ -107,6 +110,9 @@ Runner setup(CLI::App& app) {
   app.add_option("keys", a->keys, "Traced mouth keys (JSON keys file or CSV)")->required();
   app.add_option("-o,--output", a->output, "Fit file to write (default: KEYS.fit.json here; - for stdout)");
   app.add_option("--rig", a->rig, "Rig JSON file (default: the built-in rig)");
+  app.add_option("--opening-weight", a->opening_weight,
+                 "How many times over the inner-lip opening's error counts (0: the points alone)")
+      ->capture_default_str();
   app.add_option("--smooth", a->smooth,
                  "Temporal smoothing weight W toward the neighbouring keys (0: off; try 1-10)");
   app.add_option("--neutral", a->neutral,

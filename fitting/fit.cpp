@@ -26,8 +26,13 @@ struct Observation {
 struct KeyData {
   std::vector<Observation> points;
   std::optional<double> width_mm, height_mm;
+  std::optional<double> opening_mm;  // the traced inner opening (inner_2 over inner_6), weighted
+  double opening_weight = 0;
   int corner_l = -1, corner_r = -1, upper_inner = -1, lower_inner = -1;  // model point indices
   int count() const { return static_cast<int>(points.size()) + bool(width_mm) + bool(height_mm); }
+  int residualCount() const {
+    return 2 * static_cast<int>(points.size()) + bool(width_mm) + bool(height_mm) + bool(opening_mm);
+  }
 };
 
 // The key's residuals for tensions t (face::mouthParameters() order): per point the frontal
@@ -45,9 +50,7 @@ class KeyResiduals {
     }
   }
 
-  int residualCount() const {
-    return 2 * static_cast<int>(data_.points.size()) + bool(data_.width_mm) + bool(data_.height_mm);
-  }
+  int residualCount() const { return data_.residualCount(); }
 
   template <class T>
   bool evaluate(const T* t, T* residual, bool for_solver) const {
@@ -76,6 +79,11 @@ class KeyResiduals {
       residual[r++] = (points[data_.corner_l] - points[data_.corner_r]).template head<2>().norm() - T(*data_.width_mm);
     if (data_.height_mm)
       residual[r++] = points[data_.upper_inner].y() - points[data_.lower_inner].y() - T(*data_.height_mm);
+    // The lips' separation is what a lip-reader sees first: its error counts opening_weight
+    // times over (the points alone let the cheeks' asymmetry leave a closed mouth ajar).
+    if (data_.opening_mm)
+      residual[r++] = T(data_.opening_weight) *
+                      (points[data_.upper_inner].y() - points[data_.lower_inner].y() - T(*data_.opening_mm));
     if (for_solver)
       for (int k = 0; k < r; ++k) residual[k] *= T(scale_);
     return true;
@@ -93,7 +101,8 @@ class KeyResiduals {
     const size_t points = data_.points.size();
     double sum = 0;
     for (size_t k = 0; k < points; ++k) sum += r[2 * k] * r[2 * k] + r[2 * k + 1] * r[2 * k + 1];
-    for (size_t k = 2 * points; k < r.size(); ++k) sum += r[k] * r[k];
+    const size_t measures = r.size() - bool(data_.opening_mm);  // the weighted repeat is left out
+    for (size_t k = 2 * points; k < measures; ++k) sum += r[k] * r[k];
     const int n = data_.count();
     return n ? std::sqrt(sum / n) : 0.0;
   }
@@ -140,7 +149,7 @@ class SmoothCost : public ceres::SizedCostFunction<kTensions, kTensions, kTensio
   double w_;
 };
 
-KeyData keyData(const ModelKey& key, const face::MouthModel& model) {
+KeyData keyData(const ModelKey& key, const face::MouthModel& model, const FitOptions& options) {
   KeyData data;
   for (const auto& [name, target] : key.points) {
     const int index = modelPointIndex(model, name);
@@ -152,6 +161,11 @@ KeyData keyData(const ModelKey& key, const face::MouthModel& model) {
   data.corner_r = model.pointIndex("corner_r");
   data.upper_inner = model.pointIndex("upper_inner_mid");
   data.lower_inner = model.pointIndex("lower_inner_mid");
+  auto upper = key.points.find("inner_2"), lower = key.points.find("inner_6");
+  if (options.opening_weight > 0 && upper != key.points.end() && lower != key.points.end()) {
+    data.opening_mm = std::max(0.0, upper->second.y() - lower->second.y());
+    data.opening_weight = options.opening_weight;
+  }
   return data;
 }
 
@@ -284,7 +298,7 @@ void requireMouthParameters(const face::MouthModel& model) {
 KeyFit fitKey(const ModelKey& key, const face::MouthModel& model, const FitOptions& options,
               const std::vector<double>& start) {
   requireMouthParameters(model);
-  KeyData data = keyData(key, model);
+  KeyData data = keyData(key, model, options);
   KeyResiduals residuals(model, data, options.loss_scale_mm);
   KeyCost cost(residuals, options);
   Tensions t = startingPoint(start);
@@ -327,7 +341,7 @@ FitResult fitKeys(const KeySet& keys, const face::MouthModel& model, const FitOp
   ModelSpace space = toModelSpace(keys, model, options.space, origin);
   std::vector<KeyData> data;
   for (size_t i = 0; i < space.keys.size(); ++i) {
-    data.push_back(keyData(space.keys[i], model));
+    data.push_back(keyData(space.keys[i], model, options));
     const KeyData& d = data.back();
     if (static_cast<int>(d.points.size()) < options.min_points && !d.width_mm && !d.height_mm)
       throw std::runtime_error(origin + ": key " + std::to_string(i) + " (frame " +

@@ -4,7 +4,8 @@
 // Lip protrusion is not fitted: the model derives it from the mouth width (5.9).
 //
 // Per key, Ceres minimises over tensions t in [0, 1]
-//   (sum_points huber(|P_model(t) - P_key|^2) + sum_measures error^2) / observations
+//   (sum_points huber(|P_model(t) - P_key|^2) + sum_measures error^2
+//    + (opening_weight * opening error)^2) / observations
 //   + rest_weight |t|^2 + smooth_weight sum_neighbours |t - t_neighbour|^2
 // with exact derivatives (automatic differentiation through face::MouthModel), warm
 // started from the previous key.
@@ -28,6 +29,8 @@ struct FitOptions {
   double loss_scale_mm = 1.5;   // Huber loss: point errors beyond this count linearly
   double rest_weight = 0.002;   // prior toward rest, in mm^2 of mean squared error per unit
                                 // tension^2 (settles what the front view cannot tell apart)
+  double opening_weight = 3;    // the inner-lip opening's error counts this many times over
+                                // (on top of its points; 0: points only)
   double smooth_weight = 0;     // W: the cost of a unit tension change between neighbouring
                                 // keys, in the same units; > 0: all keys are solved together,
                                 // starting from the independent fits
