@@ -161,6 +161,7 @@ struct Aligner::Decoder {
   ps_decoder_t* ps = nullptr;
   std::vector<std::string> phoneSet;
   double frame_rate = 100.0;
+  double frame_shift_s = 0;  // from a frame's first sample to the boundary between frames
 
   ~Decoder() {
     if (ps) ps_free(ps);
@@ -210,6 +211,11 @@ Aligner::Aligner(const AlignOptions& options) : decoder_(std::make_unique<Decode
   if (decoder_->config) decoder_->ps = ps_init(decoder_->config);
   if (!decoder_->ps) throw std::runtime_error(options.model_dir + ": PocketSphinx cannot load the model");
   decoder_->frame_rate = cmd_ln_int32_r(decoder_->config, "-frate");
+  // Frame k analyses the window [k / frate, k / frate + wlen]; the boundary between frames
+  // k - 1 and k lies midway between their window centres, wlen / 2 - 1 / (2 frate) after
+  // k / frate (7.8 ms for the en-us model), not at k / frate.
+  const double window_s = cmd_ln_float32_r(decoder_->config, "-wlen");
+  decoder_->frame_shift_s = std::max(0.0, window_s / 2 - 0.5 / decoder_->frame_rate);
 }
 
 Aligner::~Aligner() = default;
@@ -330,7 +336,7 @@ Alignment Aligner::align(const std::vector<float>& samples, double rate_hz,
     ps_seg_frames(seg, &sf, &ef);
     std::string phone = w.substr(3);
     for (char& c : phone) c = char(std::toupper(static_cast<unsigned char>(c)));
-    tokens.push_back({phone, sf / d.frame_rate, (ef + 1) / d.frame_rate});
+    tokens.push_back({phone, sf / d.frame_rate + d.frame_shift_s, (ef + 1) / d.frame_rate + d.frame_shift_s});
   }
   const std::vector<int> chosen = chosenVariants(plan, tokens);
   std::size_t t = 0;
