@@ -143,7 +143,8 @@ Runner setup(CLI::App& app) {
     }
     std::vector<int> bilabials = bilabialFrames(phones, reference.fps);
     nlohmann::json report = {{"reference", a->reference}, {"frames", reference.opening_mm.size()},
-                             {"bilabials", bilabials.size()}};
+                             {"bilabial_frames", bilabials},
+                             {"reference_series", {{"width_mm", reference.width_mm}, {"opening_mm", reference.opening_mm}}}};
     std::vector<speechmap::MouthSeries> candidates;
     std::vector<std::string> names;
     std::printf("%-12s %8s %8s %7s %6s %5s %7s\n", "sync", "width%", "open%", "r", "closed", "lag", "overart");
@@ -158,14 +159,17 @@ Runner setup(CLI::App& app) {
       speechmap::CompareOptions options;
       options.rest_width_mm = model.restWidth();
       speechmap::SyncScore s = speechmap::compareSync(candidates.back(), reference, bilabials, options);
-      std::printf("%-12s %8.2f %8.2f %7.3f %6.2f %5d %7.2f\n", name.c_str(), s.width_error_pct,
-                  s.opening_error_pct, s.opening_r, s.closure_hit_rate, s.best_lag_frames, s.over_articulation);
+      std::string closed = s.closures ? std::to_string(s.closure_hit_rate).substr(0, 4) : "n/a";
+      std::printf("%-12s %8.2f %8.2f %7.3f %6s %5d %7.2f\n", name.c_str(), s.width_error_pct,
+                  s.opening_error_pct, s.opening_r, closed.c_str(), s.best_lag_frames, s.over_articulation);
       report["syncs"].push_back({{"name", name}, {"file", a->tracks[k]}, {"method", tracks.method},
                                  {"width_error_pct", s.width_error_pct}, {"opening_error_pct", s.opening_error_pct},
-                                 {"opening_r", s.opening_r}, {"closure_hit_rate", s.closure_hit_rate},
+                                 {"opening_r", s.opening_r}, {"closure_hit_rate", s.closures ? nlohmann::json(s.closure_hit_rate) : nlohmann::json()},
                                  {"closures", s.closures}, {"best_lag_frames", s.best_lag_frames},
                                  {"best_lag_r", s.best_lag_r}, {"over_articulation", s.over_articulation},
-                                 {"frames", s.frames}});
+                                 {"frames", s.frames},
+                                 {"series", {{"width_mm", candidates.back().width_mm},
+                                             {"opening_mm", candidates.back().opening_mm}}}});
     }
     const bool force = commonOptions().force;
     if (!a->report.empty()) writeTextOutput(a->report, report.dump(1) + "\n", force);
