@@ -4,6 +4,8 @@
 // over-articulation, as a table, a JSON report and a plot of the openings.
 #include "app/command.h"
 #include "app/output.h"
+#include "app/progress.h"
+#include "app/side_by_side.h"
 #include "audio/audio.h"
 #include "face/measurements.h"
 #include "fitting/model_space.h"
@@ -18,13 +20,17 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <filesystem>
+#include <optional>
 #include <set>
 
 namespace phonoscope::app {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct CompareArgs {
-  std::string reference, phonemes, transcript, audio, report, plot;
+  std::string reference, phonemes, transcript, audio, report, plot, video, source, view = "front";
   std::vector<std::string> tracks, names;
 };
 
@@ -83,7 +89,7 @@ std::vector<int> bilabialFrames(const std::vector<speechmap::PhoneInterval>& pho
 
 void drawPlot(const std::string& path, const speechmap::MouthSeries& reference,
               const std::vector<speechmap::MouthSeries>& candidates, const std::vector<std::string>& names,
-              const std::vector<int>& accents, bool force) {
+              const std::vector<int>& accents) {
   const int width = 1000, height = 360, left = 50, right = 20, top = 30, bottom = 40;
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
   size_t frames = reference.opening_mm.size();
@@ -111,9 +117,26 @@ void drawPlot(const std::string& path, const speechmap::MouthSeries& reference,
   }
   cv::putText(image, "mouth opening (mm) per frame; accents in orange", {left, height - 12},
               cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(80, 80, 80));
-  AtomicOutput out(path, force);
-  if (!cv::imwrite(out.temporary().string(), image)) throw std::runtime_error(path + ": cannot write the plot");
-  out.commit();
+  if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write the plot");
+}
+
+// How the first sync does against another: gains and error drops (positive: the first is better).
+nlohmann::json difference(const std::string& a, const speechmap::SyncScore& sa, const std::string& b,
+                          const speechmap::SyncScore& sb) {
+  return {{"sync", a}, {"against", b}, {"opening_r_gain", sa.opening_r - sb.opening_r},
+          {"opening_error_drop_pct", sb.opening_error_pct - sa.opening_error_pct},
+          {"width_error_drop_pct", sb.width_error_pct - sa.width_error_pct},
+          {"closure_hit_gain", sa.closures ? nlohmann::json(sa.closure_hit_rate - sb.closure_hit_rate) : nlohmann::json()}};
+}
+
+std::string differenceLine(const std::string& a, const speechmap::SyncScore& sa, const std::string& b,
+                           const speechmap::SyncScore& sb) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%s vs %s: opening r %+.3f, opening error %+.2f and width error %+.2f points of rest width",
+                a.c_str(), b.c_str(), sa.opening_r - sb.opening_r, sa.opening_error_pct - sb.opening_error_pct,
+                sa.width_error_pct - sb.width_error_pct);
+  return line;
 }
 
 Runner setup(CLI::App& app) {
@@ -126,11 +149,26 @@ Runner setup(CLI::App& app) {
   app.add_option("--audio", a->audio, "The sound track (accents on the plot; alignment of --transcript)");
   app.add_option("-o,--output", a->report, "JSON report");
   app.add_option("--plot", a->plot, "PNG plot of the openings over time");
+  app.add_option("--video", a->video, "Side-by-side video: --source next to each sync rendered, with the sound");
+  app.add_option("--source", a->source, "The actor's video for --video");
+  app.add_option("--view", a->view, "View of the rendered panels (front, side, three-quarter, mouth)")
+      ->capture_default_str();
   return [a]() {
     if (!a->names.empty() && a->names.size() != a->tracks.size())
       throw UsageError("--names: " + std::to_string(a->names.size()) + " names for " +
                        std::to_string(a->tracks.size()) + " tracks files");
     if (!a->transcript.empty() && a->audio.empty()) throw UsageError("--transcript needs --audio");
+    if (a->video.empty() != a->source.empty()) throw UsageError("--video and --source go together");
+    const render::View view = render::parseView(a->view);
+    if (view == render::View::Split) throw UsageError("--view: split does not fit a side-by-side panel");
+    const bool force = commonOptions().force;
+    // Existing outputs are refused before the work; all are written, then committed.
+    std::optional<AtomicOutput> plot, video;
+    if (!a->report.empty() && a->report != "-" && fs::exists(a->report) && !force)
+      throw std::runtime_error(a->report + ": output exists (use --force to overwrite)");
+    if (!a->plot.empty()) plot.emplace(a->plot, force);
+    if (!a->video.empty()) video.emplace(a->video, force);
+    if (!a->source.empty()) requireReadableFile(a->source, "video");
     face::MouthModel model(face::defaultRig());
     speechmap::MouthSeries reference = referenceSeries(a->reference, model);
     std::optional<audio::Audio> sound;
@@ -146,6 +184,8 @@ Runner setup(CLI::App& app) {
                              {"bilabial_frames", bilabials},
                              {"reference_series", {{"width_mm", reference.width_mm}, {"opening_mm", reference.opening_mm}}}};
     std::vector<speechmap::MouthSeries> candidates;
+    std::vector<speechmap::FrameTracks> syncs;
+    std::vector<speechmap::SyncScore> scores;
     std::vector<std::string> names;
     std::printf("%-12s %8s %8s %7s %6s %5s %7s\n", "sync", "width%", "open%", "r", "closed", "lag", "overart");
     for (size_t k = 0; k < a->tracks.size(); ++k) {
@@ -156,13 +196,15 @@ Runner setup(CLI::App& app) {
       std::string name = a->names.empty() ? (tracks.method.empty() ? a->tracks[k] : tracks.method) : a->names[k];
       candidates.push_back(candidateSeries(tracks, model));
       names.push_back(name);
+      syncs.push_back(std::move(tracks));
       speechmap::CompareOptions options;
       options.rest_width_mm = model.restWidth();
-      speechmap::SyncScore s = speechmap::compareSync(candidates.back(), reference, bilabials, options);
+      const speechmap::SyncScore& s =
+          scores.emplace_back(speechmap::compareSync(candidates.back(), reference, bilabials, options));
       std::string closed = s.closures ? std::to_string(s.closure_hit_rate).substr(0, 4) : "n/a";
       std::printf("%-12s %8.2f %8.2f %7.3f %6s %5d %7.2f\n", name.c_str(), s.width_error_pct,
                   s.opening_error_pct, s.opening_r, closed.c_str(), s.best_lag_frames, s.over_articulation);
-      report["syncs"].push_back({{"name", name}, {"file", a->tracks[k]}, {"method", tracks.method},
+      report["syncs"].push_back({{"name", name}, {"file", a->tracks[k]}, {"method", syncs.back().method},
                                  {"width_error_pct", s.width_error_pct}, {"opening_error_pct", s.opening_error_pct},
                                  {"opening_r", s.opening_r}, {"closure_hit_rate", s.closures ? nlohmann::json(s.closure_hit_rate) : nlohmann::json()},
                                  {"closures", s.closures}, {"best_lag_frames", s.best_lag_frames},
@@ -171,14 +213,28 @@ Runner setup(CLI::App& app) {
                                  {"series", {{"width_mm", candidates.back().width_mm},
                                              {"opening_mm", candidates.back().opening_mm}}}});
     }
-    const bool force = commonOptions().force;
-    if (!a->report.empty()) writeTextOutput(a->report, report.dump(1) + "\n", force);
-    if (!a->plot.empty()) {
+    for (size_t k = 1; k < scores.size(); ++k) {
+      report["differences"].push_back(difference(names[0], scores[0], names[k], scores[k]));
+      std::printf("%s\n", differenceLine(names[0], scores[0], names[k], scores[k]).c_str());
+    }
+    if (plot) {
       std::vector<int> accents;
       if (sound)
         for (const auto& accent : audio::analyse(*sound, reference.fps).accents) accents.push_back(accent.frame);
-      drawPlot(a->plot, reference, candidates, names, accents, force);
+      drawPlot(plot->temporary().string(), reference, candidates, names, accents);
     }
+    if (video) {
+      SideBySideOptions options;
+      options.source = a->source;
+      options.audio = a->audio;
+      options.view = view;
+      Progress progress("side by side");
+      options.progress = [&](double f) { progress.update(f); };
+      writeSideBySide(syncs, names, options, video->temporary().string());
+    }
+    if (!a->report.empty()) writeTextOutput(a->report, report.dump(1) + "\n", force);
+    if (plot) plot->commit();
+    if (video) video->commit();
     return 0;
   };
 }

@@ -209,10 +209,18 @@ ClipFrames clipFrames(const ClipOptions& o) {
   return f;
 }
 
-void writeClip(const FrameSource& source, const ClipOptions& options, const std::string& path) {
-  ClipFrames frames = clipFrames(options);
+namespace {
+
+void requireFrameFolder(const ClipOptions& options, const std::string& path) {
   if (options.format == ClipFormat::PngFrames && !fs::is_directory(path))
     throw std::runtime_error(path + ": folder for the frames does not exist");
+}
+
+}  // namespace
+
+void writeClip(const FrameSource& source, const ClipOptions& options, const std::string& path) {
+  ClipFrames frames = clipFrames(options);
+  requireFrameFolder(options, path);
   Renderer renderer(options.render);
   FrameWriter writer(options, path);
   int lastSource = options.frame_count > 0 ? options.frame_count - 1 : frames.source - 1;
@@ -243,6 +251,27 @@ void writeClip(const FrameSource& source, const ClipOptions& options, const std:
     j = end;
   }
   while (renderer.pending() > 0) collectOne();
+  writer.finish();
+}
+
+void writeImageClip(const ImageSource& source, const ClipOptions& options, const std::string& path) {
+  ClipFrames frames = clipFrames(options);
+  requireFrameFolder(options, path);
+  FrameWriter writer(options, path);
+  const int lastSource = options.frame_count > 0 ? options.frame_count - 1 : frames.source - 1;
+  for (int j = 0; j < frames.output;) {
+    const int s = sourceOf(j, options.speed);
+    int end = j + 1;
+    while (end < frames.output && sourceOf(end, options.speed) == s) ++end;
+    Image image = source(std::min(s, lastSource));
+    if (image.width != options.render.width || image.height != options.render.height)
+      throw std::runtime_error(path + ": frame " + std::to_string(s) + " is " + std::to_string(image.width) + "x" +
+                               std::to_string(image.height) + ", the clip " + std::to_string(options.render.width) +
+                               "x" + std::to_string(options.render.height));
+    writer.push({std::move(image), end - j});
+    j = end;
+    if (options.progress) options.progress(double(j) / frames.output);
+  }
   writer.finish();
 }
 

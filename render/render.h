@@ -149,6 +149,17 @@ ClipFrames clipFrames(const ClipOptions& options);
 // caller owns the path (write to a temporary name and rename: app::AtomicOutput).
 void writeClip(const FrameSource& source, const ClipOptions& options, const std::string& path);
 
+// The image of source frame i, already composed (the clip's size: ClipOptions::render).
+using ImageSource = std::function<Image(int frame)>;
+
+// writeClip for frames the caller composes (side-by-side comparisons, source video with
+// renders): the same frame counts, sound, caption, speed and formats; nothing is drawn.
+void writeImageClip(const ImageSource& source, const ClipOptions& options, const std::string& path);
+
+// Panels of equal height next to each other, each labelled at its top left. Throws
+// std::invalid_argument when there are none or the heights differ.
+Image sideBySide(const std::vector<Image>& panels, const std::vector<std::string>& labels);
+
 // Duration of the first audio stream's file, by ffprobe. Throws "path: problem" when the
 // file is missing or has no sound ffmpeg can read.
 double audioDuration_s(const std::string& path);

@@ -1,0 +1,99 @@
+#include "app/side_by_side.h"
+
+#include "face/face_model.h"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace phonoscope::app {
+namespace {
+
+int even(double x) { return std::max(2, 2 * int(std::lround(x / 2))); }
+
+// The source video's frames at the clip's times, read forward once, scaled to the panel.
+class SourceFrames {
+ public:
+  SourceFrames(const std::string& path, int height) : path_(path), video_(path) {
+    if (!video_.isOpened()) throw std::runtime_error(path + ": not a video OpenCV reads");
+    fps_ = video_.get(cv::CAP_PROP_FPS);
+    if (!(fps_ > 0)) throw std::runtime_error(path + ": the video has no frame rate");
+    const double w = video_.get(cv::CAP_PROP_FRAME_WIDTH), h = video_.get(cv::CAP_PROP_FRAME_HEIGHT);
+    if (!(w > 0 && h > 0)) throw std::runtime_error(path + ": the video has no frame size");
+    size_ = {even(height * w / h), height};
+  }
+  cv::Size size() const { return size_; }
+
+  // The frame showing at time_s (the last one once the video has ended).
+  render::Image at(double time_s) {
+    const int wanted = int(std::floor(time_s * fps_ + 1e-6));
+    while (index_ < wanted || last_.empty()) {
+      cv::Mat frame;
+      if (!video_.read(frame)) break;
+      last_ = frame;
+      ++index_;
+    }
+    if (last_.empty()) throw std::runtime_error(path_ + ": the video has no frames");
+    cv::Mat scaled, rgb;
+    cv::resize(last_, scaled, size_, 0, 0, cv::INTER_AREA);
+    cv::cvtColor(scaled, rgb, cv::COLOR_BGR2RGB);
+    render::Image image;
+    image.width = size_.width, image.height = size_.height;
+    image.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
+    return image;
+  }
+
+ private:
+  std::string path_;
+  cv::VideoCapture video_;
+  double fps_ = 0;
+  cv::Size size_;
+  cv::Mat last_;
+  int index_ = -1;  // the frame in last_
+};
+
+face::Pose poseAt(const speechmap::FrameTracks& tracks, int frame) {
+  face::Pose pose;
+  const int f = std::clamp(frame, 0, tracks.frame_count - 1);
+  for (const auto& [name, values] : tracks.tracks) pose[name] = values[f];
+  return pose;
+}
+
+}  // namespace
+
+void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std::vector<std::string>& names,
+                     const SideBySideOptions& options, const std::string& path) {
+  if (syncs.empty()) throw std::invalid_argument("side by side: no syncs");
+  SourceFrames source(options.source, options.panel_height);
+  render::RenderOptions panel;
+  panel.width = source.size().width;
+  panel.height = source.size().height;
+  panel.view = options.view;
+  render::Renderer renderer(panel);
+  const face::FaceModel model = face::defaultFace();
+
+  render::ClipOptions clip;
+  clip.fps = syncs.front().fps;
+  clip.audio = options.audio.empty() ? options.source : options.audio;
+  clip.render = panel;
+  clip.render.width = panel.width * int(1 + syncs.size());
+  clip.format = render::clipFormatFor(path);
+  clip.progress = options.progress;
+  std::vector<std::string> labels = {"actor"};
+  labels.insert(labels.end(), names.begin(), names.end());
+  render::writeImageClip(
+      [&](int frame) {
+        std::vector<render::Image> panels = {source.at(frame / clip.fps)};
+        for (const auto& sync : syncs) {
+          if (renderer.pending() == renderer.capacity()) panels.push_back(renderer.collect());
+          renderer.submit(face::poseMesh(model, poseAt(sync, frame)));
+        }
+        while (renderer.pending() > 0) panels.push_back(renderer.collect());
+        return render::sideBySide(panels, labels);
+      },
+      clip, path);
+}
+
+}  // namespace phonoscope::app

@@ -1,0 +1,27 @@
+// The comparison video (SPEC 7): the actor's video next to each sync rendered on the face
+// model, frame for frame, with the sound, so a researcher sees where the syncs part.
+#pragma once
+
+#include "render/render.h"
+#include "speechmap/speechmap.h"
+
+#include <string>
+#include <vector>
+
+namespace phonoscope::app {
+
+struct SideBySideOptions {
+  std::string source;                  // the actor's video (any format OpenCV reads)
+  std::string audio;                   // sound to mux; empty: the source's own
+  render::View view = render::View::Front;
+  int panel_height = 360;              // pixels; each panel is as wide as the source's aspect
+  std::function<void(double)> progress;
+};
+
+// Writes `path` (a video file, or a folder of PNGs ending in '/'): the source, then one
+// panel per tracks file, labelled with `names`. The tracks' frame rate is the clip's; the
+// source frame shown is the one at the same time. Throws "file: problem".
+void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std::vector<std::string>& names,
+                     const SideBySideOptions& options, const std::string& path);
+
+}  // namespace phonoscope::app
