@@ -177,7 +177,7 @@ Runner setup(CLI::App& app) {
     if (!a->phonemes.empty()) phones = speechmap::readPhoneFile(a->phonemes);
     else if (!a->transcript.empty()) {
       speechmap::Aligner aligner;
-      phones = aligner.align(audio::resample(*sound, 16000).samples, 16000, a->transcript).phones;
+      phones = aligner.align(audio::resample(*sound, 16000).samples, 16000, textOrFile(a->transcript)).phones;
     }
     std::vector<int> bilabials = bilabialFrames(phones, reference.fps);
     nlohmann::json report = {{"reference", a->reference}, {"frames", reference.opening_mm.size()},

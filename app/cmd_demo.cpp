@@ -1,7 +1,10 @@
-// phonoscope demo: the face model on its own sample. Poses Fromkin's five vowels (SPEC 8)
-// and the six expressions (thesis 4.6), writes each as a mesh and a rendered still with
-// its measures, and a short clip that eases from rest through every pose.
+// phonoscope demo: Phonoscope on its own sample. The face model: Fromkin's five vowels
+// (SPEC 8) and the six expressions (thesis 4.6), each as a mesh and a rendered still with
+// its measures, and a short clip easing from rest through every pose. The pipeline: a
+// dialogue spoken by espeak-ng, synced from keys and from its transcript, compared and
+// rendered with its sound (demo_dialogue.h).
 #include "app/command.h"
+#include "app/demo_dialogue.h"
 #include "app/output.h"
 #include "app/progress.h"
 #include "face/face_model.h"
@@ -96,14 +99,18 @@ Runner setup(CLI::App& app) {
     clip.progress = [&](double f) { progress.update(f); };
     render::writeClip([&](int frame) { return face::poseMesh(model, speechmap::snapshot(tracks, frame)); },
                       clip, (dir / "demo.mp4").string());
+    writeDialogueDemo(dir, commonOptions().quiet);
     output.commit();
-    if (!commonOptions().quiet) std::cerr << "demo: wrote " << poses.size() << " poses and demo.mp4 to " << folder << "\n";
+    if (!commonOptions().quiet)
+      std::cerr << "demo: wrote " << poses.size() << " poses, demo.mp4 and the dialogue's syncs, comparison and "
+                << "dialogue.mp4 to " << folder << "\n";
     return 0;
   };
 }
 
 }  // namespace
 
-PHONOSCOPE_COMMAND("demo", "Pose and render the vowels and expressions of the default face", setup);
+PHONOSCOPE_COMMAND("demo", "The vowels and expressions of the default face, and the pipeline on a spoken dialogue",
+                   setup);
 
 }  // namespace phonoscope::app

@@ -6,6 +6,7 @@
 #include "face/face_model.h"
 #include "face/measurements.h"
 #include "fitting/keys.h"
+#include "fitting/model_space.h"
 #include "render/render.h"
 
 #include <nlohmann/json.hpp>
@@ -60,8 +61,8 @@ nlohmann::json measuresJson(const face::MouthMeasures& m) {
   return j;
 }
 
-// The frontal projection of the mouth points, with the rig's fixed landmarks as the
-// reference points, on a 360 x 288 image (the GRID corpus frame size).
+// The frontal projection of the mouth as a one-key keys file on a 360 x 288 image (the
+// GRID corpus frame size).
 fitting::KeySet syntheticKey(const face::Rig& rig, const face::MouthMeasures& m, double ppm) {
   face::Camera camera;
   camera.pixels_per_mm = ppm;
@@ -70,16 +71,7 @@ fitting::KeySet syntheticKey(const face::Rig& rig, const face::MouthMeasures& m,
   set.image_width = 360;
   set.image_height = 288;
   set.source = "phonoscope pose";
-  fitting::MouthKey key;
-  const auto& known = fitting::mouthPointNames();
-  for (const auto& [name, p] : m.points)
-    if (std::find(known.begin(), known.end(), name) != known.end())
-      key.points[name] = camera.project<double>(p);
-  for (const char* name : {"nose_tip", "nose_base", "nasion", "eye_l", "eye_r"}) {
-    auto it = rig.landmarks.find(name);
-    if (it != rig.landmarks.end()) key.reference[std::string("ref_") + name] = camera.project<double>(it->second);
-  }
-  set.keys.push_back(key);
+  set.keys.push_back(fitting::modelMouthKey(rig, m, camera));
   return set;
 }
 

@@ -51,22 +51,12 @@ void writeAtomically(AtomicOutput& out, const std::string& text) {
   if (!f.flush()) throw std::runtime_error(out.target().string() + ": cannot write");
 }
 
-// --transcript names a text file, or is the text itself.
-std::string transcriptText(const std::string& argument) {
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(argument, error)) return argument;
-  std::ifstream in(argument);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::vector<sm::PhoneInterval> alignedPhones(const SyncArgs& args, const audio::Audio& sound,
                                              Progress& progress) {
   const audio::Audio speech = sound.rate_hz == 16000 ? sound : audio::resample(sound, 16000);
   progress.update(0.2);
   sm::Aligner aligner;
-  sm::Alignment alignment = aligner.align(speech.samples, speech.rate_hz, transcriptText(args.transcript));
+  sm::Alignment alignment = aligner.align(speech.samples, speech.rate_hz, textOrFile(args.transcript));
   if (!alignment.guessed_words.empty()) {
     std::string words;
     for (const std::string& w : alignment.guessed_words) words += (words.empty() ? "" : ", ") + w;

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -52,6 +53,15 @@ void writeTextOutput(const std::string& target, const std::string& text, bool fo
     if (!f.flush()) throw std::runtime_error(target + ": cannot write");
   }
   out.commit();
+}
+
+std::string textOrFile(const std::string& argument) {
+  std::error_code error;
+  if (!fs::is_regular_file(argument, error)) return argument;
+  std::ifstream in(argument);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 void requireReadableFile(const std::string& path, const std::string& what) {

@@ -29,6 +29,9 @@ class AtomicOutput {
 // Writes `text` to `target` atomically ("-" writes to standard output).
 void writeTextOutput(const std::string& target, const std::string& text, bool force);
 
+// An argument that names a text file (its contents), or is the text itself (--transcript).
+std::string textOrFile(const std::string& argument);
+
 // Throws a one-line error naming `path` when it is not a readable regular file.
 void requireReadableFile(const std::string& path, const std::string& what);
 

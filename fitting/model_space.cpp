@@ -281,4 +281,16 @@ ModelSpace toModelSpace(const KeySet& keys, const face::MouthModel& model, const
   return neutralSpace(keys, model, options, origin);
 }
 
+MouthKey modelMouthKey(const face::Rig& rig, const face::MouthMeasures& mouth, const face::Camera& camera) {
+  MouthKey key;
+  const auto& known = mouthPointNames();
+  for (const auto& [name, p] : mouth.points)
+    if (std::find(known.begin(), known.end(), name) != known.end()) key.points[name] = camera.project<double>(p);
+  for (const char* name : {"nose_tip", "nose_base", "nasion", "eye_l", "eye_r"}) {
+    auto it = rig.landmarks.find(name);
+    if (it != rig.landmarks.end()) key.reference[std::string("ref_") + name] = camera.project<double>(it->second);
+  }
+  return key;
+}
+
 }  // namespace phonoscope::fitting

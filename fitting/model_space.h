@@ -4,6 +4,7 @@
 // it with the model's mouth. Image points have y down, so the map flips y first.
 #pragma once
 
+#include "face/measurements.h"
 #include "face/mouth_model.h"
 #include "fitting/keys.h"
 
@@ -86,5 +87,11 @@ ModelSpace toModelSpace(const KeySet& keys, const face::MouthModel& model, const
 // within max_neutral_opening (keys need the corners and inner lips, or measures, to count). A pursed or pressed mouth is closed
 // too, so a sequence should start at rest, as speech clips do, or name its neutral key.
 size_t findNeutralKey(const KeySet& keys, const ModelSpaceOptions& options, const std::string& origin);
+
+// The other way: the model's own mouth as a traced key would show it. The mouth points of
+// `mouth` (face::measureMouth) projected by `camera`, with the rig's fixed landmarks as
+// reference points (ref_nose_tip, ref_nose_base, ref_nasion, ref_eye_l, ref_eye_r), so that
+// toModelSpace places the key directly. Frame and time are left to the caller.
+MouthKey modelMouthKey(const face::Rig& rig, const face::MouthMeasures& mouth, const face::Camera& camera);
 
 }  // namespace phonoscope::fitting
