@@ -4,6 +4,7 @@
 // subcommand (trace, sync, render), run here in order on files in a temporary folder.
 #include "app/command.h"
 #include "app/output.h"
+#include "speechmap/speechmap.h"
 
 #include <chrono>
 #include <cstdio>
@@ -35,13 +36,30 @@ struct WorkFolder {
   std::string operator/(const char* name) const { return (path / name).string(); }
 };
 
-// Runs one stage and reports its wall time on stderr (unless --quiet).
-void stage(const char* name, const std::vector<std::string>& args) {
+struct StageTime {
+  std::string name;
+  double seconds = 0;
+};
+
+// Runs one stage and notes its wall time.
+void stage(const char* name, const std::vector<std::string>& args, std::vector<StageTime>& times) {
   if (!commonOptions().quiet) std::cerr << "run: " << name << "...\n";
   auto start = std::chrono::steady_clock::now();
   if (runCommand(name, args) != 0) throw std::runtime_error(std::string("run: the ") + name + " stage failed");
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!commonOptions().quiet) std::fprintf(stderr, "run: %s done in %.2f s\n", name, seconds);
+  times.push_back({name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+}
+
+// "run: 2.98 s of sound in 2.61 s (1.1x real time): trace 1.17 s (2.5x), ..." on stderr.
+void reportTimes(const std::vector<StageTime>& times, const std::string& tracks) {
+  const speechmap::FrameTracks t = speechmap::readFrameTracks(tracks);
+  const double sound_s = t.frame_count / t.fps;
+  double total = 0;
+  for (const StageTime& s : times) total += s.seconds;
+  std::fprintf(stderr, "run: %.2f s of sound in %.2f s (%.1fx real time):", sound_s, total, sound_s / total);
+  for (size_t k = 0; k < times.size(); ++k)
+    std::fprintf(stderr, "%s %s %.2f s (%.1fx)", k ? "," : "", times[k].name.c_str(), times[k].seconds,
+                 sound_s / times[k].seconds);
+  std::fprintf(stderr, "\n");
 }
 
 Runner setup(CLI::App& app) {
@@ -68,17 +86,19 @@ Runner setup(CLI::App& app) {
     if (!a->tracks_out.empty()) keptTracks.emplace(a->tracks_out, commonOptions().force);
     WorkFolder work;
     const std::string fps = std::to_string(a->fps), tracks = work / "tracks.json";
+    std::vector<StageTime> times;
     if (!a->video.empty()) {
-      stage("trace", {a->video, "--at-accents", "-o", work / "keys.json"});
-      stage("sync", {a->audio, "--keys", work / "keys.json", "--fps", fps, "-o", tracks});
+      stage("trace", {a->video, "--at-accents", "-o", work / "keys.json"}, times);
+      stage("sync", {a->audio, "--keys", work / "keys.json", "--fps", fps, "-o", tracks}, times);
     } else {
-      stage("sync", {a->audio, "--transcript", a->transcript, "--fps", fps, "-o", tracks});
+      stage("sync", {a->audio, "--transcript", a->transcript, "--fps", fps, "-o", tracks}, times);
     }
     std::vector<std::string> render = {tracks, "--audio", a->audio, "--view", a->view, "--size", a->size,
                                        "--fps", fps, "--speed", std::to_string(a->speed), "-o", a->output};
     if (a->silent) render.push_back("--silent");
     if (!a->caption.empty()) render.insert(render.end(), {"--caption", a->caption});
-    stage("render", render);
+    stage("render", render, times);
+    if (!commonOptions().quiet) reportTimes(times, tracks);
     if (keptTracks) {
       fs::copy_file(tracks, keptTracks->temporary());
       keptTracks->commit();
