@@ -13,6 +13,7 @@ namespace phonoscope::render::gl {
   X(GETERROR, GetError)                                                               \
   X(GETINTEGERV, GetIntegerv)                                                         \
   X(VIEWPORT, Viewport)                                                               \
+  X(SCISSOR, Scissor)                                                                 \
   X(CLEARCOLOR, ClearColor)                                                           \
   X(CLEAR, Clear)                                                                     \
   X(ENABLE, Enable)                                                                   \

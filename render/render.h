@@ -73,8 +73,10 @@ std::vector<ViewCamera> viewCameras(const RenderOptions& options);
 glm::vec2 projectToImage(const ViewCamera& camera, const glm::vec3& point_mm);
 
 // Draws meshes into an offscreen multisampled framebuffer and reads the pixels back, on
-// threads of its own (use one Renderer from one thread at a time). The same mesh and
-// options give the same pixels on the same machine.
+// threads of its own (use one Renderer from one thread at a time). The same meshes and
+// options give the same pixels on the same machine. Each GL context redraws only where
+// the mesh changed since the last frame it drew (a held pose costs its read-out); the
+// frames match those drawn afresh (tested within 2 levels on 0.1 % of the pixels).
 class Renderer {
  public:
   explicit Renderer(const RenderOptions& options);  // throws on a bad option or no context

@@ -1,14 +1,17 @@
 // The offscreen renderer: the mesh drawn into a multisampled framebuffer object, resolved
-// with a blit and read back. llvmpipe finishes each frame before the resolve returns, so
-// frames are drawn by "lanes": GL contexts on threads of their own, one frame each at a
-// time, so that one lane's drawing fills the other's waits.
+// with a blit and read back, redrawing only where the mesh changed since the last frame.
+// llvmpipe finishes each frame before the resolve returns, so frames are drawn by "lanes":
+// GL contexts on threads of their own, one frame each at a time, so that one lane's
+// drawing fills the other's waits.
 #include "render/context.h"
 #include "render/render.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
@@ -168,16 +171,37 @@ class Canvas {
 
   const std::string& description() const { return context_->description(); }
 
+  // llvmpipe's cost lies in each triangle's set-up and in the multisampled pixels, and a
+  // talking face moves only around the mouth. So a canvas keeps its last frame and redraws
+  // only the box, per camera, that the triangles touching changed vertices cover before
+  // and after the change (scissored: triangles outside it are rejected before set-up).
+  // Outside the box the geometry is what was drawn there already, so the pixels are those
+  // a full redraw gives. New triangles or materials redraw everything.
   Image draw(const face::TriangleMesh& mesh) {
-    upload(mesh);
+    const bool reshaped = upload(mesh);
+    const bool full = reshaped || last_.rgb.empty();
+    std::vector<glm::ivec4> boxes;
+    for (const ViewCamera& c : cameras_) boxes.push_back({c.x, c.y, c.width, c.height});
+    if (!full) boxes = changedBoxes(mesh);
+    lastPositions_ = mesh.positions;
+    lastNormals_ = normalsOf(mesh);
+    if (full) {
+      last_.width = options_.width, last_.height = options_.height;
+      last_.rgb.assign(std::size_t(options_.width) * options_.height * 3, 0);
+    }
     gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
-    gl_->Viewport(0, 0, options_.width, options_.height);
-    gl_->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (full) gl_->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl_->UseProgram(program_);
     gl_->BindVertexArray(vao_);
+    gl_->Enable(GL_SCISSOR_TEST);
     // Rows are drawn top-down (y flipped) so the read-back image needs no flip.
     glm::mat4 flip = glm::scale(glm::mat4(1.f), glm::vec3(1.f, -1.f, 1.f));
-    for (const ViewCamera& c : cameras_) {
+    for (std::size_t k = 0; k < cameras_.size(); ++k) {
+      const ViewCamera& c = cameras_[k];
+      const glm::ivec4& b = boxes[k];
+      if (b.z <= 0 || b.w <= 0) continue;
+      gl_->Scissor(b.x, b.y, b.z, b.w);
+      if (!full) gl_->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       gl_->Viewport(c.x, c.y, c.width, c.height);
       glm::mat4 projection = flip * c.projection;
       gl_->UniformMatrix4fv(uView_, 1, GL_FALSE, glm::value_ptr(c.view));
@@ -189,23 +213,65 @@ class Canvas {
         gl_->DrawElements(GL_TRIANGLES, GLsizei((triangles_.size() - oneSided_) * 3), GL_UNSIGNED_INT,
                           reinterpret_cast<const void*>(oneSided_ * sizeof(glm::uvec3)));
     }
+    gl_->Disable(GL_SCISSOR_TEST);
     gl_->BindVertexArray(0);
+    if (full) boxes = {{0, 0, options_.width, options_.height}};  // the parts no camera covers too
     if (resolveFbo_ != drawFbo_) {
       gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
       gl_->BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
-      gl_->BlitFramebuffer(0, 0, options_.width, options_.height, 0, 0, options_.width, options_.height,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      for (const glm::ivec4& b : boxes)
+        if (b.z > 0 && b.w > 0)
+          gl_->BlitFramebuffer(b.x, b.y, b.x + b.z, b.y + b.w, b.x, b.y, b.x + b.z, b.y + b.w,
+                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
-    Image image;
-    image.width = options_.width, image.height = options_.height;
-    image.rgb.resize(std::size_t(options_.width) * options_.height * 3);
+    // Only the redrawn boxes are read, into the kept frame (rows of the full width).
     gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
-    gl_->ReadPixels(0, 0, options_.width, options_.height, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+    for (const glm::ivec4& b : boxes)
+      if (b.z > 0 && b.w > 0)
+        gl_->ReadPixels(b.x, b.y, b.z, b.w, GL_RGB, GL_UNSIGNED_BYTE, last_.pixel(b.x, b.y));
     check("drawing");
-    return image;
+    return last_;
   }
 
  private:
+  // Per camera, the pixel box (x, y, width, height; rows from the top, as drawn) covered by
+  // the triangles with a vertex whose position or normal changed since the last frame, at
+  // their old and new places, a pixel wider each side; empty when nothing changed.
+  std::vector<glm::ivec4> changedBoxes(const face::TriangleMesh& mesh) const {
+    const std::vector<glm::vec3>& positions = mesh.positions;
+    const std::vector<glm::vec3>& normals = normalsOf(mesh);
+    std::vector<char> changed(positions.size()), touched(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      changed[i] = positions[i] != lastPositions_[i] || normals[i] != lastNormals_[i];
+    bool any = false;
+    for (const glm::uvec3& t : triangles_)
+      if (changed[t.x] || changed[t.y] || changed[t.z]) touched[t.x] = touched[t.y] = touched[t.z] = any = true;
+    std::vector<glm::ivec4> boxes;
+    for (const ViewCamera& c : cameras_) {
+      if (!any) {
+        boxes.push_back({c.x, c.y, 0, 0});
+        continue;
+      }
+      const glm::mat4 toClip = c.projection * c.view;
+      glm::vec2 lo(1e9f), hi(-1e9f);
+      for (std::size_t i = 0; i < positions.size(); ++i) {
+        if (!touched[i]) continue;
+        for (const glm::vec3& p : {positions[i], lastPositions_[i]}) {
+          const glm::vec4 clip = toClip * glm::vec4(p, 1.f);
+          const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+          lo = glm::min(lo, ndc), hi = glm::max(hi, ndc);
+        }
+      }
+      // NDC to pixels; the y-flip puts NDC +1 at the viewport's first row.
+      const int x0 = std::max(c.x, c.x + int(std::floor((lo.x * 0.5f + 0.5f) * c.width)) - 1);
+      const int x1 = std::min(c.x + c.width, c.x + int(std::ceil((hi.x * 0.5f + 0.5f) * c.width)) + 1);
+      const int y0 = std::max(c.y, c.y + int(std::floor((0.5f - hi.y * 0.5f) * c.height)) - 1);
+      const int y1 = std::min(c.y + c.height, c.y + int(std::ceil((0.5f - lo.y * 0.5f) * c.height)) + 1);
+      boxes.push_back(x1 > x0 && y1 > y0 ? glm::ivec4(x0, y0, x1 - x0, y1 - y0) : glm::ivec4(c.x, c.y, 0, 0));
+    }
+    return boxes;
+  }
+
   void check(const char* what) const {
     GLenum code = gl_->GetError();
     if (code != GL_NO_ERROR) throw std::runtime_error(glError(what, code));
@@ -300,6 +366,7 @@ class Canvas {
     gl_->CullFace(GL_BACK);
     if (samples > 1) gl_->Enable(GL_MULTISAMPLE);
     gl_->PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl_->PixelStorei(GL_PACK_ROW_LENGTH, options_.width);  // boxes are read into full-width rows
     const glm::vec3& bg = options_.background;
     gl_->ClearColor(bg.r, bg.g, bg.b, 1.f);
   }
@@ -333,7 +400,8 @@ class Canvas {
   }
 
   // Positions and normals every frame; materials and triangles only when they change.
-  void upload(const face::TriangleMesh& mesh) {
+  // True when those changed (or the vertex count did).
+  bool upload(const face::TriangleMesh& mesh) {
     std::size_t n = mesh.positions.size();
     const std::vector<glm::vec3>* normals = &mesh.normals;
     if (mesh.normals.size() != n) {
@@ -352,13 +420,20 @@ class Canvas {
       materialData_ = mesh.materials.empty() ? std::vector<Material>(n, Material::Skin) : mesh.materials;
       fill(GL_ARRAY_BUFFER, materials_, n, vertices_, materialData_.data());
     }
-    if (materialsChanged || mesh.triangles != triangles_) {
+    const bool reshaped = materialsChanged || mesh.triangles != triangles_;
+    if (reshaped) {
       std::size_t oldBytes = triangles_.size() * sizeof(glm::uvec3);
       triangles_ = mesh.triangles;
       std::vector<glm::uvec3> ordered = cullingOrder(triangles_, materialData_, oneSided_);
       fill(GL_ELEMENT_ARRAY_BUFFER, indices_, ordered.size() * sizeof(glm::uvec3), oldBytes, ordered.data());
     }
     vertices_ = n;
+    return reshaped;
+  }
+
+  // The normals uploaded for `mesh`: its own, or those computed for it.
+  const std::vector<glm::vec3>& normalsOf(const face::TriangleMesh& mesh) const {
+    return mesh.normals.size() == mesh.positions.size() ? mesh.normals : normalScratch_;
   }
 
   RenderOptions options_;
@@ -375,6 +450,8 @@ class Canvas {
   std::size_t oneSided_ = 0;           // the first triangles uploaded, drawn back-face culled
   std::vector<Material> materialData_;
   std::vector<glm::vec3> normalScratch_;
+  std::vector<glm::vec3> lastPositions_, lastNormals_;  // of the last frame drawn
+  Image last_;
 };
 
 void checkMesh(const face::TriangleMesh& mesh) {

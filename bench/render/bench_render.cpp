@@ -1,6 +1,7 @@
 // Render speed on this machine (llvmpipe on the CPU): frames per second drawn and read
-// back (front view, 640x480, 4x MSAA, the default face), with and without posing the face
-// each frame, and the wall time of a 10 s clip at 25 fps encoded with its sound.
+// back (front view, 640x480, 4x MSAA, the default face talking, or holding a pose), with
+// and without posing the face each frame, and the wall time of a 10 s clip at 25 fps
+// encoded with its sound.
 #include "face/face_model.h"
 #include "render/render.h"
 
@@ -13,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 using namespace phonoscope;
 
@@ -47,25 +49,46 @@ face::Pose talking(int i) {
           {"zygomatic_major_r", 0.2 + 0.2 * std::sin(2 * M_PI * 0.7 * t)}};
 }
 
+// A second of talking (25 frames), posed beforehand.
+const std::vector<face::TriangleMesh>& talkingMeshes() {
+  static const std::vector<face::TriangleMesh> meshes = [] {
+    std::vector<face::TriangleMesh> m;
+    for (int i = 0; i < 25; ++i) m.push_back(face::poseMesh(model(), talking(i)));
+    return m;
+  }();
+  return meshes;
+}
+
 // Frames drawn and read back, as many in flight as the renderer takes (as writeClip
-// does), at 4x MSAA (the target) and, for the ratio, with multisampling off.
+// does), at 4x MSAA (the target) and, for the ratio, with multisampling off: a talking
+// face (every frame moves the lower face), and a held pose (the renderer redraws only
+// what changed, so a held frame costs its read-out).
 void BM_RenderFront640x480(benchmark::State& state) {
-  face::TriangleMesh mesh = face::poseMesh(model(), talking(0));
+  const bool held = state.range(1) != 0;
+  const std::vector<face::TriangleMesh>& meshes = talkingMeshes();
   render::RenderOptions options = benchOptions();
   options.samples = int(state.range(0));
   render::Renderer renderer(options);
-  renderer.render(mesh);  // shaders compiled, buffers sized
+  renderer.render(meshes[0]);  // shaders compiled, buffers sized
   double cpu0 = processCpu_s();
+  std::size_t i = 0;
   for (auto _ : state) {
     if (renderer.pending() == renderer.capacity()) benchmark::DoNotOptimize(renderer.collect());
-    renderer.submit(mesh);
+    renderer.submit(meshes[held ? 0 : i++ % meshes.size()]);
   }
   while (renderer.pending() > 0) renderer.collect();
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["cpu_ms_per_frame"] = 1e3 * (processCpu_s() - cpu0) / double(state.iterations());
-  state.counters["triangles"] = double(mesh.triangles.size());
+  state.counters["triangles"] = double(meshes[0].triangles.size());
 }
-BENCHMARK(BM_RenderFront640x480)->ArgName("samples")->Arg(4)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_RenderFront640x480)
+    ->ArgNames({"samples", "held"})
+    ->Args({4, 0})
+    ->Args({1, 0})
+    ->Args({4, 1})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
 
 // The same with the face posed anew every frame (what a clip costs before encoding).
 void BM_PoseAndRenderFront640x480Msaa4(benchmark::State& state) {

@@ -135,3 +135,43 @@ TEST(FaceRender, GouraudAndPhongAgreeOnTheWholeButNotInDetail) {
   EXPECT_GT(d, 0.05);
   EXPECT_LT(d, 3.0);
 }
+
+// A renderer redraws only where the mesh changed since its last frame; each frame of a
+// talking sequence (held frames, rest, other views among them) must still be the frame a
+// renderer drawing it afresh gives.
+TEST(FaceRender, RedrawingWhatChangedGivesTheFramesDrawnAfresh) {
+  std::vector<face::Pose> poses;
+  for (int i = 0; i < 10; ++i)
+    poses.push_back({{"jaw", 0.25 + 0.25 * std::sin(0.9 * i)}, {"orbicularis_oris", 0.2 + 0.2 * std::cos(0.6 * i)},
+                     {"zygomatic_major_l", i % 3 ? 0.3 : 0.0}});
+  poses.insert(poses.begin() + 4, poses[3]);  // a held frame
+  poses.push_back({});                        // back to rest
+  poses.push_back(face::expressionPose("surprise"));
+  for (View view : {View::Front, View::Split}) {
+    RenderOptions o = frontOptions();
+    o.view = view;
+    Renderer sequence(o);
+    std::vector<Image> frames;
+    for (const face::Pose& p : poses) {
+      if (sequence.pending() == sequence.capacity()) frames.push_back(sequence.collect());
+      sequence.submit(face::poseMesh(model(), p));
+    }
+    while (sequence.pending() > 0) frames.push_back(sequence.collect());
+    ASSERT_EQ(frames.size(), poses.size());
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      SCOPED_TRACE(std::string(viewName(view)) + " frame " + std::to_string(k));
+      RenderOptions one = o;
+      one.threads = 1;
+      const Image afresh = Renderer(one).render(face::poseMesh(model(), poses[k]));
+      int worst = 0, differing = 0;
+      for (int y = 0; y < afresh.height; ++y)
+        for (int x = 0; x < afresh.width; ++x) {
+          const int d = maxChannelDifference(frames[k], afresh, x, y);
+          worst = std::max(worst, d);
+          differing += d > 0;
+        }
+      EXPECT_LE(worst, 2);
+      EXPECT_LE(differing, afresh.width * afresh.height / 1000);
+    }
+  }
+}
