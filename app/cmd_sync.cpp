@@ -5,6 +5,7 @@
 #include "app/output.h"
 #include "app/progress.h"
 #include "audio/audio.h"
+#include "face/measurements.h"
 #include "face/mouth_model.h"
 #include "fitting/fit.h"
 #include "speechmap/speechmap.h"
@@ -93,6 +94,19 @@ std::vector<sm::FittedKey> fitKeysFile(const std::string& path) {
   return sm::parseFittedKeys(fitting::fitJsonText(result), path);
 }
 
+// The inner-lip opening (mm) of the default rig's mouth on each frame of `tracks`.
+std::vector<double> modelOpening(const sm::TrackSet& tracks, double fps, int frame_count) {
+  const face::MouthModel model(face::defaultRig());
+  const sm::FrameTracks frames = sm::sampleTracks(tracks, fps, frame_count, "");
+  std::vector<double> opening;
+  for (int f = 0; f < frame_count; ++f) {
+    face::Pose pose;
+    for (const auto& [name, values] : frames.tracks) pose[name] = values[f];
+    opening.push_back(face::measureMouth(model, pose).height_mm);
+  }
+  return opening;
+}
+
 // Fitted keys: checked against the audio and frame rate, the A/V offset reported and,
 // when asked, corrected.
 sm::TrackSet fittedKeyTracks(const SyncArgs& args, const std::vector<sm::FittedKey>& keys,
@@ -103,18 +117,14 @@ sm::TrackSet fittedKeyTracks(const SyncArgs& args, const std::vector<sm::FittedK
                                std::to_string(keys[i].frame) + " is past the audio's last frame (" +
                                std::to_string(frame_count - 1) + ")");
   int shift = 0;
-  sm::TrackSet unshifted = sm::fittedTracks(keys);
-  if (unshifted.count("jaw")) {
-    std::vector<double> video = sm::sampleTracks({{"jaw", unshifted["jaw"]}}, fps, frame_count, "").tracks["jaw"];
-    sm::AvOffset offset = sm::estimateAvOffset(video, analysis.opening, int(std::lround(0.2 * fps)));
-    char text[128];
-    std::snprintf(text, sizeof text, "audio-visual offset: video %+d frame(s) against the sound (r = %.2f)",
-                  offset.lag_frames, offset.correlation);
-    note(text);
-    if (args.av_offset == "auto") shift = -offset.lag_frames;
-  } else {
-    note("the fit has no jaw track: audio-visual offset not estimated");
-  }
+  const sm::AvOffset offset =
+      sm::estimateAvOffset(modelOpening(sm::fittedTracks(keys), fps, frame_count), analysis.opening,
+                           int(std::lround(0.2 * fps)));
+  char text[128];
+  std::snprintf(text, sizeof text, "audio-visual offset: video %+d frame(s) against the sound (r = %.2f)",
+                offset.lag_frames, offset.correlation);
+  note(text);
+  if (args.av_offset == "auto") shift = -offset.lag_frames;
   if (args.av_offset != "auto" && args.av_offset != "report") shift = std::stoi(args.av_offset);
   if (shift != 0) note("keys moved by " + std::to_string(shift) + " frame(s)");
   return sm::fittedTracks(keys, shift);

@@ -38,6 +38,13 @@ FittedKey readKey(const json& k, const std::string& where) {
   return key;
 }
 
+// x[f] - x[f - 1] (0 for the first frame).
+std::vector<double> changes(const std::vector<double>& x) {
+  std::vector<double> d(x.size(), 0.0);
+  for (std::size_t f = 1; f < x.size(); ++f) d[f] = x[f] - x[f - 1];
+  return d;
+}
+
 double mean(const std::vector<double>& v, std::size_t from, std::size_t n) {
   double s = 0;
   for (std::size_t i = 0; i < n; ++i) s += v[from + i];
@@ -82,8 +89,12 @@ TrackSet fittedTracks(const std::vector<FittedKey>& keys, int shift_frames, Ease
   return tracks;
 }
 
-AvOffset estimateAvOffset(const std::vector<double>& video, const std::vector<double>& audio,
+AvOffset estimateAvOffset(const std::vector<double>& video_opening, const std::vector<double>& audio_opening,
                           int max_lag_frames) {
+  // The frame-to-frame changes: openings and closings meet the sound's onsets and releases
+  // sharply, where levels mislead (a mouth opened for breath in silence, a vowel quieter
+  // than its neighbours; on the GRID clips, levels put bbaf2n 4 frames off, changes 0).
+  const std::vector<double> video = changes(video_opening), audio = changes(audio_opening);
   AvOffset best{0, -2.0};
   for (int lag = -max_lag_frames; lag <= max_lag_frames; ++lag) {
     // Pairs video[f + lag], audio[f] for the frames both cover.

@@ -34,11 +34,12 @@ TrackSet fittedTracks(const std::vector<FittedKey>& keys, int shift_frames = 0,
                       Ease ease = Ease::EaseInOut);
 
 // The lag, in frames within +-max_lag_frames, that maximises the Pearson correlation of
-// video[f + lag] with audio[f] over the frames both cover: lag > 0 when the video's mouth
-// moves later than the sound. Shifting the video keys by -lag_frames corrects it.
+// the video opening's frame-to-frame change at f + lag with the audio opening's at f, over
+// the frames both cover: lag > 0 when the video's mouth moves later than the sound.
+// Shifting the video keys by -lag_frames corrects it.
 struct AvOffset {
   int lag_frames = 0;
-  double correlation = 0.0;  // at that lag
+  double correlation = 0.0;  // of the changes, at that lag
 };
 AvOffset estimateAvOffset(const std::vector<double>& video_opening,
                           const std::vector<double>& audio_opening, int max_lag_frames);

@@ -2,7 +2,8 @@
 // skipped, saying so, when absent): the muscle-fitted sync from keys at the accents and the
 // phonetic sync from the transcript, scored against the mouth traced on every frame
 // (issue targets: fitted r >= 0.85 and closures >= 80 %, phonetic r >= 0.5 with its lag
-// within a frame, fitted better). Then `run` and `demo`, with their clips probed.
+// within a frame, fitted better), and the audio-visual offset found within a frame of
+// none. Then `run` and `demo`, with their clips probed.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -104,7 +105,14 @@ TEST_P(GridSync, FittedFromAccentKeysBeatsPhoneticAgainstTheTracedMouth) {
   const std::string v = "'" + video.string() + "'", text = std::string("\"") + clip.sentence + "\"";
   ASSERT_EQ(phonoscope("trace " + v + " --all-frames -o " + at("reference.json")), 0);
   ASSERT_EQ(phonoscope("trace " + v + " --at-accents -o " + at("keys.json")), 0);
-  ASSERT_EQ(phonoscope("sync " + v + " --keys " + at("keys.json") + " -o " + at("fitted.json")), 0);
+  // GRID's sound and picture are in sync: the estimated offset must say so.
+  const std::string sync = output(std::string(PHONOSCOPE_CLI) + " sync " + v + " --keys " + at("keys.json") +
+                                  " -o " + at("fitted.json") + " 2>&1");
+  int offset = 99;
+  const auto where = sync.find("audio-visual offset: video ");
+  ASSERT_NE(where, std::string::npos) << sync;
+  std::sscanf(sync.c_str() + where, "audio-visual offset: video %d", &offset);
+  EXPECT_LE(std::abs(offset), 1) << sync;
   ASSERT_EQ(phonoscope("sync " + v + " --transcript " + text + " -o " + at("phonetic.json")), 0);
   ASSERT_EQ(phonoscope("compare --reference " + at("reference.json") + " " + at("fitted.json") + " " +
                        at("phonetic.json") + " --names fitted,phonetic --audio " + v + " --transcript " + text +
