@@ -4,11 +4,13 @@
 // subcommand (trace, sync, render), run here in order on files in a temporary folder.
 #include "app/command.h"
 #include "app/output.h"
+#include "face/face_model.h"
 #include "speechmap/speechmap.h"
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <optional>
 #include <unistd.h>
@@ -85,6 +87,8 @@ Runner setup(CLI::App& app) {
     std::optional<AtomicOutput> keptTracks;
     if (!a->tracks_out.empty()) keptTracks.emplace(a->tracks_out, commonOptions().force);
     WorkFolder work;
+    // The face is built on the other core while the first stages run.
+    std::future<void> face = std::async(std::launch::async, [] { face::defaultFace(); });
     const std::string fps = std::to_string(a->fps), tracks = work / "tracks.json";
     std::vector<StageTime> times;
     if (!a->video.empty()) {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -58,6 +59,11 @@ int runTrace(const TraceArgs& a) {
   std::unique_ptr<AtomicOutput> keys_out;
   if (output != "-") keys_out = std::make_unique<AtomicOutput>(output, force);
 
+  // The sound's accents are found while the landmark model loads (a second or so).
+  std::future<std::vector<int>> accents;
+  if (!a.all_frames && a.every == 0)
+    accents = std::async(std::launch::async,
+                         [&a] { return fit::videoAccentFrames(a.video, fit::videoFrameRate(a.video)); });
   fit::LandmarkModel model(a.landmark_model);
   fit::TraceOptions options;
   options.stabilise = !a.no_stabilise;
@@ -77,7 +83,7 @@ int runTrace(const TraceArgs& a) {
   std::vector<int> frames;
   if (a.all_frames) frames = fit::allFaceFrames(trace);
   else if (a.every > 0) frames = fit::keysEvery(opening, a.every);
-  else frames = fit::keysAtAccents(fit::videoAccentFrames(a.video, trace.fps), opening);
+  else frames = fit::keysAtAccents(accents.get(), opening);
   fit::KeySet keys = fit::keysFromTrace(trace, frames);
 
   std::string text = isCsv(output) ? fit::keysCsvText(keys) : fit::keysJsonText(keys);

@@ -37,8 +37,12 @@ PosedFace::Part appendMoved(TriangleMesh& out, const TriangleMesh& rest, const D
 }  // namespace
 
 FaceModel defaultFace() {
-  Rig rig = defaultRig();
-  return {buildHead(HeadOptions{}, rig), rig};
+  // Built once (a tenth of a second) and copied: the bound rigging is shared, immutable.
+  static const FaceModel face = [] {
+    Rig rig = defaultRig();
+    return FaceModel{buildHead(HeadOptions{}, rig), rig};
+  }();
+  return face;
 }
 
 TriangleMesh poseMesh(const FaceModel& face, const Pose& pose, const PoseOptions& options) {

@@ -29,6 +29,9 @@ LandmarkModel::LandmarkModel(const std::string& path) : impl_(std::make_unique<I
     throw std::runtime_error(path + ": landmark model not found (Debian's libdlib-data provides " +
                              std::string(kDefaultLandmarkModel) + ")");
   if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": landmark model is not a file");
+  // The detector's model is decoded (a fifth of a second) while the predictor's is read.
+  std::future<dlib::frontal_face_detector> detector =
+      std::async(std::launch::async, [] { return dlib::get_frontal_face_detector(); });
   try {
     dlib::deserialize(path) >> impl_->predictor;
   } catch (const std::exception& e) {
@@ -38,7 +41,7 @@ LandmarkModel::LandmarkModel(const std::string& path) : impl_(std::make_unique<I
   if (impl_->predictor.num_parts() != 68)
     throw std::runtime_error(path + ": the model has " + std::to_string(impl_->predictor.num_parts()) +
                              " points, tracing needs dlib's 68-point layout");
-  impl_->detector = dlib::get_frontal_face_detector();
+  impl_->detector = detector.get();
 }
 
 LandmarkModel::~LandmarkModel() = default;
@@ -235,15 +238,34 @@ void requireVideoFile(const std::string& path) {
 
 }  // namespace
 
-Trace traceVideo(const std::string& path, const LandmarkModel& model, const TraceOptions& options,
-                 const std::function<void(double)>& progress) {
+namespace {
+
+cv::VideoCapture openVideo(const std::string& path) {
   requireVideoFile(path);
   cv::VideoCapture video(path, cv::CAP_FFMPEG);
   if (!video.isOpened()) throw std::runtime_error(path + ": cannot be read as video (corrupt or unsupported)");
+  return video;
+}
+
+double frameRate(cv::VideoCapture& video, const std::string& path) {
+  const double fps = video.get(cv::CAP_PROP_FPS);
+  if (!std::isfinite(fps) || fps <= 0) throw std::runtime_error(path + ": video has no frame rate");
+  return fps;
+}
+
+}  // namespace
+
+double videoFrameRate(const std::string& path) {
+  cv::VideoCapture video = openVideo(path);
+  return frameRate(video, path);
+}
+
+Trace traceVideo(const std::string& path, const LandmarkModel& model, const TraceOptions& options,
+                 const std::function<void(double)>& progress) {
+  cv::VideoCapture video = openVideo(path);
   Trace trace;
   trace.source = path;
-  trace.fps = video.get(cv::CAP_PROP_FPS);
-  if (!std::isfinite(trace.fps) || trace.fps <= 0) throw std::runtime_error(path + ": video has no frame rate");
+  trace.fps = frameRate(video, path);
   double expected_frames = video.get(cv::CAP_PROP_FRAME_COUNT);
   FaceTracker tracker(model, options);
   cv::Mat frame, grey;

@@ -78,6 +78,9 @@ struct Trace {
 // Reads every frame of a video that OpenCV/ffmpeg reads and traces the face. Throws
 // "path: problem" for a missing, unreadable or empty video, or one with no face on any
 // frame. progress (if given) receives the fraction done.
+// The video's frame rate (its container's). Throws "path: problem" as traceVideo does.
+double videoFrameRate(const std::string& path);
+
 Trace traceVideo(const std::string& path, const LandmarkModel& model, const TraceOptions& options = {},
                  const std::function<void(double)>& progress = {});
 
