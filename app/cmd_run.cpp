@@ -5,6 +5,7 @@
 #include "app/command.h"
 #include "app/output.h"
 #include "face/face_model.h"
+#include "render/render.h"
 #include "speechmap/speechmap.h"
 
 #include <chrono>
@@ -87,8 +88,13 @@ Runner setup(CLI::App& app) {
     std::optional<AtomicOutput> keptTracks;
     if (!a->tracks_out.empty()) keptTracks.emplace(a->tracks_out, commonOptions().force);
     WorkFolder work;
-    // The face is built on the other core while the first stages run.
-    std::future<void> face = std::async(std::launch::async, [] { face::defaultFace(); });
+    // The other core meanwhile builds the face and brings up GL (driver loaded, shaders
+    // compiled once), which the render stage then finds ready.
+    std::future<void> warm = std::async(std::launch::async, [] {
+      render::RenderOptions one;
+      one.threads = 1, one.width = one.height = 64;
+      render::Renderer(one).render(face::poseMesh(face::defaultFace(), {}));
+    });
     const std::string fps = std::to_string(a->fps), tracks = work / "tracks.json";
     std::vector<StageTime> times;
     if (!a->video.empty()) {
