@@ -144,7 +144,9 @@ void makeClip(const ClipRequest& clip, const fs::path& folder) {
     // phonoscope sync's phonetic path with its defaults, then phonoscope render.
     const int frames = audio::frameCount(sound.duration_s(), clip.fps);
     const sm::TrackSet keys = sm::phoneticTracks(phones, sm::defaultVisemeTable(), clip.fps, frames);
-    writeFile(tracks.path, sm::formatFrameTracks(sm::sampleTracks(keys, clip.fps, frames, "phonetic")));
+    sm::FrameTracks sampled = sm::sampleTracks(keys, clip.fps, frames, "phonetic");
+    sampled.visemes = sm::frameVisemes(phones, sm::defaultVisemeTable(), clip.fps, frames);
+    writeFile(tracks.path, sm::formatFrameTracks(sampled));
     std::vector<std::string> a{tracks.path.string(), "--audio=" + clip.audio_path.string(), output};
     for (const std::string& o : clipOptions(clip)) a.push_back(o);
     runStage("render", a);

@@ -208,6 +208,7 @@ int run(const SyncArgs& args) {
     progress.update(0.8);
     keys = sm::phoneticTracks(phones, table, fps, frameCount, phonetic);
     tracks = sm::sampleTracks(keys, fps, frameCount, "phonetic");
+    tracks.visemes = sm::frameVisemes(phones, table, fps, frameCount);
     sheet = sm::phoneticExposureSheet(phones, table, fps, frameCount, keys);
   } else if (!fitted.empty()) {
     keys = fittedKeyTracks(args, fitted, *analysis, fps, frameCount);
@@ -220,7 +221,7 @@ int run(const SyncArgs& args) {
     jaw.jaw_open = table.preset("open").count("jaw") ? table.preset("open").at("jaw") : jaw.jaw_open;
     jaw.articulation = args.articulation;
     jaw.lead_frames = args.lead_frames;
-    tracks = sm::FrameTracks{fps, frameCount, "audio", {{"jaw", sm::audioJaw(analysis->opening, jaw)}}};
+    tracks = sm::FrameTracks{fps, frameCount, "audio", {{"jaw", sm::audioJaw(analysis->opening, jaw)}}, {}};
     for (int f = 0; f < frameCount; ++f) keys["jaw"].add({f, tracks.tracks["jaw"][f], sm::Ease::Linear});
   }
   if (analysis) markAccents(sheet, *analysis);

@@ -18,7 +18,7 @@ int frameCount(double duration_s, double fps) {
 
 FrameTracks sampleTracks(const TrackSet& tracks, double fps, int frame_count,
                          const std::string& method) {
-  FrameTracks out{fps, frame_count, method, {}};
+  FrameTracks out{fps, frame_count, method, {}, {}};
   for (const auto& [name, track] : tracks) {
     std::vector<double>& values = out.tracks[name];
     values.resize(frame_count > 0 ? frame_count : 0);
@@ -38,6 +38,7 @@ std::string formatFrameTracks(const FrameTracks& tracks) {
               {"frame_count", tracks.frame_count},
               {"method", tracks.method},
               {"tracks", std::move(tracksJson)}};
+  if (!tracks.visemes.empty()) doc["visemes"] = tracks.visemes;
   return doc.dump() + "\n";
 }
 
@@ -66,6 +67,15 @@ FrameTracks parseFrameTracks(const std::string& text, const std::string& name) {
       if (!v.is_number() || !std::isfinite(v.get<double>()))
         fail("track '" + parameter + "' holds a value that is not a finite number");
       track.push_back(v.get<double>());
+    }
+  }
+  if (doc.contains("visemes")) {
+    const json& v = doc["visemes"];
+    if (!v.is_array() || v.size() != std::size_t(out.frame_count))
+      fail("'visemes' must hold frame_count (" + std::to_string(out.frame_count) + ") class names");
+    for (const json& label : v) {
+      if (!label.is_string()) fail("'visemes' holds a value that is not a string");
+      out.visemes.push_back(label.get<std::string>());
     }
   }
   return out;

@@ -195,6 +195,19 @@ TrackSet phoneticTracks(const std::vector<PhoneInterval>& phones, const VisemeTa
                                 : keyedTracks(segments, table, fps, frame_count, options);
 }
 
+std::vector<std::string> frameVisemes(const std::vector<PhoneInterval>& phones, const VisemeTable& table,
+                                      double fps, int frame_count) {
+  std::vector<std::string> visemes;
+  std::size_t next = 0;
+  for (int f = 0; f < frame_count; ++f) {
+    const double t = (f + 0.5) / fps;
+    while (next < phones.size() && phones[next].end_s <= t) ++next;
+    const bool sounding = next < phones.size() && phones[next].start_s <= t;
+    visemes.push_back(sounding ? table.classOf(phones[next].phone) : kRest);
+  }
+  return visemes;
+}
+
 ExposureSheet phoneticExposureSheet(const std::vector<PhoneInterval>& phones,
                                     const VisemeTable& table, double fps, int frame_count,
                                     const TrackSet& keys) {
@@ -212,13 +225,8 @@ ExposureSheet phoneticExposureSheet(const std::vector<PhoneInterval>& phones,
                              p.start_s - phones[i - 1].end_s > 1e-6);
     if (wordStarts) append(row.word, p.word);
   }
-  std::size_t next = 0;
-  for (ExposureRow& row : sheet.rows) {
-    const double t = (row.frame + 0.5) / fps;
-    while (next < phones.size() && phones[next].end_s <= t) ++next;
-    const bool sounding = next < phones.size() && phones[next].start_s <= t;
-    row.viseme = sounding ? table.classOf(phones[next].phone) : kRest;
-  }
+  const std::vector<std::string> visemes = frameVisemes(phones, table, fps, frame_count);
+  for (ExposureRow& row : sheet.rows) row.viseme = visemes[row.frame];
   for (const auto& [name, track] : keys)
     for (const TensionKey& k : track.keys)
       if (k.frame >= 0 && k.frame < frame_count) sheet.rows[k.frame].key = true;

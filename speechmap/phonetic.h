@@ -8,6 +8,7 @@
 #include "speechmap/timeline.h"
 #include "speechmap/visemes.h"
 
+#include <string>
 #include <vector>
 
 namespace phonoscope::speechmap {
@@ -31,6 +32,10 @@ struct PhoneticOptions {
 // with the closed holds kept. Throws std::runtime_error for a phone the table lacks.
 TrackSet phoneticTracks(const std::vector<PhoneInterval>& phones, const VisemeTable& table,
                         double fps, int frame_count, const PhoneticOptions& options = {});
+
+// The viseme class sounding at each frame's middle (rest between and around the phones).
+std::vector<std::string> frameVisemes(const std::vector<PhoneInterval>& phones, const VisemeTable& table,
+                                      double fps, int frame_count);
 
 // The exposure sheet of the phones: each phone and word at the frame where its sound
 // starts, the viseme sounding at each frame's middle, key marks where `keys` has keys.

@@ -19,14 +19,18 @@ namespace phonoscope::speechmap {
 
 // Tension of every parameter on every frame: the output of `phonoscope sync`.
 // File (JSON): {"fps":25,"frame_count":75,"method":"phonetic",
-//               "tracks":{"jaw":[v0,v1,...],"orbicularis_oris":[...],...}}
+//               "tracks":{"jaw":[v0,v1,...],"orbicularis_oris":[...],...}
+//               [,"visemes":["rest","closed",...]]}
 // Frame i is at time i / fps; every track holds frame_count values (tensions 0..1, written
-// rounded to 1e-6). method is "fitted", "phonetic" or "audio". Unknown fields are ignored.
+// rounded to 1e-6). method is "fitted", "phonetic" or "audio". Phonetic syncs also name
+// each frame's viseme class (as the exposure sheet has it; exporters read it for shape
+// hints). Unknown fields are ignored.
 struct FrameTracks {
   double fps = 25.0;
   int frame_count = 0;
   std::string method;
   std::map<std::string, std::vector<double>> tracks;
+  std::vector<std::string> visemes;  // empty, or frame_count class names
 };
 
 // Frames needed to cover `duration_s` at `fps` (the last frame may run past the end).

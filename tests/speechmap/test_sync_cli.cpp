@@ -94,6 +94,10 @@ TEST(SyncCli, PhonemeFileGivesPhoneticTracks) {
   // AA1 centre 0.50 s -> frame 12.5 - 1 lead -> 12 (lround 11.5 = 12)
   EXPECT_NEAR(t.tracks["jaw"][12], table.preset("open").at("jaw"), 1e-6);
   EXPECT_EQ(t.tracks["jaw"][7], 0.0) << "B closes the mouth";
+  ASSERT_EQ(t.visemes.size(), 50u) << "a viseme class per frame";
+  EXPECT_EQ(t.visemes[8], "closed") << "B spans frames 7.5-10";
+  EXPECT_EQ(t.visemes[12], "open") << "AA";
+  EXPECT_EQ(t.visemes[45], "rest") << "after the last phone";
   // The phase file describes the same motion.
   sm::PhaseSet phases = sm::readPhaseFile(phasesPath);
   for (int f = 0; f < t.frame_count; ++f)
