@@ -14,7 +14,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <iostream>
 
 namespace phonoscope::app {
@@ -88,7 +87,7 @@ Runner setup(CLI::App& app) {
         progress.update(double(k + 1) / poses.size());
       }
     }
-    std::ofstream((dir / "measures.json").string()) << measures.dump(1) << "\n";
+    writeTextOutput((dir / "measures.json").string(), measures.dump(1) + "\n", false);
     const int hold = 10, move = 12;
     speechmap::TrackSet tracks = demoTracks(poses, hold, move);
     render::ClipOptions clip;

@@ -1,12 +1,15 @@
 #include "app/demo_dialogue.h"
 
 #include "app/command.h"
+#include "app/output.h"
 #include "audio/audio.h"
 #include "face/face_model.h"
 #include "face/measurements.h"
 #include "fitting/model_space.h"
 #include "fitting/trace.h"
 #include "speechmap/speechmap.h"
+
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
@@ -71,14 +74,25 @@ void writeActorKeys(const speechmap::FrameTracks& tracks, const fs::path& wav, c
     keys.keys.push_back(std::move(key));
     opening.push_back(m.height_mm);
   }
-  std::ofstream(all) << fitting::keysJsonText(keys);
+  writeTextOutput(all.string(), fitting::keysJsonText(keys), false);
   std::vector<int> accent_frames;
   for (const audio::Accent& a : audio::analyse(audio::readAudio(wav.string()), tracks.fps).accents)
     accent_frames.push_back(a.frame);
   fitting::KeySet chosen = keys;
   chosen.keys.clear();
   for (int f : fitting::keysAtAccents(accent_frames, opening)) chosen.keys.push_back(keys.keys[f]);
-  std::ofstream(accents) << fitting::keysJsonText(chosen);
+  writeTextOutput(accents.string(), fitting::keysJsonText(chosen), false);
+}
+
+// The comparison names its files by their paths in the folder being written, which is
+// renamed at the end: the report is made to name them within the folder instead.
+void nameFilesWithinFolder(const fs::path& report_path) {
+  nlohmann::json report = nlohmann::json::parse(std::ifstream(report_path));
+  auto within = [](nlohmann::json& name) { name = fs::path(name.get<std::string>()).filename().string(); };
+  within(report["reference"]);
+  for (nlohmann::json& sync : report["syncs"]) within(sync["file"]);
+  fs::remove(report_path);
+  writeTextOutput(report_path.string(), report.dump(1) + "\n", false);
 }
 
 }  // namespace
@@ -86,7 +100,7 @@ void writeActorKeys(const speechmap::FrameTracks& tracks, const fs::path& wav, c
 void writeDialogueDemo(const fs::path& folder, bool quiet) {
   auto at = [&](const char* name) { return (folder / name).string(); };
   speak(kDemoDialogue, at("dialogue.wav"));
-  std::ofstream(at("dialogue.txt")) << kDemoDialogue << "\n";
+  writeTextOutput(at("dialogue.txt"), std::string(kDemoDialogue) + "\n", false);
   const std::string wav = at("dialogue.wav"), text = at("dialogue.txt");
   stage("sync", {wav, "--transcript", text, "--coarticulation", "--articulation", "0.85", "--lead", "0",
                  "-o", at("actor.json")}, quiet);
@@ -97,6 +111,7 @@ void writeDialogueDemo(const fs::path& folder, bool quiet) {
   stage("compare", {"--reference", at("actor.keys.json"), at("fitted.json"), at("phonetic.json"), "--names",
                     "fitted,phonetic", "--audio", wav, "--transcript", text, "-o", at("comparison.json"),
                     "--plot", at("comparison.png")}, quiet);
+  nameFilesWithinFolder(at("comparison.json"));
   stage("render", {at("fitted.json"), "--audio", wav, "--view", "split", "--caption", kDemoDialogue, "-o",
                    at("dialogue.mp4")}, quiet);
 }
