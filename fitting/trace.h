@@ -3,7 +3,7 @@
 // landmarks, tracking reuses the last frame's face box and detects afresh only when the
 // face is lost; the points are stabilised in time; keys are chosen every frame, every N
 // frames, or at the sound track's accents plus the mouth-opening extremes between them
-// (the exposure-sheet practice, about one key every five frames); a contact sheet of the
+// (the exposure-sheet practice, about one key every four or five frames); a contact sheet of the
 // key mouths lets the animator review them.
 #pragma once
 
@@ -105,7 +105,7 @@ std::vector<int> allFaceFrames(const Trace& trace);
 
 // ---- Key selection (trace_select.cpp) ----
 struct KeySelectionOptions {
-  int min_gap = 3;              // no two keys closer than this (frames)
+  int min_gap = 2;              // no two keys closer than this (frames; 2 keeps two-frame closures)
   int max_gap = 8;              // a gap longer than this gets a key where interpolation errs most
   double extreme_prominence = 0.1;  // an opening extreme counts when it stands out by this
                                     // fraction of the clip's opening range from both sides

@@ -1,6 +1,7 @@
 // Choosing which traced frames become keys: every frame, every N frames, or the
 // exposure-sheet practice of the thesis (5.3.1, 5.7): keys at the accents of the sound
-// track, plus the mouth-opening extremes between them, about one key every five frames.
+// track, plus the mouth-opening extremes between them (the thesis traced about one key
+// every five frames; closures as short as two frames keep this at about one in four).
 #include "fitting/trace.h"
 
 #include <algorithm>

@@ -71,7 +71,8 @@ TEST(KeysAtAccents, SpacingHoldsWithoutAccentsAndAroundMissingFaces) {
 TEST(KeysAtAccents, CrowdedAccentsKeepTheMinimumGap) {
   std::vector<double> opening = syllables(40, 10);
   std::vector<int> keys = fit::keysAtAccents({5, 6, 7, 15, 16}, opening);
-  expectSpacing(keys, 3, 8, opening);
+  const fit::KeySelectionOptions defaults;
+  expectSpacing(keys, defaults.min_gap, defaults.max_gap, opening);
   EXPECT_TRUE(std::count(keys.begin(), keys.end(), 5));
   EXPECT_TRUE(std::count(keys.begin(), keys.end(), 15));
 }
