@@ -17,6 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -118,6 +119,29 @@ void drawPlot(const std::string& path, const speechmap::MouthSeries& reference,
   cv::putText(image, "mouth opening (mm) per frame; accents in orange", {left, height - 12},
               cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(80, 80, 80));
   if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write the plot");
+}
+
+// The actor's mouth in the source frame, for the mouth view: a box 1.8 mouth widths wide
+// (as the mouth view frames the model's) at 5:4, about the median mouth centre of the
+// traced keys (pixel keys only; none otherwise).
+std::optional<cv::Rect2d> mouthCrop(const std::string& reference) {
+  const fitting::KeySet keys = fitting::readKeysFile(reference);
+  if (keys.units != "px") return std::nullopt;
+  std::vector<double> xs, ys, widths;
+  for (const fitting::MouthKey& k : keys.keys) {
+    auto l = k.points.find("outer_6"), r = k.points.find("outer_0");
+    if (l == k.points.end() || r == k.points.end()) continue;
+    xs.push_back(0.5 * (l->second.x() + r->second.x()));
+    ys.push_back(0.5 * (l->second.y() + r->second.y()));
+    widths.push_back((l->second - r->second).norm());
+  }
+  if (widths.empty()) return std::nullopt;
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const double w = 1.8 * median(widths), h = w / 1.25;
+  return cv::Rect2d(median(xs) - w / 2, median(ys) - h / 2, w, h);
 }
 
 // How the first sync does against another: gains and error drops (positive: the first is better).
@@ -228,6 +252,7 @@ Runner setup(CLI::App& app) {
       options.source = a->source;
       options.audio = a->audio;
       options.view = view;
+      if (view == render::View::Mouth) options.source_crop = mouthCrop(a->reference);
       Progress progress("side by side");
       options.progress = [&](double f) { progress.update(f); };
       writeSideBySide(syncs, names, options, video->temporary().string());

@@ -16,13 +16,16 @@ int even(double x) { return std::max(2, 2 * int(std::lround(x / 2))); }
 // The source video's frames at the clip's times, read forward once, scaled to the panel.
 class SourceFrames {
  public:
-  SourceFrames(const std::string& path, int height) : path_(path), video_(path) {
+  SourceFrames(const std::string& path, int height, const std::optional<cv::Rect2d>& crop)
+      : path_(path), video_(path) {
     if (!video_.isOpened()) throw std::runtime_error(path + ": not a video OpenCV reads");
     fps_ = video_.get(cv::CAP_PROP_FPS);
     if (!(fps_ > 0)) throw std::runtime_error(path + ": the video has no frame rate");
     const double w = video_.get(cv::CAP_PROP_FRAME_WIDTH), h = video_.get(cv::CAP_PROP_FRAME_HEIGHT);
     if (!(w > 0 && h > 0)) throw std::runtime_error(path + ": the video has no frame size");
-    size_ = {even(height * w / h), height};
+    crop_ = cv::Rect(crop.value_or(cv::Rect2d(0, 0, w, h))) & cv::Rect(0, 0, int(w), int(h));
+    if (crop_.width < 2 || crop_.height < 2) throw std::runtime_error(path + ": the crop is outside the frame");
+    size_ = {even(height * double(crop_.width) / crop_.height), height};
   }
   cv::Size size() const { return size_; }
 
@@ -37,7 +40,7 @@ class SourceFrames {
     }
     if (last_.empty()) throw std::runtime_error(path_ + ": the video has no frames");
     cv::Mat scaled, rgb;
-    cv::resize(last_, scaled, size_, 0, 0, cv::INTER_AREA);
+    cv::resize(last_(crop_), scaled, size_, 0, 0, size_.width > crop_.width ? cv::INTER_CUBIC : cv::INTER_AREA);
     cv::cvtColor(scaled, rgb, cv::COLOR_BGR2RGB);
     render::Image image;
     image.width = size_.width, image.height = size_.height;
@@ -49,6 +52,7 @@ class SourceFrames {
   std::string path_;
   cv::VideoCapture video_;
   double fps_ = 0;
+  cv::Rect crop_;
   cv::Size size_;
   cv::Mat last_;
   int index_ = -1;  // the frame in last_
@@ -66,7 +70,7 @@ face::Pose poseOfFrame(const speechmap::FrameTracks& tracks, int frame) {
 void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std::vector<std::string>& names,
                      const SideBySideOptions& options, const std::string& path) {
   if (syncs.empty()) throw std::invalid_argument("side by side: no syncs");
-  SourceFrames source(options.source, options.panel_height);
+  SourceFrames source(options.source, options.panel_height, options.source_crop);
   render::RenderOptions panel;
   panel.width = source.size().width;
   panel.height = source.size().height;

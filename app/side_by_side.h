@@ -5,6 +5,9 @@
 #include "render/render.h"
 #include "speechmap/speechmap.h"
 
+#include <opencv2/core/types.hpp>
+
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,12 +18,15 @@ struct SideBySideOptions {
   std::string audio;                   // sound to mux; empty: the source's own
   render::View view = render::View::Front;
   int panel_height = 360;              // pixels; each panel is as wide as the source's aspect
+  std::optional<cv::Rect2d> source_crop;  // the part of the source frame shown (pixels;
+                                          // e.g. the actor's mouth for the mouth view)
   std::function<void(double)> progress;
 };
 
 // Writes `path` (a video file, or a folder of PNGs ending in '/'): the source, then one
 // panel per tracks file, labelled with `names`. The tracks' frame rate is the clip's; the
-// source frame shown is the one at the same time. Throws "file: problem".
+// source frame shown is the one at the same time (cropped when asked: the panels then take
+// the crop's aspect). Throws "file: problem".
 void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std::vector<std::string>& names,
                      const SideBySideOptions& options, const std::string& path);
 

@@ -163,6 +163,13 @@ TEST_F(Folder, SideBySideVideoHasTheSourceAndEachSync) {
   EXPECT_EQ(p.frames, int(std::ceil(soundDuration(video) * 25 - 1e-6)));
   ASSERT_TRUE(p.audio);
   EXPECT_NEAR(p.audio_s, soundDuration(video), 0.05);
+  // The mouth view crops the actor to the mouth, at the panels' 5:4.
+  ASSERT_EQ(phonoscope("compare --reference " + at("reference.json") + " " + at("phonetic.json") +
+                       " --view mouth --video " + at("mouth.mp4") + " --source " + v),
+            0);
+  Probe mouth = probe(dir / "mouth.mp4");
+  EXPECT_EQ(mouth.height, 360);
+  EXPECT_NEAR(mouth.width, 2 * 450, 2 * 4);
   EXPECT_NE(phonoscope("compare --reference " + at("reference.json") + " " + at("phonetic.json") + " --video " +
                        at("side.mp4") + " --source " + v),
             0)
