@@ -163,6 +163,56 @@ std::string differenceLine(const std::string& a, const speechmap::SyncScore& sa,
   return line;
 }
 
+nlohmann::json seriesJson(const speechmap::MouthSeries& s) {
+  return {{"width_mm", s.width_mm}, {"opening_mm", s.opening_mm}};
+}
+
+// The phones for the closure hits: the timing file's, or the transcript aligned to the sound.
+std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::optional<audio::Audio>& sound) {
+  if (!a.phonemes.empty()) return speechmap::readPhoneFile(a.phonemes);
+  if (a.transcript.empty()) return {};
+  speechmap::Aligner aligner;
+  return aligner.align(audio::resample(*sound, 16000).samples, 16000, textOrFile(a.transcript)).phones;
+}
+
+// Every tracks file measured through the model and scored; a table row each on stdout.
+struct Scored {
+  std::vector<speechmap::FrameTracks> syncs;
+  std::vector<speechmap::MouthSeries> candidates;
+  std::vector<speechmap::SyncScore> scores;
+  std::vector<std::string> names;
+  nlohmann::json report = nlohmann::json::array();
+};
+
+Scored scoreSyncs(const CompareArgs& a, const face::MouthModel& model, const speechmap::MouthSeries& reference,
+                  const std::vector<int>& bilabials) {
+  speechmap::CompareOptions options;
+  options.rest_width_mm = model.restWidth();
+  Scored out;
+  std::printf("%-12s %8s %8s %7s %6s %5s %7s\n", "sync", "width%", "open%", "r", "closed", "lag", "overart");
+  for (size_t k = 0; k < a.tracks.size(); ++k) {
+    const speechmap::FrameTracks& tracks = out.syncs.emplace_back(speechmap::readFrameTracks(a.tracks[k]));
+    if (std::abs(tracks.fps - reference.fps) > 1e-9)
+      throw std::runtime_error(a.tracks[k] + ": " + std::to_string(tracks.fps) + " fps, the reference has " +
+                               std::to_string(reference.fps));
+    const std::string& name = out.names.emplace_back(
+        a.names.empty() ? (tracks.method.empty() ? a.tracks[k] : tracks.method) : a.names[k]);
+    const speechmap::MouthSeries& series = out.candidates.emplace_back(candidateSeries(tracks, model));
+    const speechmap::SyncScore& s = out.scores.emplace_back(speechmap::compareSync(series, reference, bilabials, options));
+    const nlohmann::json closureRate = s.closures ? nlohmann::json(s.closure_hit_rate) : nlohmann::json();
+    std::printf("%-12s %8.2f %8.2f %7.3f %6s %5d %7.2f\n", name.c_str(), s.width_error_pct, s.opening_error_pct,
+                s.opening_r, s.closures ? std::to_string(s.closure_hit_rate).substr(0, 4).c_str() : "n/a",
+                s.best_lag_frames, s.over_articulation);
+    out.report.push_back({{"name", name}, {"file", a.tracks[k]}, {"method", tracks.method},
+                          {"width_error_pct", s.width_error_pct}, {"opening_error_pct", s.opening_error_pct},
+                          {"opening_r", s.opening_r}, {"closure_hit_rate", closureRate}, {"closures", s.closures},
+                          {"best_lag_frames", s.best_lag_frames}, {"best_lag_r", s.best_lag_r},
+                          {"over_articulation", s.over_articulation}, {"frames", s.frames},
+                          {"series", seriesJson(series)}});
+  }
+  return out;
+}
+
 Runner setup(CLI::App& app) {
   auto a = std::make_shared<CompareArgs>();
   app.add_option("--reference", a->reference, "Traced keys of every frame (the actor's mouth)")->required();
@@ -183,7 +233,12 @@ Runner setup(CLI::App& app) {
                        std::to_string(a->tracks.size()) + " tracks files");
     if (!a->transcript.empty() && a->audio.empty()) throw UsageError("--transcript needs --audio");
     if (a->video.empty() != a->source.empty()) throw UsageError("--video and --source go together");
-    const render::View view = render::parseView(a->view);
+    render::View view;
+    try {
+      view = render::parseView(a->view);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
     if (view == render::View::Split) throw UsageError("--view: split does not fit a side-by-side panel");
     const bool force = commonOptions().force;
     // Existing outputs are refused before the work; all are written, then committed.
@@ -197,55 +252,22 @@ Runner setup(CLI::App& app) {
     speechmap::MouthSeries reference = referenceSeries(a->reference, model);
     std::optional<audio::Audio> sound;
     if (!a->audio.empty()) sound = audio::readSoundTrack(a->audio);
-    std::vector<speechmap::PhoneInterval> phones;
-    if (!a->phonemes.empty()) phones = speechmap::readPhoneFile(a->phonemes);
-    else if (!a->transcript.empty()) {
-      speechmap::Aligner aligner;
-      phones = aligner.align(audio::resample(*sound, 16000).samples, 16000, textOrFile(a->transcript)).phones;
-    }
-    std::vector<int> bilabials = bilabialFrames(phones, reference.fps);
+    const std::vector<int> bilabials = bilabialFrames(phonesOf(*a, sound), reference.fps);
     nlohmann::json report = {{"reference", a->reference}, {"frames", reference.opening_mm.size()},
                              {"bilabial_frames", bilabials},
-                             {"reference_series", {{"width_mm", reference.width_mm}, {"opening_mm", reference.opening_mm}}}};
-    std::vector<speechmap::MouthSeries> candidates;
-    std::vector<speechmap::FrameTracks> syncs;
-    std::vector<speechmap::SyncScore> scores;
-    std::vector<std::string> names;
-    std::printf("%-12s %8s %8s %7s %6s %5s %7s\n", "sync", "width%", "open%", "r", "closed", "lag", "overart");
-    for (size_t k = 0; k < a->tracks.size(); ++k) {
-      speechmap::FrameTracks tracks = speechmap::readFrameTracks(a->tracks[k]);
-      if (std::abs(tracks.fps - reference.fps) > 1e-9)
-        throw std::runtime_error(a->tracks[k] + ": " + std::to_string(tracks.fps) + " fps, the reference has " +
-                                 std::to_string(reference.fps));
-      std::string name = a->names.empty() ? (tracks.method.empty() ? a->tracks[k] : tracks.method) : a->names[k];
-      candidates.push_back(candidateSeries(tracks, model));
-      names.push_back(name);
-      syncs.push_back(std::move(tracks));
-      speechmap::CompareOptions options;
-      options.rest_width_mm = model.restWidth();
-      const speechmap::SyncScore& s =
-          scores.emplace_back(speechmap::compareSync(candidates.back(), reference, bilabials, options));
-      std::string closed = s.closures ? std::to_string(s.closure_hit_rate).substr(0, 4) : "n/a";
-      std::printf("%-12s %8.2f %8.2f %7.3f %6s %5d %7.2f\n", name.c_str(), s.width_error_pct,
-                  s.opening_error_pct, s.opening_r, closed.c_str(), s.best_lag_frames, s.over_articulation);
-      report["syncs"].push_back({{"name", name}, {"file", a->tracks[k]}, {"method", syncs.back().method},
-                                 {"width_error_pct", s.width_error_pct}, {"opening_error_pct", s.opening_error_pct},
-                                 {"opening_r", s.opening_r}, {"closure_hit_rate", s.closures ? nlohmann::json(s.closure_hit_rate) : nlohmann::json()},
-                                 {"closures", s.closures}, {"best_lag_frames", s.best_lag_frames},
-                                 {"best_lag_r", s.best_lag_r}, {"over_articulation", s.over_articulation},
-                                 {"frames", s.frames},
-                                 {"series", {{"width_mm", candidates.back().width_mm},
-                                             {"opening_mm", candidates.back().opening_mm}}}});
-    }
-    for (size_t k = 1; k < scores.size(); ++k) {
-      report["differences"].push_back(difference(names[0], scores[0], names[k], scores[k]));
-      std::printf("%s\n", differenceLine(names[0], scores[0], names[k], scores[k]).c_str());
+                             {"reference_series", seriesJson(reference)}};
+    const Scored scored = scoreSyncs(*a, model, reference, bilabials);
+    report["syncs"] = scored.report;
+    const std::vector<std::string>& names = scored.names;
+    for (size_t k = 1; k < scored.scores.size(); ++k) {
+      report["differences"].push_back(difference(names[0], scored.scores[0], names[k], scored.scores[k]));
+      std::printf("%s\n", differenceLine(names[0], scored.scores[0], names[k], scored.scores[k]).c_str());
     }
     if (plot) {
       std::vector<int> accents;
       if (sound)
         for (const auto& accent : audio::analyse(*sound, reference.fps).accents) accents.push_back(accent.frame);
-      drawPlot(plot->temporary().string(), reference, candidates, names, accents);
+      drawPlot(plot->temporary().string(), reference, scored.candidates, names, accents);
     }
     if (video) {
       SideBySideOptions options;
@@ -255,7 +277,7 @@ Runner setup(CLI::App& app) {
       if (view == render::View::Mouth) options.source_crop = mouthCrop(a->reference);
       Progress progress("side by side");
       options.progress = [&](double f) { progress.update(f); };
-      writeSideBySide(syncs, names, options, video->temporary().string());
+      writeSideBySide(scored.syncs, names, options, video->temporary().string());
     }
     if (!a->report.empty()) writeTextOutput(a->report, report.dump(1) + "\n", force);
     if (plot) plot->commit();
