@@ -1,8 +1,27 @@
 #include "render/context.h"
 
+#include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
+#include <thread>
 
 namespace phonoscope::render {
+
+namespace {
+
+// llvmpipe deals each frame's 64-pixel tiles out to its threads, one per core unless
+// LP_NUM_THREADS says otherwise. A talking face redraws a few dozen tiles of very unequal
+// cost, and with one thread per core one core idles while the other finishes the last
+// tiles; twice as many threads as cores keep both busy (front 640x480 4x MSAA on 2 cores:
+// 133 -> 152 fps). Set when the library loads, before any thread or context; a value the
+// user set is kept.
+const bool kRasterizerThreads = [] {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  return setenv("LP_NUM_THREADS", std::to_string(std::min(2 * cores, 16u)).c_str(), 0) == 0;
+}();
+
+}  // namespace
 
 namespace gl {
 Functions load(ProcLoader loader) {
