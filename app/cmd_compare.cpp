@@ -7,7 +7,6 @@
 #include "app/progress.h"
 #include "app/side_by_side.h"
 #include "audio/audio.h"
-#include "face/measurements.h"
 #include "fitting/model_space.h"
 #include "speechmap/align.h"
 #include "speechmap/compare.h"
@@ -62,20 +61,6 @@ speechmap::MouthSeries referenceSeries(const std::string& path, const face::Mout
   }
   for (double v : s.width_mm)
     if (std::isnan(v)) throw std::runtime_error(path + ": the first frame has no mouth key");
-  return s;
-}
-
-// A sync's tracks measured through the model.
-speechmap::MouthSeries candidateSeries(const speechmap::FrameTracks& tracks, const face::MouthModel& model) {
-  speechmap::MouthSeries s;
-  s.fps = tracks.fps;
-  for (int f = 0; f < tracks.frame_count; ++f) {
-    face::Pose pose;
-    for (const auto& [name, values] : tracks.tracks) pose[name] = values[f];
-    face::MouthMeasures m = face::measureMouth(model, pose);
-    s.width_mm.push_back(m.width_mm);
-    s.opening_mm.push_back(m.height_mm);
-  }
   return s;
 }
 
@@ -197,7 +182,7 @@ Scored scoreSyncs(const CompareArgs& a, const face::MouthModel& model, const spe
                                std::to_string(reference.fps));
     const std::string& name = out.names.emplace_back(
         a.names.empty() ? (tracks.method.empty() ? a.tracks[k] : tracks.method) : a.names[k]);
-    const speechmap::MouthSeries& series = out.candidates.emplace_back(candidateSeries(tracks, model));
+    const speechmap::MouthSeries& series = out.candidates.emplace_back(speechmap::measureTracks(tracks, model));
     const speechmap::SyncScore& s = out.scores.emplace_back(speechmap::compareSync(series, reference, bilabials, options));
     const nlohmann::json closureRate = s.closures ? nlohmann::json(s.closure_hit_rate) : nlohmann::json();
     std::printf("%-12s %8.2f %8.2f %7.3f %6s %5d %7.2f\n", name.c_str(), s.width_error_pct, s.opening_error_pct,

@@ -5,9 +5,9 @@
 #include "app/output.h"
 #include "app/progress.h"
 #include "audio/audio.h"
-#include "face/measurements.h"
 #include "face/mouth_model.h"
 #include "fitting/fit.h"
+#include "speechmap/compare.h"
 #include "speechmap/speechmap.h"
 
 #include <cmath>
@@ -94,19 +94,6 @@ std::vector<sm::FittedKey> fitKeysFile(const std::string& path) {
   return sm::parseFittedKeys(fitting::fitJsonText(result), path);
 }
 
-// The inner-lip opening (mm) of the default rig's mouth on each frame of `tracks`.
-std::vector<double> modelOpening(const sm::TrackSet& tracks, double fps, int frame_count) {
-  const face::MouthModel model(face::defaultRig());
-  const sm::FrameTracks frames = sm::sampleTracks(tracks, fps, frame_count, "");
-  std::vector<double> opening;
-  for (int f = 0; f < frame_count; ++f) {
-    face::Pose pose;
-    for (const auto& [name, values] : frames.tracks) pose[name] = values[f];
-    opening.push_back(face::measureMouth(model, pose).height_mm);
-  }
-  return opening;
-}
-
 // Fitted keys: checked against the audio and frame rate, the A/V offset reported and,
 // when asked, corrected.
 sm::TrackSet fittedKeyTracks(const SyncArgs& args, const std::vector<sm::FittedKey>& keys,
@@ -118,8 +105,10 @@ sm::TrackSet fittedKeyTracks(const SyncArgs& args, const std::vector<sm::FittedK
                                std::to_string(frame_count - 1) + ")");
   int shift = 0;
   const sm::AvOffset offset =
-      sm::estimateAvOffset(modelOpening(sm::fittedTracks(keys), fps, frame_count), analysis.opening,
-                           int(std::lround(0.2 * fps)));
+      sm::estimateAvOffset(sm::measureTracks(sm::sampleTracks(sm::fittedTracks(keys), fps, frame_count, ""),
+                                             face::MouthModel(face::defaultRig()))
+                               .opening_mm,
+                           analysis.opening, int(std::lround(0.2 * fps)));
   char text[128];
   std::snprintf(text, sizeof text, "audio-visual offset: video %+d frame(s) against the sound (r = %.2f)",
                 offset.lag_frames, offset.correlation);

@@ -66,9 +66,7 @@ void writeActorKeys(const speechmap::FrameTracks& tracks, const fs::path& wav, c
   keys.source = "phonoscope demo: coarticulated actor";
   std::vector<double> opening;
   for (int f = 0; f < tracks.frame_count; ++f) {
-    face::Pose pose;
-    for (const auto& [name, values] : tracks.tracks) pose[name] = values[f];
-    face::MouthMeasures m = face::measureMouth(model, pose);
+    face::MouthMeasures m = face::measureMouth(model, speechmap::snapshot(tracks, f));
     fitting::MouthKey key = fitting::modelMouthKey(rig, m, camera);
     key.frame = f, key.time_s = f / tracks.fps;
     keys.keys.push_back(std::move(key));

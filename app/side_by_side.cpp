@@ -58,13 +58,6 @@ class SourceFrames {
   int index_ = -1;  // the frame in last_
 };
 
-face::Pose poseOfFrame(const speechmap::FrameTracks& tracks, int frame) {
-  face::Pose pose;
-  const int f = std::clamp(frame, 0, tracks.frame_count - 1);
-  for (const auto& [name, values] : tracks.tracks) pose[name] = values[f];
-  return pose;
-}
-
 }  // namespace
 
 void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std::vector<std::string>& names,
@@ -92,7 +85,7 @@ void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std
         std::vector<render::Image> panels = {source.at(frame / clip.fps)};
         for (const auto& sync : syncs) {
           if (renderer.pending() == renderer.capacity()) panels.push_back(renderer.collect());
-          renderer.submit(face::poseMesh(model, poseOfFrame(sync, frame)));
+          renderer.submit(face::poseMesh(model, speechmap::snapshot(sync, frame)));
         }
         while (renderer.pending() > 0) panels.push_back(renderer.collect());
         return render::sideBySide(panels, labels);

@@ -23,5 +23,5 @@ file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(phonoscope_speechmap STATIC ${_sources})
 target_include_directories(phonoscope_speechmap PUBLIC ${CMAKE_SOURCE_DIR}
   PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated" ${_sphinx_includes})
-target_link_libraries(phonoscope_speechmap PUBLIC nlohmann_json::nlohmann_json
+target_link_libraries(phonoscope_speechmap PUBLIC phonoscope_face nlohmann_json::nlohmann_json
   PRIVATE ${POCKETSPHINX_LINK_LIBRARIES})

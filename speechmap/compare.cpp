@@ -1,11 +1,24 @@
 #include "speechmap/compare.h"
 
+#include "face/measurements.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 
 namespace phonoscope::speechmap {
+
+MouthSeries measureTracks(const FrameTracks& tracks, const face::MouthModel& model) {
+  MouthSeries s;
+  s.fps = tracks.fps;
+  for (int f = 0; f < tracks.frame_count; ++f) {
+    const face::MouthMeasures m = face::measureMouth(model, snapshot(tracks, f));
+    s.width_mm.push_back(m.width_mm);
+    s.opening_mm.push_back(m.height_mm);
+  }
+  return s;
+}
 
 double pearson(const std::vector<double>& a, const std::vector<double>& b) {
   const size_t n = std::min(a.size(), b.size());

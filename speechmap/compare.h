@@ -4,6 +4,9 @@
 // correlation of the opening, bilabial closure hits, the best lag, and over-articulation.
 #pragma once
 
+#include "face/mouth_model.h"
+#include "speechmap/speechmap.h"
+
 #include <string>
 #include <vector>
 
@@ -14,6 +17,9 @@ struct MouthSeries {
   double fps = 25;
   std::vector<double> width_mm, opening_mm;
 };
+
+// A sync's tracks measured through the face model: its width and inner opening per frame.
+MouthSeries measureTracks(const FrameTracks& tracks, const face::MouthModel& model);
 
 struct CompareOptions {
   double rest_width_mm = 50;  // errors are given in % of this

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -25,6 +26,14 @@ FrameTracks sampleTracks(const TrackSet& tracks, double fps, int frame_count,
     for (int f = 0; f < frame_count; ++f) values[f] = track.evaluate(f);
   }
   return out;
+}
+
+std::map<std::string, double> snapshot(const FrameTracks& tracks, int frame) {
+  std::map<std::string, double> tensions;
+  if (tracks.frame_count <= 0) return tensions;
+  const int f = std::clamp(frame, 0, tracks.frame_count - 1);
+  for (const auto& [name, values] : tracks.tracks) tensions[name] = values[f];
+  return tensions;
 }
 
 std::string formatFrameTracks(const FrameTracks& tracks) {

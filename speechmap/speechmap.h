@@ -44,6 +44,9 @@ FrameTracks sampleTracks(const TrackSet& tracks, double fps, int frame_count,
 // and throws std::runtime_error "name: problem"; writing goes through a temporary file.
 std::string formatFrameTracks(const FrameTracks& tracks);
 FrameTracks parseFrameTracks(const std::string& text, const std::string& name);
+// Every parameter's tension at `frame` (clamped to 0..frame_count-1; empty without frames).
+std::map<std::string, double> snapshot(const FrameTracks& tracks, int frame);
+
 FrameTracks readFrameTracks(const std::string& path);
 void writeFrameTracks(const std::string& path, const FrameTracks& tracks);
 
