@@ -216,6 +216,20 @@ void requireFrameFolder(const ClipOptions& options, const std::string& path) {
     throw std::runtime_error(path + ": folder for the frames does not exist");
 }
 
+// Calls run(source frame, output frames showing it) for the clip's runs of output frames
+// that show the same source frame, in order (the source's last frame held past its end).
+template <class Run>
+void forEachRun(const ClipOptions& options, const ClipFrames& frames, Run run) {
+  const int lastSource = options.frame_count > 0 ? options.frame_count - 1 : frames.source - 1;
+  for (int j = 0; j < frames.output;) {
+    const int s = sourceOf(j, options.speed);
+    int end = j + 1;
+    while (end < frames.output && sourceOf(end, options.speed) == s) ++end;
+    run(std::min(s, lastSource), end - j);
+    j = end;
+  }
+}
+
 }  // namespace
 
 void writeClip(const FrameSource& source, const ClipOptions& options, const std::string& path) {
@@ -223,7 +237,6 @@ void writeClip(const FrameSource& source, const ClipOptions& options, const std:
   requireFrameFolder(options, path);
   Renderer renderer(options.render);
   FrameWriter writer(options, path);
-  int lastSource = options.frame_count > 0 ? options.frame_count - 1 : frames.source - 1;
   std::deque<int> repeats;  // output frames per submitted render, in order
   int done = 0;
   auto collectOne = [&] {
@@ -234,22 +247,18 @@ void writeClip(const FrameSource& source, const ClipOptions& options, const std:
     if (options.progress) options.progress(double(done) / frames.output);
   };
   face::TriangleMesh previous;
-  for (int j = 0; j < frames.output;) {
-    int s = sourceOf(j, options.speed);
-    int end = j + 1;
-    while (end < frames.output && sourceOf(end, options.speed) == s) ++end;
-    face::TriangleMesh mesh = source(std::min(s, lastSource));
+  forEachRun(options, frames, [&](int frame, int repeat) {
+    face::TriangleMesh mesh = source(frame);
     // A held pose (the same mesh again) is drawn once: the frame in flight is repeated.
     if (!repeats.empty() && sameMesh(mesh, previous)) {
-      repeats.back() += end - j;
-    } else {
-      if (renderer.pending() == renderer.capacity()) collectOne();
-      renderer.submit(mesh);
-      repeats.push_back(end - j);
-      previous = std::move(mesh);
+      repeats.back() += repeat;
+      return;
     }
-    j = end;
-  }
+    if (renderer.pending() == renderer.capacity()) collectOne();
+    renderer.submit(mesh);
+    repeats.push_back(repeat);
+    previous = std::move(mesh);
+  });
   while (renderer.pending() > 0) collectOne();
   writer.finish();
 }
@@ -258,20 +267,17 @@ void writeImageClip(const ImageSource& source, const ClipOptions& options, const
   ClipFrames frames = clipFrames(options);
   requireFrameFolder(options, path);
   FrameWriter writer(options, path);
-  const int lastSource = options.frame_count > 0 ? options.frame_count - 1 : frames.source - 1;
-  for (int j = 0; j < frames.output;) {
-    const int s = sourceOf(j, options.speed);
-    int end = j + 1;
-    while (end < frames.output && sourceOf(end, options.speed) == s) ++end;
-    Image image = source(std::min(s, lastSource));
+  int done = 0;
+  forEachRun(options, frames, [&](int frame, int repeat) {
+    Image image = source(frame);
     if (image.width != options.render.width || image.height != options.render.height)
-      throw std::runtime_error(path + ": frame " + std::to_string(s) + " is " + std::to_string(image.width) + "x" +
-                               std::to_string(image.height) + ", the clip " + std::to_string(options.render.width) +
-                               "x" + std::to_string(options.render.height));
-    writer.push({std::move(image), end - j});
-    j = end;
-    if (options.progress) options.progress(double(j) / frames.output);
-  }
+      throw std::runtime_error(path + ": frame " + std::to_string(frame) + " is " + std::to_string(image.width) +
+                               "x" + std::to_string(image.height) + ", the clip " +
+                               std::to_string(options.render.width) + "x" + std::to_string(options.render.height));
+    writer.push({std::move(image), repeat});
+    done += repeat;
+    if (options.progress) options.progress(double(done) / frames.output);
+  });
   writer.finish();
 }
 
