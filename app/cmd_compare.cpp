@@ -169,6 +169,14 @@ struct Scored {
   nlohmann::json report = nlohmann::json::array();
 };
 
+// How the report names a file: relative to the report's own folder, so that the two can
+// move together (as given when the report goes to standard output).
+std::string reportName(const CompareArgs& a, const std::string& file) {
+  if (a.report.empty() || a.report == "-") return file;
+  const fs::path folder = fs::absolute(a.report).parent_path();
+  return fs::absolute(file).lexically_proximate(folder).string();
+}
+
 Scored scoreSyncs(const CompareArgs& a, const face::MouthModel& model, const speechmap::MouthSeries& reference,
                   const std::vector<int>& bilabials) {
   speechmap::CompareOptions options;
@@ -188,7 +196,7 @@ Scored scoreSyncs(const CompareArgs& a, const face::MouthModel& model, const spe
     std::printf("%-12s %8.2f %8.2f %7.3f %6s %5d %7.2f\n", name.c_str(), s.width_error_pct, s.opening_error_pct,
                 s.opening_r, s.closures ? std::to_string(s.closure_hit_rate).substr(0, 4).c_str() : "n/a",
                 s.best_lag_frames, s.over_articulation);
-    out.report.push_back({{"name", name}, {"file", a.tracks[k]}, {"method", tracks.method},
+    out.report.push_back({{"name", name}, {"file", reportName(a, a.tracks[k])}, {"method", tracks.method},
                           {"width_error_pct", s.width_error_pct}, {"opening_error_pct", s.opening_error_pct},
                           {"opening_r", s.opening_r}, {"closure_hit_rate", closureRate}, {"closures", s.closures},
                           {"best_lag_frames", s.best_lag_frames}, {"best_lag_r", s.best_lag_r},
@@ -238,7 +246,7 @@ Runner setup(CLI::App& app) {
     std::optional<audio::Audio> sound;
     if (!a->audio.empty()) sound = audio::readSoundTrack(a->audio);
     const std::vector<int> bilabials = bilabialFrames(phonesOf(*a, sound), reference.fps);
-    nlohmann::json report = {{"reference", a->reference}, {"frames", reference.opening_mm.size()},
+    nlohmann::json report = {{"reference", reportName(*a, a->reference)}, {"frames", reference.opening_mm.size()},
                              {"bilabial_frames", bilabials},
                              {"reference_series", seriesJson(reference)}};
     const Scored scored = scoreSyncs(*a, model, reference, bilabials);

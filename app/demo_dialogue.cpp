@@ -9,11 +9,8 @@
 #include "fitting/trace.h"
 #include "speechmap/speechmap.h"
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <spawn.h>
 #include <stdexcept>
@@ -82,17 +79,6 @@ void writeActorKeys(const speechmap::FrameTracks& tracks, const fs::path& wav, c
   writeTextOutput(accents.string(), fitting::keysJsonText(chosen), false);
 }
 
-// The comparison names its files by their paths in the folder being written, which is
-// renamed at the end: the report is made to name them within the folder instead.
-void nameFilesWithinFolder(const fs::path& report_path) {
-  nlohmann::json report = nlohmann::json::parse(std::ifstream(report_path));
-  auto within = [](nlohmann::json& name) { name = fs::path(name.get<std::string>()).filename().string(); };
-  within(report["reference"]);
-  for (nlohmann::json& sync : report["syncs"]) within(sync["file"]);
-  fs::remove(report_path);
-  writeTextOutput(report_path.string(), report.dump(1) + "\n", false);
-}
-
 }  // namespace
 
 void writeDialogueDemo(const fs::path& folder, bool quiet) {
@@ -109,7 +95,6 @@ void writeDialogueDemo(const fs::path& folder, bool quiet) {
   stage("compare", {"--reference", at("actor.keys.json"), at("fitted.json"), at("phonetic.json"), "--names",
                     "fitted,phonetic", "--audio", wav, "--transcript", text, "-o", at("comparison.json"),
                     "--plot", at("comparison.png")}, quiet);
-  nameFilesWithinFolder(at("comparison.json"));
   stage("render", {at("fitted.json"), "--audio", wav, "--view", "split", "--caption", kDemoDialogue, "-o",
                    at("dialogue.mp4")}, quiet);
 }
