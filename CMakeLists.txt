@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+add_compile_definitions(PHONOSCOPE_VERSION="${PROJECT_VERSION}")
 
 # Where tests and benchmarks look for the shared corpora (absent: they skip).
 set(PHONOSCOPE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared data folder")
@@ -19,13 +20,29 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-# The libraries, bottom up: audio and face, then fitting and speechmap, render, app.
-add_subdirectory(audio)
-add_subdirectory(face)
-add_subdirectory(fitting)
-add_subdirectory(speechmap)
-add_subdirectory(render)
-add_subdirectory(app)
+# phonoscope_library(NAME): the library of a stage folder, from every .cpp in it; the
+# project root is its include root (headers are named "stage/header.h").
+function(phonoscope_library name)
+  file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  add_library(phonoscope_${name} STATIC ${_sources})
+  target_include_directories(phonoscope_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+endfunction()
+
+# The libraries in the order the data flows through them (SPEC 1; README "Architecture").
+add_subdirectory(common)       # files, processes, CSV, text, statistics, frames
+add_subdirectory(audio)        # sound track -> accents, pauses, voicing, opening
+add_subdirectory(face)         # the face model: muscles, jaw, Bezier lips, head
+add_subdirectory(keys)         # traced mouth keys: the format and its importers
+add_subdirectory(trace)        # video of the actor -> keys (dlib)
+add_subdirectory(fitting)      # keys -> muscle tensions (Ceres)
+add_subdirectory(speechmap)    # phones, fitted keys or sound -> tension tracks
+add_subdirectory(recognition)  # transcript + sound -> phone timings (PocketSphinx)
+add_subdirectory(render)       # tracks on the face -> frames, clips (OpenGL, ffmpeg)
+add_subdirectory(compare)      # syncs scored against the traced mouth
+add_subdirectory(exporters)    # tracks -> Rhubarb, Moho, glTF, tables
+add_subdirectory(pipeline)     # the stages as functions, composed
+add_subdirectory(batch)        # clips by the hundred from a manifest
+add_subdirectory(cli)          # the phonoscope command
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,7 +1,8 @@
 // The exposure-sheet analysis: pauses (silence with hysteresis), voiced stretches, accents
 // (syllable nuclei, thesis 5.3.1) and the audio-only mouth opening, from the short-time
 // features.
-#include "audio/features.h"
+#include "audio/detail/features.h"
+#include "common/frames.h"
 
 #include <algorithm>
 #include <cmath>
@@ -157,10 +158,10 @@ std::vector<double> openingPerHop(const std::vector<float>& level, const std::ve
 // Per-frame average of the hop values whose centres fall in the frame.
 std::vector<double> perFrame(const std::vector<double>& per_hop, double hop_s, double fps,
                              double duration_s) {
-  std::vector<double> sum(frameCount(duration_s, fps), 0.0);
+  std::vector<double> sum(common::frameCount(duration_s, fps), 0.0);
   std::vector<int> count(sum.size(), 0);
   for (size_t i = 0; i < per_hop.size(); ++i) {
-    int frame = frameAt(i * hop_s, fps);
+    int frame = common::frameAt(i * hop_s, fps);
     if (frame < 0 || frame >= static_cast<int>(sum.size())) continue;
     sum[frame] += per_hop[i];
     ++count[frame];
@@ -225,7 +226,7 @@ std::vector<Accent> accents(const Features& f, const std::vector<float>& level,
     size_t lo = k > 0 ? dipBetween(level, nuclei[k - 1], i) : 0;
     size_t hi = k + 1 < nuclei.size() ? dipBetween(level, i, nuclei[k + 1]) : level.size();
     double t = nucleusCentre(level, silent, i, lo, hi, o.nucleus_plateau_db, f.hop_s);
-    out.push_back({t, frameAt(t, fps), std::pow(10.0, (level[i] - loudest) / 20.0),
+    out.push_back({t, common::frameAt(t, fps), std::pow(10.0, (level[i] - loudest) / 20.0),
                    std::min(t, onsetTime(f.flux, silent, lo, i, f.hop_s))});
   }
   return out;
@@ -241,12 +242,6 @@ void checkOptions(const AnalysisOptions& o) {
 }
 
 }  // namespace
-
-int frameAt(double time_s, double fps) { return static_cast<int>(std::floor(time_s * fps + 1e-9)); }
-
-int frameCount(double duration_s, double fps) {
-  return std::max(1, static_cast<int>(std::ceil(duration_s * fps - 1e-9)));
-}
 
 Analysis analyse(const Audio& input, double fps, const AnalysisOptions& o) {
   if (!(fps > 0) || !std::isfinite(fps)) throw std::invalid_argument("analyse: fps must be > 0");

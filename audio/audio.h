@@ -3,7 +3,7 @@
 // mouth: the accents (syllable nuclei) with their frame numbers, the pauses and the voiced
 // stretches, plus an audio-only estimate of the mouth opening on every frame.
 //
-// Frames are counted from 0; frame n spans [n / fps, (n + 1) / fps) seconds.
+// Frames are counted from 0; frame n spans [n / fps, (n + 1) / fps) seconds (common/frames.h).
 #pragma once
 
 #include <stdexcept>
@@ -109,10 +109,6 @@ struct Analysis {
 // Throws std::invalid_argument for fps <= 0, no samples, a rate outside 1 kHz..1 MHz or
 // inconsistent options (empty bands, hop longer than the window, ...).
 Analysis analyse(const Audio& audio, double fps, const AnalysisOptions& options = {});
-
-// Frame holding time t (frames from 0), and the number of frames covering a duration.
-int frameAt(double time_s, double fps);
-int frameCount(double duration_s, double fps);
 
 // Writers (text in, text out; the caller chooses the file).
 std::string analysisJson(const Analysis& analysis);   // {"fps":..,"duration_s":..,"accents":..}

@@ -2,6 +2,8 @@
 // (the accent's strength, '-' for none), the pause and voicing marks and the opening.
 #include "audio/audio.h"
 
+#include "common/frames.h"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -20,7 +22,7 @@ bool covers(const std::vector<Interval>& intervals, int frame, double fps) {
 
 std::string exposureSheet(const Analysis& a) {
   std::string out = "frame\ttime_s\taccent\tpause\tvoiced\topening\n";
-  const int frames = frameCount(a.duration_s, a.fps);
+  const int frames = common::frameCount(a.duration_s, a.fps);
   size_t next_accent = 0;
   char row[128];
   for (int n = 0; n < frames; ++n) {

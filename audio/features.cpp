@@ -1,6 +1,6 @@
 // Short-time analysis with FFTW: one zero-padded real FFT per hop gives the band levels and
 // the flux; an inverse FFT of the power spectrum gives the autocorrelation for periodicity.
-#include "audio/features.h"
+#include "audio/detail/features.h"
 
 #include <fftw3.h>
 

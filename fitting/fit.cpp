@@ -330,9 +330,9 @@ FitSummary summarise(const std::vector<KeyFit>& keys) {
   return s;
 }
 
-FitResult fitKeys(const KeySet& keys, const face::MouthModel& model, const FitOptions& options,
+FitResult fitKeys(const keys::KeySet& keys, const face::MouthModel& model, const FitOptions& options,
                   const std::string& origin) {
-  validateKeys(keys, origin);
+  keys::validateKeys(keys, origin);
   try {
     requireMouthParameters(model);
   } catch (const std::exception& e) {

@@ -13,7 +13,7 @@
 
 #include "face/mouth_model.h"
 #include "face/pose.h"
-#include "fitting/keys.h"
+#include "keys/keys.h"
 #include "fitting/model_space.h"
 
 #include <nlohmann/json_fwd.hpp>
@@ -65,7 +65,7 @@ struct FitResult {
 
 // Fits every key. Throws "origin: key N (frame F): problem" for a key with too few points
 // (FitOptions::min_points) and any error of validateKeys / toModelSpace.
-FitResult fitKeys(const KeySet& keys, const face::MouthModel& model, const FitOptions& options,
+FitResult fitKeys(const keys::KeySet& keys, const face::MouthModel& model, const FitOptions& options,
                   const std::string& origin);
 
 // One key in model space on its own (no smoothing), warm started from `start`

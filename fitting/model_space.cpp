@@ -72,15 +72,15 @@ std::string keyPlace(const std::string& origin, size_t index, int frame) {
 
 // The key's mouth points the model has (rest: frontalRestPoints), aliases left out (they
 // repeat canonical points).
-NamedPoints modelledPoints(const MouthKey& key, const NamedPoints& rest) {
-  NamedPoints out;
+keys::NamedPoints modelledPoints(const keys::MouthKey& key, const keys::NamedPoints& rest) {
+  keys::NamedPoints out;
   for (const auto& [name, p] : key.points)
     if (rest.count(name)) out[name] = p;
   return out;
 }
 
 // Reference points named after rig landmarks, with the landmarks' frontal positions.
-std::vector<std::pair<Vector2d, Vector2d>> landmarkPairs(const MouthKey& key, const face::Rig& rig) {
+std::vector<std::pair<Vector2d, Vector2d>> landmarkPairs(const keys::MouthKey& key, const face::Rig& rig) {
   std::vector<std::pair<Vector2d, Vector2d>> pairs;
   for (const auto& [name, p] : key.reference) {
     auto it = rig.landmarks.find(name.substr(4));
@@ -102,11 +102,11 @@ Similarity fromPairs(const std::vector<std::pair<Vector2d, Vector2d>>& pairs, bo
   return robust ? fitSimilarityRobust(from, to) : fitSimilarity(from, to);
 }
 
-ModelSpace landmarkSpace(const KeySet& keys, const face::MouthModel& model) {
-  const NamedPoints rest = frontalRestPoints(model);
+ModelSpace landmarkSpace(const keys::KeySet& keys, const face::MouthModel& model) {
+  const keys::NamedPoints rest = frontalRestPoints(model);
   ModelSpace space;
   space.mapping = Mapping::kLandmarks;
-  for (const MouthKey& key : keys.keys) {
+  for (const keys::MouthKey& key : keys.keys) {
     ModelKey out{key.frame, key.time_s, {}, {}, {}};
     auto pairs = landmarkPairs(key, model.rig());
     if (pairs.size() >= 2) {
@@ -124,9 +124,9 @@ ModelSpace landmarkSpace(const KeySet& keys, const face::MouthModel& model) {
   return space;
 }
 
-bool usesLandmarks(const KeySet& keys, const face::Rig& rig, const NamedPoints& rest) {
+bool usesLandmarks(const keys::KeySet& keys, const face::Rig& rig, const keys::NamedPoints& rest) {
   bool any = false;
-  for (const MouthKey& key : keys.keys) {
+  for (const keys::MouthKey& key : keys.keys) {
     bool needsPlacing = !modelledPoints(key, rest).empty() || ((key.width || key.height) && keys.units != "mm");
     if (!needsPlacing) continue;
     if (landmarkPairs(key, rig).size() < 2) return false;
@@ -135,19 +135,19 @@ bool usesLandmarks(const KeySet& keys, const face::Rig& rig, const NamedPoints& 
   return any;
 }
 
-ModelSpace neutralSpace(const KeySet& keys, const face::MouthModel& model, const ModelSpaceOptions& options,
+ModelSpace neutralSpace(const keys::KeySet& keys, const face::MouthModel& model, const ModelSpaceOptions& options,
                         const std::string& origin) {
   ModelSpace space;
   space.mapping = Mapping::kNeutral;
   const size_t n = findNeutralKey(keys, options, origin);
-  const MouthKey& neutral = keys.keys[n];
+  const keys::MouthKey& neutral = keys.keys[n];
   space.neutral_frame = neutral.frame;
-  const NamedPoints rest = frontalRestPoints(model);
+  const keys::NamedPoints rest = frontalRestPoints(model);
   const bool mm = keys.units == "mm";
 
   // The neutral mouth (lip points; the chin's place differs between faces) onto the rest mouth.
   KeyMap neutralMap;
-  NamedPoints neutralPoints = modelledPoints(neutral, rest);
+  keys::NamedPoints neutralPoints = modelledPoints(neutral, rest);
   std::vector<Vector2d> from, to;
   for (const auto& [name, p] : neutralPoints)
     if (name != "jaw") from.push_back(flipY(p)), to.push_back(rest.at(name));
@@ -165,16 +165,16 @@ ModelSpace neutralSpace(const KeySet& keys, const face::MouthModel& model, const
                              "points (or a width) to carry the mouth into model space, it has " +
                              std::to_string(from.size()));
   }
-  NamedPoints neutralModel;
+  keys::NamedPoints neutralModel;
   for (const auto& [name, p] : neutralPoints) neutralModel[name] = neutralMap.toModel(p);
-  const double neutralWidth = neutral.width ? *neutral.width : mouthWidth(neutral).value_or(0);
-  const double neutralHeight = neutral.height ? *neutral.height : innerOpening(neutral).value_or(0);
+  const double neutralWidth = neutral.width ? *neutral.width : keys::mouthWidth(neutral).value_or(0);
+  const double neutralHeight = neutral.height ? *neutral.height : keys::innerOpening(neutral).value_or(0);
 
   for (size_t i = 0; i < keys.keys.size(); ++i) {
-    const MouthKey& key = keys.keys[i];
+    const keys::MouthKey& key = keys.keys[i];
     ModelKey out{key.frame, key.time_s, {}, {}, {}};
     KeyMap map = neutralMap;
-    NamedPoints points = modelledPoints(key, rest);
+    keys::NamedPoints points = modelledPoints(key, rest);
     if (neutral.reference.size() >= 2 && (!points.empty() || ((key.width || key.height) && !mm))) {
       std::vector<std::pair<Vector2d, Vector2d>> pairs;
       for (const auto& [name, p] : key.reference) {
@@ -218,22 +218,22 @@ ModelSpace neutralSpace(const KeySet& keys, const face::MouthModel& model, const
 }  // namespace
 
 int modelPointIndex(const face::MouthModel& model, const std::string& key_point) {
-  return pointAliases().count(key_point) ? -1 : model.pointIndex(key_point);
+  return keys::pointAliases().count(key_point) ? -1 : model.pointIndex(key_point);
 }
 
-NamedPoints frontalRestPoints(const face::MouthModel& model) {
+keys::NamedPoints frontalRestPoints(const face::MouthModel& model) {
   std::vector<double> zero(model.parameterCount(), 0.0);
   std::vector<face::Vec3> control(model.controlCount()), points(model.pointNames().size());
   model.evaluate(zero.data(), control.data(), points.data());
-  NamedPoints out;
-  for (const std::string& name : mouthPointNames()) {
+  keys::NamedPoints out;
+  for (const std::string& name : keys::mouthPointNames()) {
     const int index = modelPointIndex(model, name);
     if (index >= 0) out[name] = points[index].head<2>();
   }
   return out;
 }
 
-size_t findNeutralKey(const KeySet& keys, const ModelSpaceOptions& options, const std::string& origin) {
+size_t findNeutralKey(const keys::KeySet& keys, const ModelSpaceOptions& options, const std::string& origin) {
   const auto choose = " (choose one with --neutral FRAME)";
   if (options.neutral_frame) {
     for (size_t i = 0; i < keys.keys.size(); ++i)
@@ -244,7 +244,7 @@ size_t findNeutralKey(const KeySet& keys, const ModelSpaceOptions& options, cons
   std::optional<size_t> best;
   double bestRatio = 0;
   for (size_t i = 0; i < keys.keys.size(); ++i) {
-    auto width = mouthWidth(keys.keys[i]), opening = innerOpening(keys.keys[i]);
+    auto width = keys::mouthWidth(keys.keys[i]), opening = keys::innerOpening(keys.keys[i]);
     if (!width || !opening || !(*width > 0)) continue;
     double ratio = std::max(*opening / *width, 0.0);
     if (ratio <= options.closed_opening) return i;
@@ -254,7 +254,7 @@ size_t findNeutralKey(const KeySet& keys, const ModelSpaceOptions& options, cons
     throw std::runtime_error(origin + ": no neutral key: no key has the mouth corners and inner lips " +
                              "(or a width and height) to find the closed mouth" + choose);
   if (bestRatio > options.max_neutral_opening) {
-    const MouthKey& key = keys.keys[*best];
+    const keys::MouthKey& key = keys.keys[*best];
     throw std::runtime_error(origin + ": no neutral (closed-mouth) key: the least open, key " +
                              std::to_string(*best) + " (frame " + std::to_string(key.frame) + "), opens " +
                              std::to_string(static_cast<int>(std::lround(100 * bestRatio))) +
@@ -265,25 +265,25 @@ size_t findNeutralKey(const KeySet& keys, const ModelSpaceOptions& options, cons
   return *best;
 }
 
-ModelSpace toModelSpace(const KeySet& keys, const face::MouthModel& model, const ModelSpaceOptions& options,
+ModelSpace toModelSpace(const keys::KeySet& keys, const face::MouthModel& model, const ModelSpaceOptions& options,
                         const std::string& origin) {
-  const NamedPoints rest = frontalRestPoints(model);
+  const keys::NamedPoints rest = frontalRestPoints(model);
   bool onlyMillimetreMeasures = keys.units == "mm";
-  for (const MouthKey& key : keys.keys)
+  for (const keys::MouthKey& key : keys.keys)
     if (!modelledPoints(key, rest).empty()) onlyMillimetreMeasures = false;
   if (onlyMillimetreMeasures) {
     ModelSpace space;
     space.mapping = Mapping::kMeasures;
-    for (const MouthKey& key : keys.keys) space.keys.push_back({key.frame, key.time_s, {}, key.width, key.height});
+    for (const keys::MouthKey& key : keys.keys) space.keys.push_back({key.frame, key.time_s, {}, key.width, key.height});
     return space;
   }
   if (!options.neutral_frame && usesLandmarks(keys, model.rig(), rest)) return landmarkSpace(keys, model);
   return neutralSpace(keys, model, options, origin);
 }
 
-MouthKey modelMouthKey(const face::Rig& rig, const face::MouthMeasures& mouth, const face::Camera& camera) {
-  MouthKey key;
-  const auto& known = mouthPointNames();
+keys::MouthKey modelMouthKey(const face::Rig& rig, const face::MouthMeasures& mouth, const face::Camera& camera) {
+  keys::MouthKey key;
+  const auto& known = keys::mouthPointNames();
   for (const auto& [name, p] : mouth.points)
     if (std::find(known.begin(), known.end(), name) != known.end()) key.points[name] = camera.project<double>(p);
   for (const char* name : {"nose_tip", "nose_base", "nasion", "eye_l", "eye_r"}) {

@@ -6,7 +6,7 @@
 
 #include "face/measurements.h"
 #include "face/mouth_model.h"
-#include "fitting/keys.h"
+#include "keys/keys.h"
 
 #include <Eigen/Core>
 
@@ -58,7 +58,7 @@ enum class Mapping {
 struct ModelKey {
   int frame = 0;
   double time_s = 0;
-  NamedPoints points;
+  keys::NamedPoints points;
   std::optional<double> width_mm, height_mm;
 };
 
@@ -73,25 +73,25 @@ struct ModelSpace {
 int modelPointIndex(const face::MouthModel& model, const std::string& key_point);
 
 // The model's rest mouth seen from the front, under the key point names (no aliases).
-NamedPoints frontalRestPoints(const face::MouthModel& model);
+keys::NamedPoints frontalRestPoints(const face::MouthModel& model);
 
 // Carries validated keys into model space. Throws "origin: key N (frame F): problem" for
 // a key the mapping cannot place (too few reference points shared with the neutral key,
 // too few mouth points for the neutral's similarity) and "origin: problem" when no neutral
 // key can be found or the requested one is absent.
-ModelSpace toModelSpace(const KeySet& keys, const face::MouthModel& model, const ModelSpaceOptions& options,
+ModelSpace toModelSpace(const keys::KeySet& keys, const face::MouthModel& model, const ModelSpaceOptions& options,
                         const std::string& origin);
 
 // The neutral key's index: options.neutral_frame's key, else the first closed key (see
 // closed_opening), else the key with the smallest inner opening relative to its width, if
 // within max_neutral_opening (keys need the corners and inner lips, or measures, to count). A pursed or pressed mouth is closed
 // too, so a sequence should start at rest, as speech clips do, or name its neutral key.
-size_t findNeutralKey(const KeySet& keys, const ModelSpaceOptions& options, const std::string& origin);
+size_t findNeutralKey(const keys::KeySet& keys, const ModelSpaceOptions& options, const std::string& origin);
 
 // The other way: the model's own mouth as a traced key would show it. The mouth points of
 // `mouth` (face::measureMouth) projected by `camera`, with the rig's fixed landmarks as
 // reference points (ref_nose_tip, ref_nose_base, ref_nasion, ref_eye_l, ref_eye_r), so that
 // toModelSpace places the key directly. Frame and time are left to the caller.
-MouthKey modelMouthKey(const face::Rig& rig, const face::MouthMeasures& mouth, const face::Camera& camera);
+keys::MouthKey modelMouthKey(const face::Rig& rig, const face::MouthMeasures& mouth, const face::Camera& camera);
 
 }  // namespace phonoscope::fitting

@@ -1,10 +1,10 @@
 // Clips: frames rendered on the caller's thread (two in flight), written on a writer
 // thread to the ffmpeg program's standard input as raw RGB (ffmpeg muxes the sound in the
 // same run) or to numbered PNG files.
-#include "render/process.h"
 #include "render/render.h"
 
-#include <nlohmann/json.hpp>
+#include "common/subprocess.h"
+
 
 #include <cmath>
 #include <condition_variable>
@@ -79,7 +79,12 @@ struct Job {
 class FrameWriter {
  public:
   FrameWriter(const ClipOptions& options, const std::string& path) : options_(options), path_(path) {
-    if (options.format == ClipFormat::Video) ffmpeg_ = std::make_unique<PipedProgram>(ffmpegArguments(options, path));
+    if (options.format == ClipFormat::Video) {
+      common::ChildOptions child;
+      child.pipe_input = true;
+      child.install_hint = "Debian's ffmpeg";
+      ffmpeg_ = std::make_unique<common::ChildProcess>(ffmpegArguments(options, path), child);
+    }
     thread_ = std::thread([this] { loop(); });
   }
   ~FrameWriter() {
@@ -104,7 +109,7 @@ class FrameWriter {
       rethrowLocked();
     }
     if (ffmpeg_) {
-      int status = ffmpeg_->finish();
+      int status = ffmpeg_->wait();
       if (status != 0) throw std::runtime_error(path_ + ": ffmpeg failed: " + ffmpegMessage());
     }
   }
@@ -120,7 +125,7 @@ class FrameWriter {
     if (failure_) std::rethrow_exception(failure_);
   }
 
-  std::string ffmpegMessage() const { return withoutPath(ffmpeg_->errorTail(), path_); }
+  std::string ffmpegMessage() const { return withoutPath(ffmpeg_->lastErrorLine(), path_); }
 
   void loop() {
     try {
@@ -147,7 +152,7 @@ class FrameWriter {
   void write(const Image& image, bool again) {
     if (ffmpeg_) {
       if (!ffmpeg_->write(image.rgb.data(), image.rgb.size())) {
-        ffmpeg_->finish();
+        ffmpeg_->wait();
         throw std::runtime_error(path_ + ": ffmpeg stopped: " + ffmpegMessage());
       }
     } else {
@@ -165,7 +170,7 @@ class FrameWriter {
 
   const ClipOptions& options_;
   std::string path_;
-  std::unique_ptr<PipedProgram> ffmpeg_;
+  std::unique_ptr<common::ChildProcess> ffmpeg_;
   std::thread thread_;
   std::mutex mutex_;
   std::condition_variable ready_, space_;
@@ -197,14 +202,8 @@ ClipFrames clipFrames(const ClipOptions& o) {
   if (o.format == ClipFormat::Video && (o.render.width % 2 || o.render.height % 2))
     throw std::runtime_error("video needs an even width and height (H.264 4:2:0)");
   ClipFrames f;
-  if (!o.audio.empty()) {
-    double duration_s = audioDuration_s(o.audio);
-    f.source = int(std::ceil(duration_s * o.fps - 1e-6));
-    f.output = int(std::ceil(duration_s * o.fps / o.speed - 1e-6));
-  } else {
-    f.source = o.frame_count;
-    f.output = int(std::ceil(o.frame_count / o.speed - 1e-9));
-  }
+  f.source = o.frame_count;
+  f.output = int(std::ceil(o.frame_count / o.speed - 1e-9));
   if (f.source < 1 || f.output < 1) throw std::runtime_error("the clip has no frames");
   return f;
 }
@@ -220,7 +219,7 @@ void requireFrameFolder(const ClipOptions& options, const std::string& path) {
 // that show the same source frame, in order (the source's last frame held past its end).
 template <class Run>
 void forEachRun(const ClipOptions& options, const ClipFrames& frames, Run run) {
-  const int lastSource = options.frame_count > 0 ? options.frame_count - 1 : frames.source - 1;
+  const int lastSource = frames.source - 1;
   for (int j = 0; j < frames.output;) {
     const int s = sourceOf(j, options.speed);
     int end = j + 1;
@@ -279,29 +278,6 @@ void writeImageClip(const ImageSource& source, const ClipOptions& options, const
     if (options.progress) options.progress(double(done) / frames.output);
   });
   writer.finish();
-}
-
-double audioDuration_s(const std::string& path) {
-  if (!fs::exists(path)) throw std::runtime_error(path + ": audio file not found");
-  if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": audio file is not a file");
-  ProgramResult probe = runProgram({"ffprobe", "-v", "error", "-select_streams", "a:0", "-show_entries",
-                                    "stream=duration:format=duration", "-of", "json", path});
-  if (probe.status != 0) {
-    std::string message = withoutPath(probe.err.substr(0, probe.err.find('\n')), path);
-    throw std::runtime_error(path + ": not a sound file ffmpeg reads (" + message + ")");
-  }
-  nlohmann::json doc = nlohmann::json::parse(probe.out, nullptr, false);
-  auto seconds = [](const nlohmann::json& field) {
-    return field.is_string() ? std::strtod(field.get<std::string>().c_str(), nullptr) : 0.0;
-  };
-  if (doc.is_discarded() || !doc.contains("streams") || doc["streams"].empty())
-    throw std::runtime_error(path + ": has no audio stream");
-  double duration_s = seconds(doc["streams"][0].value("duration", nlohmann::json()));
-  if (!(duration_s > 0) && doc.contains("format"))
-    duration_s = seconds(doc["format"].value("duration", nlohmann::json()));
-  if (!(duration_s > 0) || !std::isfinite(duration_s))
-    throw std::runtime_error(path + ": audio has no duration");
-  return duration_s;
 }
 
 }  // namespace phonoscope::render

@@ -1,4 +1,4 @@
-#include "render/context.h"
+#include "render/detail/context.h"
 
 #include <algorithm>
 #include <cstdlib>

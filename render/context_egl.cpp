@@ -1,6 +1,6 @@
 // EGL on Mesa's surfaceless platform (EGL_MESA_platform_surfaceless): a GL 3.3 core
 // context made current with no surface at all (EGL_KHR_surfaceless_context).
-#include "render/context.h"
+#include "render/detail/context.h"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>

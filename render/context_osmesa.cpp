@@ -1,7 +1,7 @@
 // OSMesa, the fallback when EGL cannot start: libOSMesa is opened at run time, so a
 // machine without it still renders through EGL. OSMesa wants a client buffer to be
 // current; a 1x1 one suffices since all drawing goes to framebuffer objects.
-#include "render/context.h"
+#include "render/detail/context.h"
 
 #include <GL/osmesa.h>
 #include <dlfcn.h>

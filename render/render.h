@@ -126,8 +126,8 @@ ClipFormat clipFormatFor(const std::string& path);
 struct ClipOptions {
   RenderOptions render;
   double fps = 25;                 // source and output frame rate (24, 25, 30 or any > 0)
-  int frame_count = 0;             // source frames; with audio, ceil(duration * fps) instead,
-                                   // the source holding its last frame if it has fewer
+  int frame_count = 0;             // source frames (for a sound track: common::frameCount of
+                                   // its duration)
   std::string audio;               // sound track to mux (any file ffmpeg reads); empty: none
   bool silent = false;             // leave the sound out (the frame count still follows it)
   std::string caption;             // burned-in text; empty: none
@@ -138,8 +138,8 @@ struct ClipOptions {
   std::function<void(double)> progress;  // 0..1, called on the caller's thread
 };
 
-// Source frames and output frames of a clip (audio probed when given). Throws on bad
-// options (fps, speed, no frames).
+// Source frames and output frames of a clip (ceil(source / speed)). Throws on bad options
+// (fps, speed, no frames).
 struct ClipFrames {
   int source = 0, output = 0;
 };
@@ -148,7 +148,7 @@ ClipFrames clipFrames(const ClipOptions& options);
 // Renders every output frame and writes the clip to `path` (a video file, or a folder of
 // 000000.png, 000001.png, ... that must exist). The sound is muxed in the same ffmpeg run.
 // Throws "path: problem" (ffmpeg missing or failing, unreadable audio, source errors); the
-// caller owns the path (write to a temporary name and rename: app::AtomicOutput).
+// caller owns the path (write to a temporary name and rename: common::AtomicOutput).
 void writeClip(const FrameSource& source, const ClipOptions& options, const std::string& path);
 
 // The image of source frame i, already composed (the clip's size: ClipOptions::render).
@@ -157,29 +157,5 @@ using ImageSource = std::function<Image(int frame)>;
 // writeClip for frames the caller composes (side-by-side comparisons, source video with
 // renders): the same frame counts, sound, caption, speed and formats; nothing is drawn.
 void writeImageClip(const ImageSource& source, const ClipOptions& options, const std::string& path);
-
-// Panels of equal height next to each other, each labelled at its top left. Throws
-// std::invalid_argument when there are none or the heights differ.
-Image sideBySide(const std::vector<Image>& panels, const std::vector<std::string>& labels);
-
-// Duration of the first audio stream's file, by ffprobe. Throws "path: problem" when the
-// file is missing or has no sound ffmpeg can read.
-double audioDuration_s(const std::string& path);
-
-// ---- Tension tracks -------------------------------------------------------------------
-
-// Per-frame poses read from either JSON shape: {"fps":25,"frames":[{"jaw":0.3,...},...]}
-// or the speech map's {"fps":..,"frame_count":..,"tracks":{"jaw":[...],...}}. Names are not
-// checked here (posing does that); values must be finite numbers.
-struct PoseFrames {
-  double fps = 25;
-  std::vector<face::Pose> frames;
-};
-PoseFrames parsePoseFrames(const std::string& text, const std::string& source);  // source names the file
-PoseFrames readPoseFrames(const std::string& path);
-
-// The pose at `time_s`: linear between neighbouring frames (a name missing from one
-// frame counts as 0 there), held at the ends. For rendering at another frame rate.
-face::Pose poseAt(const PoseFrames& tracks, double time_s);
 
 }  // namespace phonoscope::render

@@ -3,7 +3,7 @@
 // llvmpipe finishes each frame before the resolve returns, so frames are drawn by "lanes":
 // GL contexts on threads of their own, one frame each at a time, so that one lane's
 // drawing fills the other's waits.
-#include "render/context.h"
+#include "render/detail/context.h"
 #include "render/render.h"
 
 #include <glm/gtc/matrix_transform.hpp>

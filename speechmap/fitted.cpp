@@ -1,6 +1,7 @@
 #include "speechmap/fitted.h"
 
-#include "speechmap/text_io.h"
+#include "common/statistics.h"
+#include "common/text.h"
 
 #include <nlohmann/json.hpp>
 
@@ -45,12 +46,6 @@ std::vector<double> changes(const std::vector<double>& x) {
   return d;
 }
 
-double mean(const std::vector<double>& v, std::size_t from, std::size_t n) {
-  double s = 0;
-  for (std::size_t i = 0; i < n; ++i) s += v[from + i];
-  return s / double(n);
-}
-
 }  // namespace
 
 std::vector<FittedKey> parseFittedKeys(const std::string& json_text, const std::string& name) {
@@ -70,7 +65,7 @@ std::vector<FittedKey> parseFittedKeys(const std::string& json_text, const std::
 }
 
 std::vector<FittedKey> readFittedKeys(const std::string& path) {
-  return parseFittedKeys(detail::readTextFile(path), path);
+  return parseFittedKeys(common::readTextFile(path), path);
 }
 
 double fittedKeysFps(const std::vector<FittedKey>& keys) {
@@ -94,30 +89,8 @@ AvOffset estimateAvOffset(const std::vector<double>& video_opening, const std::v
   // The frame-to-frame changes: openings and closings meet the sound's onsets and releases
   // sharply, where levels mislead (a mouth opened for breath in silence, a vowel quieter
   // than its neighbours; on the GRID clips, levels put bbaf2n 4 frames off, changes 0).
-  const std::vector<double> video = changes(video_opening), audio = changes(audio_opening);
-  AvOffset best{0, -2.0};
-  for (int lag = -max_lag_frames; lag <= max_lag_frames; ++lag) {
-    // Pairs video[f + lag], audio[f] for the frames both cover.
-    const long first = std::max(0, -lag);
-    const long last = std::min<long>(long(audio.size()), long(video.size()) - lag);
-    if (last - first < 3) continue;
-    const std::size_t n = std::size_t(last - first);
-    const double mv = mean(video, std::size_t(first + lag), n), ma = mean(audio, std::size_t(first), n);
-    double sva = 0, svv = 0, saa = 0;
-    for (long f = first; f < last; ++f) {
-      const double dv = video[std::size_t(f + lag)] - mv, da = audio[std::size_t(f)] - ma;
-      sva += dv * da;
-      svv += dv * dv;
-      saa += da * da;
-    }
-    const double still = 1e-12 * double(n);  // a signal that does not move correlates with nothing
-    const double r = svv > still && saa > still ? sva / std::sqrt(svv * saa) : 0.0;
-    if (r > best.correlation + 1e-12 || (std::fabs(r - best.correlation) <= 1e-12 &&
-                                         std::abs(lag) < std::abs(best.lag_frames)))
-      best = {lag, r};
-  }
-  if (best.correlation < -1.5) best.correlation = 0.0;
-  return best;
+  const common::BestLag best = common::bestLag(changes(video_opening), changes(audio_opening), max_lag_frames);
+  return {best.lag, best.r};
 }
 
 std::vector<double> audioJaw(const std::vector<double>& opening, const AudioJawOptions& o) {

@@ -1,6 +1,6 @@
 #include "speechmap/phonemes.h"
 
-#include "speechmap/text_io.h"
+#include "common/text.h"
 
 #include <nlohmann/json.hpp>
 
@@ -258,7 +258,7 @@ std::vector<PhoneInterval> parsePhoneTsv(const std::string& text, const std::str
     seenData = true;
     if (f.size() < 3 || f.size() > 4)
       throw std::runtime_error(where + ": expected START_S END_S PHONE [WORD]");
-    PhoneInterval p{detail::parseNumber(f[0], where), detail::parseNumber(f[1], where), f[2],
+    PhoneInterval p{common::parseNumber(f[0], where), common::parseNumber(f[1], where), f[2],
                     f.size() == 4 ? f[3] : ""};
     checker.check(p, where);
     if (!isSilenceLabel(p.phone)) phones.push_back(std::move(p));
@@ -326,7 +326,7 @@ std::vector<PhoneInterval> parseRhubarbJson(const std::string& text, const std::
 }
 
 std::vector<PhoneInterval> readPhoneFile(const std::string& path, const std::string& tier) {
-  const std::string text = detail::readTextFile(path);
+  const std::string text = common::readTextFile(path);
   const std::string utf8 = toUtf8(text);
   std::size_t first = utf8.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && utf8[first] == '{') return parseRhubarbJson(utf8, path);

@@ -1,6 +1,6 @@
 #include "speechmap/timeline.h"
 
-#include "speechmap/text_io.h"
+#include "common/text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -136,9 +136,9 @@ void parsePhaseLine(const std::vector<std::string>& w, const std::string& where,
   if (w.size() < 3 || w.size() > 4)
     throw std::runtime_error(where + ": expected START_FRAME FINISH_FRAME VALUE [EASE]");
   Phase p;
-  p.start_frame = detail::parseFrame(w[0], where);
-  p.finish_frame = detail::parseFrame(w[1], where);
-  p.value = detail::parseNumber(w[2], where);
+  p.start_frame = common::parseFrame(w[0], where);
+  p.finish_frame = common::parseFrame(w[1], where);
+  p.value = common::parseNumber(w[2], where);
   if (w.size() == 4) {
     try {
       p.ease = parseEase(w[3]);
@@ -170,7 +170,7 @@ PhaseSet parsePhases(const std::string& text, const std::string& name) {
         throw std::runtime_error(where + ": expected 'parameter NAME [initial VALUE]'");
       if (set.count(w[1])) throw std::runtime_error(where + ": parameter '" + w[1] + "' repeated");
       current = &set[w[1]];
-      if (w.size() == 4) current->initial = detail::parseNumber(w[3], where);
+      if (w.size() == 4) current->initial = common::parseNumber(w[3], where);
       continue;
     }
     if (!current) throw std::runtime_error(where + ": phase before any 'parameter' line");
@@ -195,11 +195,7 @@ std::string formatPhases(const PhaseSet& phases) {
 }
 
 PhaseSet readPhaseFile(const std::string& path) {
-  return parsePhases(detail::readTextFile(path), path);
-}
-
-void writePhaseFile(const std::string& path, const PhaseSet& phases) {
-  detail::writeTextFileAtomically(path, formatPhases(phases));
+  return parsePhases(common::readTextFile(path), path);
 }
 
 }  // namespace phonoscope::speechmap

@@ -82,7 +82,5 @@ PhaseTrack phasesFromTrack(const TensionTrack& track);
 PhaseSet parsePhases(const std::string& text, const std::string& name);
 std::string formatPhases(const PhaseSet& phases);
 PhaseSet readPhaseFile(const std::string& path);
-// Writes via a temporary file renamed into place (never half-written); overwrites.
-void writePhaseFile(const std::string& path, const PhaseSet& phases);
 
 }  // namespace phonoscope::speechmap

@@ -1,6 +1,6 @@
 #include "speechmap/visemes.h"
 
-#include "speechmap/text_io.h"
+#include "common/text.h"
 #include "speechmap/visemes_embedded.h"
 
 #include <nlohmann/json.hpp>
@@ -101,7 +101,7 @@ VisemeTable parseVisemeTable(const std::string& json_text, const std::string& na
 }
 
 VisemeTable readVisemeTable(const std::string& path) {
-  return parseVisemeTable(detail::readTextFile(path), path);
+  return parseVisemeTable(common::readTextFile(path), path);
 }
 
 const VisemeTable& defaultVisemeTable() {

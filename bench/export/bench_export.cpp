@@ -2,21 +2,20 @@
 // through the face model) and binary glTF (targets baked, every frame's blend checked
 // against face::poseMesh, up to 250 frames). Reported per second of dialogue: the
 // real-time factor is 1 / (seconds per second of dialogue).
-#include "app/exporter.h"
+#include "exporters/exporter.h"
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <sstream>
 
-namespace phonoscope::app {
+namespace phonoscope::exporters {
 namespace {
 
-ExportInput speechTracks(double seconds) {
-  ExportInput in;
-  in.source = "bench";
+speechmap::FrameTracks speechTracks(double seconds) {
+  speechmap::FrameTracks in;
   in.fps = 25;
   in.frame_count = int(seconds * in.fps);
-  in.parameters = {"jaw", "orbicularis_oris", "risorius_l", "risorius_r"};
   for (int f = 0; f < in.frame_count; ++f) {  // syllables at ~4 Hz, rounding at ~1 Hz
     double t = f / in.fps;
     in.tracks["jaw"].push_back(0.35 * std::pow(std::sin(M_PI * 4 * t), 2));
@@ -29,10 +28,16 @@ ExportInput speechTracks(double seconds) {
 
 void exportBench(benchmark::State& state, const char* format) {
   const double seconds = double(state.range(0));
-  ExportInput in = speechTracks(seconds);
+  const speechmap::FrameTracks in = speechTracks(seconds);
   const Exporter& exporter = findExporter(format);
+  ExportOptions options;
+  options.source = "bench";
   std::size_t bytes = 0;
-  for (auto _ : state) bytes = exporter.write(in).size();
+  for (auto _ : state) {
+    std::ostringstream out;
+    exporter.write(in, options, out);
+    bytes = out.str().size();
+  }
   state.counters["bytes"] = double(bytes);
   state.counters["dialogue_s_per_s"] = benchmark::Counter(seconds, benchmark::Counter::kIsIterationInvariantRate);
 }

@@ -1,7 +1,8 @@
 // The fit's speed: keys per second on one core and Levenberg-Marquardt iterations per key,
 // on a thesis-sized sequence (Investigation 4: 75 keys) of synthetic dlib-style keys.
 #include "fitting/fit.h"
-#include "fitting/trace.h"
+#include "keys/keys.h"
+#include "trace/trace.h"
 #include "synthetic.h"
 
 #include <benchmark/benchmark.h>
@@ -18,7 +19,7 @@ const face::MouthModel& model() {
 }
 
 // A speaking-like sequence: each key's tensions a random step from the previous one's.
-KeySet sequence(int keys, synthetic::References references = synthetic::References::kLandmarks) {
+keys::KeySet sequence(int keys, synthetic::References references = synthetic::References::kLandmarks) {
   std::mt19937 rng(7);
   std::normal_distribution<double> step(0.0, 0.12);
   std::vector<face::Pose> poses;
@@ -40,7 +41,7 @@ void report(benchmark::State& state, const FitResult& last, size_t keys) {
 
 // Warm started from the previous key (the normal use).
 void BM_FitSequenceWarm(benchmark::State& state) {
-  const KeySet keys = sequence(static_cast<int>(state.range(0)));
+  const keys::KeySet keys = sequence(static_cast<int>(state.range(0)));
   FitResult last;
   for (auto _ : state) {
     last = fitKeys(keys, model(), FitOptions{}, "bench");
@@ -52,7 +53,7 @@ BENCHMARK(BM_FitSequenceWarm)->Arg(75)->Unit(benchmark::kMillisecond);
 
 // The same keys through a neutral key and head-motion compensation (dlib-style input).
 void BM_FitSequenceNeutral(benchmark::State& state) {
-  KeySet keys = sequence(static_cast<int>(state.range(0)), synthetic::References::kAnonymous);
+  keys::KeySet keys = sequence(static_cast<int>(state.range(0)), synthetic::References::kAnonymous);
   std::mt19937 rng(3);
   synthetic::KeyOptions options;
   options.references = synthetic::References::kAnonymous;
@@ -69,7 +70,7 @@ BENCHMARK(BM_FitSequenceNeutral)->Arg(75)->Unit(benchmark::kMillisecond);
 
 // Every key from rest: what the warm start saves.
 void BM_FitKeysCold(benchmark::State& state) {
-  const KeySet keys = sequence(static_cast<int>(state.range(0)));
+  const keys::KeySet keys = sequence(static_cast<int>(state.range(0)));
   const ModelSpace space = toModelSpace(keys, model(), {}, "bench");
   std::vector<KeyFit> fits(space.keys.size());
   for (auto _ : state) {
@@ -84,7 +85,7 @@ BENCHMARK(BM_FitKeysCold)->Arg(75)->Unit(benchmark::kMillisecond);
 
 // With temporal smoothing: the independent fits, then all keys solved together.
 void BM_FitSequenceSmoothed(benchmark::State& state) {
-  const KeySet keys = sequence(static_cast<int>(state.range(0)));
+  const keys::KeySet keys = sequence(static_cast<int>(state.range(0)));
   FitOptions options;
   options.smooth_weight = 1.0;
   FitResult last;
@@ -103,9 +104,9 @@ void BM_FitGridClip(benchmark::State& state) {
     state.SkipWithError("GRID clip bbaf2n.mpg not found");
     return;
   }
-  static const KeySet keys = [&] {
-    Trace trace = traceVideo(clip, LandmarkModel());
-    return keysFromTrace(trace, allFaceFrames(trace));
+  static const keys::KeySet keys = [&] {
+    const trace::Trace traced = trace::traceVideo(clip, trace::LandmarkModel());
+    return trace::keysFromTrace(traced, trace::allFaceFrames(traced));
   }();
   FitResult last;
   for (auto _ : state) {

@@ -2,6 +2,8 @@
 // a GRID clip and a pocketsphinx-testdata recording. The "realtime" counter is seconds of
 // sound handled per second (the real-time factor); the issue asks for at least 5.
 #include "audio/audio.h"
+#include "common/frames.h"
+#include "recognition/align.h"
 #include "speechmap/speechmap.h"
 
 #include <benchmark/benchmark.h>
@@ -12,6 +14,8 @@
 
 namespace sm = phonoscope::speechmap;
 namespace fs = std::filesystem;
+namespace recognition = phonoscope::recognition;
+namespace common = phonoscope::common;
 
 namespace {
 
@@ -40,22 +44,22 @@ Speech testdataRecording() {
           "prudently in his power to do for them"};
 }
 
-sm::Aligner& aligner() {
-  static sm::Aligner instance;
+recognition::Aligner& aligner() {
+  static recognition::Aligner instance;
   return instance;
 }
 
 void phoneticPath(benchmark::State& state, const Speech& speech, bool coarticulation) {
-  if (speech.audio.samples.empty() || !fs::is_directory(sm::AlignOptions{}.model_dir)) {
+  if (speech.audio.samples.empty() || !fs::is_directory(recognition::AlignOptions{}.model_dir)) {
     state.SkipWithError("recording or pocketsphinx model absent");
     return;
   }
   const double fps = 25.0;
-  const int frames = sm::frameCount(speech.audio.duration_s(), fps);
+  const int frames = common::frameCount(speech.audio.duration_s(), fps);
   sm::PhoneticOptions options;
   options.coarticulation = coarticulation;
   for (auto _ : state) {
-    sm::Alignment al = aligner().align(speech.audio.samples, speech.audio.rate_hz, speech.transcript);
+    recognition::Alignment al = aligner().align(speech.audio.samples, speech.audio.rate_hz, speech.transcript);
     sm::TrackSet keys = sm::phoneticTracks(al.phones, sm::defaultVisemeTable(), fps, frames, options);
     benchmark::DoNotOptimize(sm::sampleTracks(keys, fps, frames, "phonetic"));
   }
@@ -78,11 +82,11 @@ BENCHMARK(BM_PhoneticTestdata)->Arg(0)->Arg(1)->ArgName("coarticulation")->Unit(
 
 // Loading the acoustic model and dictionary: paid once per run of `sync`.
 void BM_AlignerLoad(benchmark::State& state) {
-  if (!fs::is_directory(sm::AlignOptions{}.model_dir)) {
+  if (!fs::is_directory(recognition::AlignOptions{}.model_dir)) {
     state.SkipWithError("pocketsphinx model absent");
     return;
   }
-  for (auto _ : state) sm::Aligner load;
+  for (auto _ : state) recognition::Aligner load;
 }
 BENCHMARK(BM_AlignerLoad)->Unit(benchmark::kMillisecond)->Iterations(3);
 

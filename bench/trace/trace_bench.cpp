@@ -2,7 +2,7 @@
 // stabilised per iteration. Reports frames per second (fps, wall clock), the ratio to
 // the video's own 25 fps (realtime_factor), the CPU time of all threads per frame and
 // the share of frames that needed a fresh detection on the whole frame.
-#include "fitting/trace.h"
+#include "trace/trace.h"
 
 #include <benchmark/benchmark.h>
 
@@ -10,7 +10,7 @@
 
 #include <filesystem>
 
-namespace fit = phonoscope::fitting;
+namespace trace = phonoscope::trace;
 
 namespace {
 
@@ -20,8 +20,8 @@ double processCpuSeconds() {  // all threads
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
 }
 
-const fit::LandmarkModel& model() {
-  static const fit::LandmarkModel m;
+const trace::LandmarkModel& model() {
+  static const trace::LandmarkModel m;
   return m;
 }
 
@@ -31,15 +31,15 @@ void traceClip(benchmark::State& state, const char* name, int samples) {
     state.SkipWithError(("GRID clip not found: " + path).c_str());
     return;
   }
-  fit::TraceOptions options;
+  trace::TraceOptions options;
   options.predict_samples = samples;
   model();
   int64_t frames = 0, fresh = 0;
   double cpu_start = processCpuSeconds();
   for (auto _ : state) {
-    fit::Trace trace = fit::traceVideo(path, model(), options);
+    trace::Trace trace = trace::traceVideo(path, model(), options);
     frames += int64_t(trace.frames.size());
-    for (const fit::TracedFrame& f : trace.frames) fresh += f.detected;
+    for (const trace::TracedFrame& f : trace.frames) fresh += f.detected;
     benchmark::DoNotOptimize(trace.frames.data());
   }
   state.SetItemsProcessed(frames);

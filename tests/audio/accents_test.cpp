@@ -1,6 +1,7 @@
 // Accents, pauses, voicing and the opening estimate on synthetic speech, scored against
 // the phoneme timings espeak-ng reports while it speaks (the analysis never sees them).
 #include "audio/audio.h"
+#include "common/frames.h"
 #include "synth_speech.h"
 
 #include <gtest/gtest.h>
@@ -258,7 +259,7 @@ TEST(AccentsOnSyntheticSpeech, OpeningIsWideOnVowelsAndShutOnBilabialsAndPauses)
   Speech speech = test::synthesise(kTexts[0]);
   const double fps = 25;
   Analysis a = analyse(speech.audio, fps);
-  auto openingAt = [&](double t) { return a.opening[frameAt(t, fps)]; };
+  auto openingAt = [&](double t) { return a.opening[phonoscope::common::frameAt(t, fps)]; };
   double vowels = 0, bilabials = 0;
   int nv = 0, nb = 0;
   for (const Phone& p : speech.phones) {

@@ -1,5 +1,6 @@
 // The analyse subcommand end to end: outputs, formats, exit statuses, bad input.
 #include "audio/audio.h"
+#include "common/frames.h"
 #include "signals.h"
 #include "synth_speech.h"
 
@@ -63,7 +64,7 @@ TEST_F(AnalyseCommand, WritesJsonAndTheExposureSheet) {
   std::istringstream sheet(slurp(temp_ / "sheet.tsv"));
   int lines = 0;
   for (std::string line; std::getline(sheet, line);) ++lines;
-  EXPECT_EQ(lines, 1 + frameCount(expected.duration_s, 24));
+  EXPECT_EQ(lines, 1 + phonoscope::common::frameCount(expected.duration_s, 24));
 }
 
 TEST_F(AnalyseCommand, TsvToStandardOutputAndRawInput) {

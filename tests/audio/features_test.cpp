@@ -1,5 +1,5 @@
 // Short-time features against signals whose level, spectrum and periodicity are known.
-#include "audio/features.h"
+#include "audio/detail/features.h"
 #include "signals.h"
 
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 # batch command end to end on speech synthesised with espeak-ng at test time: one job
 # against two, a killed batch resumed, shards against the unsharded run, bad rows.
 phonoscope_test(batch_manifest_tests
-  SOURCES manifest_test.cpp ${CMAKE_SOURCE_DIR}/app/batch_manifest.cpp ${CMAKE_SOURCE_DIR}/app/output.cpp
-  LIBS phonoscope_render phonoscope_speechmap nlohmann_json::nlohmann_json)
+  SOURCES manifest_test.cpp
+  LIBS phonoscope_batch nlohmann_json::nlohmann_json)
 
 phonoscope_test(batch_cli_tests
   SOURCES cli_test.cpp

@@ -1,7 +1,7 @@
 // The batch manifest reader: CSV (quotes, commas and newlines in fields, line numbers) and
 // JSON lines read to the same requests, defaults and ids, every kind of bad row reported
 // with its number while the good rows stay, header errors, and shards that cover the rows.
-#include "app/batch.h"
+#include "batch/batch.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
-using namespace phonoscope::app::batch;
+using namespace phonoscope::batch;
 
 namespace {
 
@@ -129,7 +129,7 @@ TEST(BatchManifest, BadRowsAreKeptWithTheirProblemAndTheOthersRead) {
                    "ok,clips/b.wav,bin blue,,,,,,\n"                 // 12
                    "a/b,clips/b.wav,bin blue,,,,,,\n"                // 13
                    ",clips/a.wav,bin blue\n"                         // 14
-                   ",clips/a.wav,bin blue,clips/a.mpg,,,,,\n"        // 15
+                   ",clips/a.wav,bin blue,clips/a.mpg,,,,,\n"        // 15: a video row
                    ",clips/a.wav,\"...\",,,,,,\n"                    // 16
                    "fine,clips/b.wav,lay red,,,,,,\n"                // 17
                    ",clips/a.wav,clips/none.txt,,,,,,\n");           // 18
@@ -149,7 +149,8 @@ TEST(BatchManifest, BadRowsAreKeptWithTheirProblemAndTheOthersRead) {
   EXPECT_EQ(e[11], "id 'ok' is row 1's too");
   EXPECT_NE(e[12].find("id 'a/b'"), std::string::npos) << e[12];
   EXPECT_EQ(e[13], "3 fields, the header has 9");
-  EXPECT_EQ(e[14], "video rows are not supported: this phonoscope has no run command");
+  EXPECT_EQ(e[14], "");
+  EXPECT_EQ(rows[14].clip->video_path, folder() / "clips" / "a.mpg");
   EXPECT_EQ(e[15], "transcript '...' has no words");
   EXPECT_EQ(e[16], "");
   EXPECT_EQ(rows[16].clip->id, "fine");
@@ -157,9 +158,8 @@ TEST(BatchManifest, BadRowsAreKeptWithTheirProblemAndTheOthersRead) {
   EXPECT_EQ(rowLabel(rows[13]), "row 14 (line 15)");
 }
 
-TEST(BatchManifest, VideoRowsWhenTheRunCommandIsThere) {
+TEST(BatchManifest, VideoRowsNameTheirVideo) {
   ManifestOptions options;
-  options.video_rows = true;
   auto rows = read("video.csv", "audio,video\nclips/a.wav,clips/a.mpg\nclips/a.wav,clips/none.mpg\n", options);
   ASSERT_EQ(rows.size(), 2u);
   ASSERT_TRUE(rows[0].clip) << rows[0].error;

@@ -140,7 +140,7 @@ TEST(RenderCommand, BadInputGivesAClearMessageAndLeavesNothingBehind) {
       {"render " + tracks + " --audio " + (folder / "none.wav").string() + " -o " + out, 1,
        "none.wav: audio file not found"},
       {"render " + tracks + " --audio " + (folder / "noise.wav").string() + " -o " + out, 1,
-       "noise.wav: not a sound file ffmpeg reads"},
+       "noise.wav: not a readable audio file"},
       {"render " + tracks + " --view back -o " + out, 2, "unknown view 'back'"},
       {"render " + tracks + " --size 0x0 -o " + out, 2, "size '0x0'"},
       {"render " + tracks + " --size 641x480 -o " + out, 2, "even width and height"},
@@ -238,7 +238,7 @@ TEST(RenderCommand, ForceIntoTheCurrentAndParentFolderKeepsTheirFiles) {
   std::string tracks = openingTracks(folder);
   fs::create_directories(folder / "sub");
   writeText(folder / "sub" / "keep.txt", "keep");
-  for (const std::string& target : {"./", "../"}) {
+  for (const char* target : {"./", "../"}) {
     int status = -1;
     test::shell("cd " + test::shellQuoted((folder / "sub").string()) + " && " + test::shellQuoted(PHONOSCOPE_CLI) +
                     " --quiet --force render " + tracks + " --size 64x48 -o " + target + " 2>&1",

@@ -1,5 +1,7 @@
 // The sync subcommand end to end: phonetic (timing file, transcript), fitted and audio-only
 // paths, and the bad inputs that must fail with a clear message and write nothing.
+#include "common/frames.h"
+#include "recognition/align.h"
 #include "speechmap/speechmap.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 
 namespace sm = phonoscope::speechmap;
 namespace fs = std::filesystem;
+namespace recognition = phonoscope::recognition;
 
 namespace {
 
@@ -200,7 +203,7 @@ TEST(SyncCli, BadInputFailsClearlyAndWritesNothing) {
 TEST(SyncCli, TranscriptOnAGridClip) {
   const fs::path clip = fs::path(PHONOSCOPE_SHARED_DIR) / "corpora/grid/bbaf2n.mpg";
   if (!fs::exists(clip)) GTEST_SKIP() << "GRID clips absent";
-  if (!fs::is_directory(sm::AlignOptions{}.model_dir)) GTEST_SKIP() << "pocketsphinx-en-us not installed";
+  if (!fs::is_directory(recognition::AlignOptions{}.model_dir)) GTEST_SKIP() << "pocketsphinx-en-us not installed";
   const fs::path wav = scratch() / "bbaf2n.wav";
   ASSERT_EQ(std::system(("ffmpeg -nostdin -loglevel error -y -i '" + clip.string() +
                          "' -vn -ac 1 -ar 16000 -c:a pcm_s16le '" + wav.string() + "'").c_str()), 0);

@@ -2,7 +2,9 @@
 // the aligned transcript correlates with the traced inner-lip opening (r >= 0.5 at the
 // best lag) and that lag is within one frame of zero.
 #include "audio/audio.h"
-#include "fitting/trace.h"
+#include "trace/trace.h"
+#include "common/frames.h"
+#include "recognition/align.h"
 #include "speechmap/speechmap.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +16,8 @@
 
 namespace sm = phonoscope::speechmap;
 namespace fs = std::filesystem;
+namespace recognition = phonoscope::recognition;
+namespace common = phonoscope::common;
 
 namespace {
 
@@ -42,10 +46,10 @@ double correlation(const std::vector<double>& reference, const std::vector<doubl
 TEST(SyncReference, PhoneticJawFollowsTheTracedOpeningOnGrid) {
   const fs::path grid = fs::path(PHONOSCOPE_SHARED_DIR) / "corpora/grid";
   if (!fs::is_directory(grid)) GTEST_SKIP() << "GRID clips absent";
-  if (!fs::is_directory(sm::AlignOptions{}.model_dir)) GTEST_SKIP() << "pocketsphinx-en-us not installed";
-  if (!fs::exists(phonoscope::fitting::kDefaultLandmarkModel)) GTEST_SKIP() << "libdlib-data absent";
-  const phonoscope::fitting::LandmarkModel model;
-  sm::Aligner aligner;
+  if (!fs::is_directory(recognition::AlignOptions{}.model_dir)) GTEST_SKIP() << "pocketsphinx-en-us not installed";
+  if (!fs::exists(phonoscope::trace::kDefaultLandmarkModel)) GTEST_SKIP() << "libdlib-data absent";
+  const phonoscope::trace::LandmarkModel model;
+  recognition::Aligner aligner;
   const std::pair<const char*, const char*> clips[] = {
       {"bbaf2n", "bin blue at f two now"}, {"lbax4n", "lay blue at x four now"},
       {"pwij3p", "place white in j three please"}, {"sbwe5n", "set blue with e five now"},
@@ -59,9 +63,9 @@ TEST(SyncReference, PhoneticJawFollowsTheTracedOpeningOnGrid) {
     const phonoscope::audio::Audio sound = phonoscope::audio::readAudio(wav.string());
     fs::remove(wav);
     const std::vector<double> opening =
-        phonoscope::fitting::innerOpenings(phonoscope::fitting::traceVideo(video.string(), model));
-    const int frames = sm::frameCount(sound.duration_s(), 25.0);
-    const sm::Alignment al = aligner.align(sound.samples, sound.rate_hz, sentence);
+        phonoscope::trace::innerOpenings(phonoscope::trace::traceVideo(video.string(), model));
+    const int frames = common::frameCount(sound.duration_s(), 25.0);
+    const recognition::Alignment al = aligner.align(sound.samples, sound.rate_hz, sentence);
     const sm::FrameTracks tracks = sm::sampleTracks(
         sm::phoneticTracks(al.phones, sm::defaultVisemeTable(), 25.0, frames), 25.0, frames, "phonetic");
     int bestLag = 0;

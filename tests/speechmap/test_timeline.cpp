@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 namespace sm = phonoscope::speechmap;
@@ -124,7 +125,7 @@ TEST(Phases, EvaluateLikeTheThesisDescribes) {
 TEST(Phases, FileRoundTrips) {
   sm::PhaseSet set = sm::parsePhases(kPhaseText, "test.phases");
   auto path = (scratchDir() / "round.phases").string();
-  sm::writePhaseFile(path, set);
+  std::ofstream(path) << sm::formatPhases(set);
   sm::PhaseSet back = sm::readPhaseFile(path);
   ASSERT_EQ(back.size(), set.size());
   for (const auto& [name, track] : set) {
@@ -197,53 +198,6 @@ TEST(Phases, BadFilesNameFileAndLine) {
             "bad.phases:2: frame '2.5' is not a whole number");
   EXPECT_EQ(message("parameter jaw\nparameter jaw\n"), "bad.phases:2: parameter 'jaw' repeated");
   EXPECT_THROW(sm::readPhaseFile("/nonexistent/x.phases"), std::runtime_error);
-}
-
-TEST(FrameTracks, SampledTracksRoundTripThroughJson) {
-  sm::TrackSet tracks;
-  tracks["jaw"].add({0, 0.0});
-  tracks["jaw"].add({10, 0.35});
-  tracks["risorius_l"].add({5, 0.5, Ease::Linear});
-  sm::FrameTracks ft = sm::sampleTracks(tracks, 25.0, 20, "phonetic");
-  ASSERT_EQ(ft.tracks.at("jaw").size(), 20u);
-  EXPECT_NEAR(ft.tracks.at("jaw")[5], tracks["jaw"].evaluate(5), 1e-12);
-  auto path = (scratchDir() / "tracks.json").string();
-  sm::writeFrameTracks(path, ft);
-  sm::FrameTracks back = sm::readFrameTracks(path);
-  EXPECT_EQ(back.fps, 25.0);
-  EXPECT_EQ(back.frame_count, 20);
-  EXPECT_EQ(back.method, "phonetic");
-  ASSERT_EQ(back.tracks.size(), 2u);
-  for (const auto& [name, values] : ft.tracks)
-    for (int f = 0; f < 20; ++f) EXPECT_NEAR(back.tracks.at(name)[f], values[f], 1e-6);
-  std::filesystem::remove(path);
-}
-
-TEST(FrameTracks, BadFilesAreRejectedWithReasons) {
-  auto message = [](const std::string& text) {
-    try {
-      sm::parseFrameTracks(text, "t.json");
-    } catch (const std::runtime_error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(message("{"), "t.json: not a JSON tracks file");
-  EXPECT_EQ(message(R"({"fps":-1,"frame_count":2,"method":"audio","tracks":{}})"),
-            "t.json: 'fps' must be a positive number");
-  EXPECT_EQ(message(R"({"fps":25,"frame_count":2,"method":"audio","tracks":{"jaw":[0]}})"),
-            "t.json: track 'jaw' must hold frame_count (2) values");
-  EXPECT_EQ(message(R"({"fps":25,"frame_count":1,"method":"audio","tracks":{"jaw":["x"]}})"),
-            "t.json: track 'jaw' holds a value that is not a finite number");
-  EXPECT_EQ(message(R"({"fps":25,"frame_count":1.5,"method":"audio","tracks":{}})"),
-            "t.json: 'frame_count' must be a whole number >= 0");
-}
-
-TEST(FrameTracks, FrameCountCoversTheDuration) {
-  EXPECT_EQ(sm::frameCount(3.0, 25.0), 75);
-  EXPECT_EQ(sm::frameCount(3.01, 25.0), 76);
-  EXPECT_EQ(sm::frameCount(1.0, 24.0), 24);
-  EXPECT_EQ(sm::frameCount(0.0, 24.0), 0);
 }
 
 TEST(ExposureSheet, OneRowPerFrameWithMarks) {

@@ -1,0 +1,120 @@
+// One clip of a batch and its outputs: the clip made by the pipeline in this process, the
+// metadata last.
+#include "batch/batch.h"
+
+#include "common/atomic_output.h"
+#include "common/text.h"
+#include "pipeline/pipeline.h"
+
+#include <cctype>
+#include <cstdio>
+
+namespace fs = std::filesystem;
+namespace sm = phonoscope::speechmap;
+
+namespace phonoscope::batch {
+namespace {
+
+// Whether `name` is one of a row's temporaries: ".<id>.tmp<digits>." then anything.
+bool isTemporaryOf(const std::string& name, const std::string& id) {
+  const std::string prefix = "." + id + ".tmp";
+  if (name.rfind(prefix, 0) != 0) return false;
+  std::size_t i = prefix.size();
+  const std::size_t digits = i;
+  while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
+  return i > digits && i < name.size() && name[i] == '.';
+}
+
+// The render options of a row.
+pipeline::RenderRequest renderRequest(const ClipRequest& clip) {
+  pipeline::RenderRequest r;
+  r.clip.render.view = render::parseView(clip.view);
+  const glm::ivec2 size = render::parseSize(clip.size);
+  r.clip.render.width = size.x, r.clip.render.height = size.y;
+  r.clip.fps = clip.fps;
+  r.clip.speed = clip.speed;
+  r.clip.silent = clip.silent;
+  r.clip.caption = clip.caption;
+  r.clip.audio = clip.audio_path.string();
+  return r;
+}
+
+void addAlignment(const recognition::Alignment& alignment, nlohmann::json& meta) {
+  meta["words"] = nlohmann::json::array();
+  for (const recognition::WordInterval& w : alignment.words)
+    meta["words"].push_back({{"word", w.word}, {"start_s", w.start_s}, {"end_s", w.end_s}, {"guessed", w.guessed}});
+  meta["phones"] = nlohmann::json::array();
+  for (const sm::PhoneInterval& p : alignment.phones)
+    meta["phones"].push_back({{"phone", p.phone}, {"start_s", p.start_s}, {"end_s", p.end_s}, {"word", p.word}});
+}
+
+// A transcript row: phonoscope sync's phonetic path with its defaults, then the render.
+sm::FrameTracks phoneticClip(const ClipRequest& clip, const audio::Audio& sound, const fs::path& path,
+                             nlohmann::json& meta) {
+  const recognition::Alignment alignment = pipeline::alignTranscript(sound, clip.transcript);
+  addAlignment(alignment, meta);
+  pipeline::SyncOptions options;
+  options.fps = clip.fps;
+  const pipeline::Sync sync = pipeline::syncFromPhones(sound, alignment.phones, options, clip.audio);
+  pipeline::RenderRequest render = renderRequest(clip);
+  render.clip.frame_count = pipeline::soundFrames(sound, clip.fps);
+  pipeline::renderTracks(sync.tracks, render, path.string());
+  return sync.tracks;
+}
+
+// A video row: trace, fit, sync and render, as phonoscope run does.
+sm::FrameTracks videoClip(const ClipRequest& clip, const audio::Audio& sound, const fs::path& path,
+                          nlohmann::json& meta) {
+  pipeline::RunRequest run;
+  run.audio = clip.audio_path.string();
+  run.video = clip.video_path.string();
+  run.sync.fps = clip.fps;
+  run.render = renderRequest(clip);
+  const pipeline::RunResult result = pipeline::runPipeline(run, path.string());
+  if (!clip.transcript.empty()) addAlignment(pipeline::alignTranscript(sound, clip.transcript), meta);
+  return result.sync.tracks;
+}
+
+}  // namespace
+
+fs::path clipPath(const fs::path& folder, const std::string& id) { return folder / (id + ".mp4"); }
+fs::path metadataPath(const fs::path& folder, const std::string& id) { return folder / (id + ".json"); }
+
+RowState rowState(const fs::path& folder, const ClipRequest& clip) {
+  const fs::path metadata = metadataPath(folder, clip.id);
+  std::error_code error;
+  if (!fs::exists(metadata, error)) return RowState::ToDo;
+  const nlohmann::json stored = nlohmann::json::parse(common::readTextFile(metadata.string(), "metadata"), nullptr, false);
+  if (!stored.is_object() || !stored.contains("request") || stored["request"] != requestJson(clip))
+    return RowState::Conflict;
+  return fs::exists(clipPath(folder, clip.id), error) ? RowState::Done : RowState::ToDo;
+}
+
+void clearRow(const fs::path& folder, const std::string& id) {
+  fs::remove(metadataPath(folder, id));  // first: the row stays undone if this stops midway
+  fs::remove(clipPath(folder, id));
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (isTemporaryOf(entry.path().filename().string(), id)) fs::remove_all(entry.path());
+}
+
+void makeClip(const ClipRequest& clip, const fs::path& folder) {
+  const audio::Audio sound = audio::readSoundTrack(clip.audio_path.string());
+  nlohmann::json meta = {{"id", clip.id},
+                         {"row", clip.row},
+                         {"clip", clipPath(folder, clip.id).filename().string()},
+                         {"request", requestJson(clip)},
+                         {"duration_s", sound.duration_s()}};
+  // The clip and its metadata are committed together: the clip first, the metadata (the
+  // sign that the row is done) right after it.
+  common::AtomicOutput video(clipPath(folder, clip.id), true);
+  const sm::FrameTracks tracks =
+      clip.video.empty() ? phoneticClip(clip, sound, video.temporary(), meta) : videoClip(clip, sound, video.temporary(), meta);
+  meta["tracks"] = nlohmann::json::parse(sm::formatFrameTracks(tracks));
+  const std::string metadata = meta.dump() + "\n";
+  common::AtomicOutput out(metadataPath(folder, clip.id), true);
+  out.write(metadata);
+  video.commit();
+  out.commit();
+}
+
+}  // namespace phonoscope::batch

@@ -1,0 +1,290 @@
+// The batch manifest: CSV or JSON lines rows checked into clip requests, and shards.
+#include "batch/batch.h"
+
+#include "common/csv.h"
+#include "common/text.h"
+#include "recognition/align.h"
+#include "render/render.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace phonoscope::batch {
+namespace {
+
+const std::vector<std::string>& columnNames() {
+  static const std::vector<std::string> names{"id",   "audio", "transcript", "video",   "view",
+                                              "size", "fps",   "silent",     "caption", "speed"};
+  return names;
+}
+
+bool isColumn(const std::string& name) {
+  const auto& names = columnNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::string columnList() {
+  std::string list;
+  for (const std::string& n : columnNames()) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+using common::trimmed;
+
+std::string lower(std::string text) {
+  for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// A row's fields by column name, before checking.
+using Fields = std::map<std::string, std::string>;
+
+struct RawRow {
+  int line = 0;
+  Fields fields;
+  std::string error;  // the row could not be read
+};
+
+std::vector<RawRow> csvRows(const std::string& text, const std::string& name) {
+  const std::vector<common::CsvRecord> records = common::csvRecords(text, name);
+  if (records.empty()) throw std::runtime_error(name + ": no header line (columns: " + columnList() + ")");
+  std::vector<std::string> header;
+  for (const std::string& h : records[0].fields) {
+    const std::string column = lower(trimmed(h));
+    if (!isColumn(column))
+      throw std::runtime_error(name + ": unknown column '" + h + "' (columns: " + columnList() + ")");
+    if (std::find(header.begin(), header.end(), column) != header.end())
+      throw std::runtime_error(name + ": column '" + column + "' given twice");
+    header.push_back(column);
+  }
+  if (std::find(header.begin(), header.end(), "audio") == header.end())
+    throw std::runtime_error(name + ": no audio column (columns: " + columnList() + ")");
+  std::vector<RawRow> rows;
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    RawRow row;
+    row.line = records[r].line;
+    const auto& fields = records[r].fields;
+    if (fields.size() != header.size())
+      row.error = std::to_string(fields.size()) + " fields, the header has " + std::to_string(header.size());
+    else
+      for (std::size_t c = 0; c < header.size(); ++c) row.fields[header[c]] = fields[c];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string jsonValueText(const nlohmann::json& value) {
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_null()) return "";
+  if (value.is_number() || value.is_boolean()) return value.dump();
+  throw std::runtime_error("a string, number, boolean or null");
+}
+
+std::vector<RawRow> jsonLinesRows(const std::string& text) {
+  std::vector<RawRow> rows;
+  std::istringstream in(text);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (trimmed(line).empty()) continue;
+    RawRow row;
+    row.line = number;
+    nlohmann::json object = nlohmann::json::parse(line, nullptr, false);
+    if (!object.is_object()) {
+      row.error = "not a JSON object";
+    } else {
+      for (const auto& [key, value] : object.items()) {
+        if (!isColumn(key)) {
+          row.error = "unknown key '" + key + "' (keys: " + columnList() + ")";
+          break;
+        }
+        try {
+          row.fields[key] = trimmed(jsonValueText(value));
+        } catch (const std::runtime_error& e) {
+          row.error = key + ": give " + std::string(e.what());
+          break;
+        }
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+bool isJsonLines(const std::string& path, const std::string& text) {
+  const std::string ext = lower(fs::path(path).extension().string());
+  if (ext == ".jsonl" || ext == ".ndjson" || ext == ".json") return true;
+  if (ext == ".csv") return false;
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  return first != std::string::npos && text[first] == '{';
+}
+
+std::string fieldOf(const Fields& fields, const std::string& column) {
+  auto it = fields.find(column);
+  return it == fields.end() ? "" : it->second;
+}
+
+double numberIn(const std::string& column, const std::string& text, double low, double high,
+                bool lowOpen, const std::string& range) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  const bool whole = !text.empty() && end == text.c_str() + text.size();
+  if (!whole || !std::isfinite(x) || x > high || x < low || (lowOpen && x == low))
+    throw std::runtime_error(column + " '" + text + "': give a number in " + range);
+  return x;
+}
+
+bool yesNo(const std::string& column, const std::string& text) {
+  const std::string t = lower(text);
+  if (t.empty() || t == "false" || t == "no" || t == "0") return false;
+  if (t == "true" || t == "yes" || t == "1") return true;
+  throw std::runtime_error(column + " '" + text + "': give true or false");
+}
+
+bool safeId(const std::string& id) {
+  return !id.empty() && id.size() <= 100 && std::all_of(id.begin(), id.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+  });
+}
+
+fs::path resolved(const fs::path& folder, const std::string& file) {
+  return fs::absolute(fs::path(file).is_absolute() ? fs::path(file) : folder / file).lexically_normal();
+}
+
+void checkFile(const fs::path& path, const std::string& written, const std::string& what) {
+  try {
+    common::requireReadableFile(path.string(), what);
+  } catch (const std::runtime_error& e) {
+    // Name the file as the manifest wrote it.
+    std::string message = e.what();
+    throw std::runtime_error(written + message.substr(path.string().size()));
+  }
+}
+
+// A transcript column names a text file (relative to the manifest) or is the text itself;
+// one word ending in .txt is taken for a file name.
+std::string transcriptText(const fs::path& folder, const std::string& value) {
+  std::error_code error;
+  const fs::path file = resolved(folder, value);
+  const bool fileName = value.find_first_of(" \t\n") == std::string::npos && lower(file.extension().string()) == ".txt";
+  if (fileName) checkFile(file, value, "transcript file");
+  if (!fs::is_regular_file(file, error)) return value;
+  return trimmed(common::readTextFile(file.string(), "transcript"));
+}
+
+void checkRenderOptions(const ClipRequest& clip) {
+  render::RenderOptions o;
+  o.view = render::parseView(clip.view);
+  glm::ivec2 size;
+  try {
+    size = render::parseSize(clip.size);
+    o.width = size.x, o.height = size.y;
+    render::validate(o);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("size: " + std::string(e.what()));
+  }
+  if (size.x % 2 || size.y % 2)
+    throw std::runtime_error("size " + clip.size + ": video needs an even width and height");
+}
+
+ClipRequest clipRequest(int number, const Fields& fields, const fs::path& folder, const ManifestOptions& options) {
+  ClipRequest clip;
+  clip.row = number;
+  clip.id = fieldOf(fields, "id");
+  if (clip.id.empty()) {
+    char text[16];
+    std::snprintf(text, sizeof text, "%04d", number);
+    clip.id = text;
+  } else if (!safeId(clip.id)) {
+    throw std::runtime_error("id '" + clip.id + "': use up to 100 letters, digits, '-' and '_'");
+  }
+  clip.audio = fieldOf(fields, "audio");
+  if (clip.audio.empty()) throw std::runtime_error("no audio");
+  clip.audio_path = resolved(folder, clip.audio);
+  checkFile(clip.audio_path, clip.audio, "audio");
+  const std::string transcript = fieldOf(fields, "transcript");
+  clip.video = fieldOf(fields, "video");
+  if (transcript.empty() && clip.video.empty()) throw std::runtime_error("give a transcript or a video");
+  if (!transcript.empty()) {
+    clip.transcript = transcriptText(folder, transcript);
+    if (recognition::transcriptWords(clip.transcript).empty())
+      throw std::runtime_error("transcript '" + transcript + "' has no words");
+  }
+  if (!clip.video.empty()) {
+    clip.video_path = resolved(folder, clip.video);
+    checkFile(clip.video_path, clip.video, "video");
+  }
+  clip.view = fieldOf(fields, "view").empty() ? options.view : fieldOf(fields, "view");
+  clip.size = fieldOf(fields, "size").empty() ? options.size : fieldOf(fields, "size");
+  checkRenderOptions(clip);
+  const std::string fps = fieldOf(fields, "fps"), speed = fieldOf(fields, "speed");
+  clip.fps = fps.empty() ? options.fps : numberIn("fps", fps, 0, 1000, true, "(0, 1000]");
+  clip.speed = speed.empty() ? 1.0 : numberIn("speed", speed, 0.05, 20, false, "0.05..20");
+  clip.silent = yesNo("silent", fieldOf(fields, "silent"));
+  clip.caption = fieldOf(fields, "caption");
+  return clip;
+}
+
+}  // namespace
+
+std::vector<ManifestRow> readManifest(const std::string& path, const ManifestOptions& options) {
+  common::requireReadableFile(path, "manifest");
+  std::string text = common::readTextFile(path, "manifest");
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  const std::vector<RawRow> raw = isJsonLines(path, text) ? jsonLinesRows(text) : csvRows(text, path);
+
+  const fs::path folder = fs::absolute(path).parent_path();
+  std::vector<ManifestRow> rows;
+  std::map<std::string, int> rowOfId;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    ManifestRow row;
+    row.number = int(i) + 1;
+    row.line = raw[i].line;
+    row.error = raw[i].error;
+    if (row.error.empty()) {
+      try {
+        row.clip = clipRequest(row.number, raw[i].fields, folder, options);
+        auto [it, fresh] = rowOfId.emplace(row.clip->id, row.number);
+        if (!fresh) {
+          row.clip.reset();
+          row.error = "id '" + it->first + "' is row " + std::to_string(it->second) + "'s too";
+        }
+      } catch (const std::runtime_error& e) {
+        row.error = e.what();
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+nlohmann::json requestJson(const ClipRequest& clip) {
+  return {{"audio", clip.audio}, {"transcript", clip.transcript}, {"video", clip.video},
+          {"view", clip.view},   {"size", clip.size},             {"fps", clip.fps},
+          {"silent", clip.silent}, {"caption", clip.caption},     {"speed", clip.speed}};
+}
+
+std::string rowLabel(const ManifestRow& row) {
+  return "row " + std::to_string(row.number) + " (line " + std::to_string(row.line) + ")";
+}
+
+Shard parseShard(const std::string& text) {
+  Shard shard;
+  char slash = 0, extra = 0;
+  std::istringstream in(text);
+  if (!(in >> shard.index >> slash >> shard.count) || slash != '/' || (in >> extra) || shard.count < 1 ||
+      shard.index < 0 || shard.index >= shard.count)
+    throw std::runtime_error("--shard " + text + ": give I/N with 0 <= I < N, e.g. 0/16");
+  return shard;
+}
+
+bool inShard(int row_number, const Shard& shard) { return (row_number - 1) % shard.count == shard.index; }
+
+}  // namespace phonoscope::batch

@@ -1,0 +1,82 @@
+// phonoscope batch: clips by the hundred from a manifest (CSV or JSON lines), each with a
+// metadata JSON for dataset builders (batch/): rows made in parallel worker processes,
+// resumable, one bad row reported and skipped, and a deterministic shard of the manifest
+// for job arrays (Slurm, GNU parallel) spread over machines.
+#include "batch/batch.h"
+#include "cli/command.h"
+#include "cli/progress.h"
+#include "render/render.h"
+
+#include <algorithm>
+#include <thread>
+
+namespace phonoscope::cli {
+namespace {
+
+struct BatchArgs {
+  std::string manifest, output, shard;
+  int jobs = 0;  // 0: one per core
+  int row = 0;   // 0: every row of the shard; else just this one, in this process
+  batch::ManifestOptions defaults;
+};
+
+batch::BatchRequest request(const BatchArgs& args) {
+  if (args.jobs < 0 || args.jobs > 1024) throw UsageError("--jobs must be in 1..1024");
+  if (args.row < 0) throw UsageError("--row must be a row number (1 is the first row after the header)");
+  if (args.row && !args.shard.empty()) throw UsageError("give --row or --shard, not both");
+  if (!(args.defaults.fps > 0 && args.defaults.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
+  batch::BatchRequest r;
+  try {
+    if (!args.shard.empty()) r.shard = batch::parseShard(args.shard);
+    render::parseView(args.defaults.view);
+    render::parseSize(args.defaults.size);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  r.manifest = args.manifest;
+  r.defaults = args.defaults;
+  r.jobs = args.jobs ? args.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+  r.force = commonOptions().force;
+  r.output = args.output;
+  return r;
+}
+
+int run(const BatchArgs& args) {
+  batch::BatchRequest r = request(args);
+  if (args.row) {
+    batch::runRow(r, args.row);
+    return 0;
+  }
+  Progress progress("batch");
+  r.progress = [&](double f) { progress.update(f); };
+  const batch::BatchTally tally = batch::runBatch(r);
+  for (const auto& [number, message] : tally.failures) std::cerr << "phonoscope: batch: " << args.manifest << ": " << message << "\n";
+  if (!tally.failures.empty() || !commonOptions().quiet)
+    std::cerr << "phonoscope: batch: " << tally.made << " made, " << tally.done << " already done, "
+              << tally.failures.size() << " failed, of " << tally.selected << " rows"
+              << (r.shard.count > 1 ? " in shard " + args.shard : "") << "\n";
+  return tally.failures.empty() ? 0 : 1;
+}
+
+Runner setup(CLI::App& app) {
+  auto args = std::make_shared<BatchArgs>();
+  app.add_option("manifest", args->manifest,
+                 "Clips to make: CSV with a header, or JSON lines (columns id, audio, transcript, video, view, "
+                 "size, fps, silent, caption, speed; paths relative to the manifest)")
+      ->required();
+  app.add_option("-o,--output", args->output, "Output folder: <id>.mp4 and <id>.json per row (made if missing)")
+      ->required();
+  app.add_option("-j,--jobs", args->jobs, "Clips made at once (default: one per core)");
+  app.add_option("--shard", args->shard, "Make only slice I of N of the rows (I/N, 0 <= I < N): rows with (row-1) % N == I");
+  app.add_option("--row", args->row, "Make only this row (1 = the first after the header), in this process");
+  app.add_option("--view", args->defaults.view, "View for rows that give none")->capture_default_str();
+  app.add_option("--size", args->defaults.size, "Size for rows that give none")->capture_default_str();
+  app.add_option("--fps", args->defaults.fps, "Frame rate for rows that give none")->capture_default_str();
+  return [args] { return run(*args); };
+}
+
+}  // namespace
+
+PHONOSCOPE_COMMAND("batch", "Clips from a manifest of many rows, in parallel, resumable, sharded", setup);
+
+}  // namespace phonoscope::cli

@@ -1,0 +1,138 @@
+// phonoscope compare: scores syncs against the actor's traced mouth (SPEC 7, compare/):
+// each tracks file is measured through the face model and compared with the reference
+// keys carried into model space: errors, correlation, lag, closures and
+// over-articulation, as a table, a JSON report, a plot of the openings and a video of the
+// actor beside each sync.
+#include "cli/command.h"
+#include "cli/output.h"
+#include "cli/progress.h"
+#include "common/text.h"
+#include "compare/plot.h"
+#include "compare/reference.h"
+#include "compare/report.h"
+#include "compare/side_by_side.h"
+#include "pipeline/pipeline.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+namespace phonoscope::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareArgs {
+  std::string reference, phonemes, transcript, audio, report, plot, video, source, view = "front";
+  std::vector<std::string> tracks, names;
+};
+
+// The phones for the closure hits: the timing file's, or the transcript aligned to the sound.
+std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::optional<audio::Audio>& sound) {
+  if (!a.phonemes.empty()) return speechmap::readPhoneFile(a.phonemes);
+  if (a.transcript.empty()) return {};
+  return pipeline::alignTranscript(*sound, common::textOrFile(a.transcript)).phones;
+}
+
+// How the report names a file: relative to the report's own folder, so that the two can
+// move together (as given when the report goes to standard output).
+std::string reportName(const CompareArgs& a, const std::string& file) {
+  if (a.report.empty() || a.report == "-") return file;
+  const fs::path folder = fs::absolute(a.report).parent_path();
+  return fs::absolute(file).lexically_proximate(folder).string();
+}
+
+std::vector<compare::Candidate> candidates(const CompareArgs& a) {
+  std::vector<compare::Candidate> out;
+  for (std::size_t k = 0; k < a.tracks.size(); ++k) {
+    speechmap::FrameTracks tracks = speechmap::readFrameTracks(a.tracks[k]);
+    const std::string name = a.names.empty() ? (tracks.method.empty() ? a.tracks[k] : tracks.method) : a.names[k];
+    out.push_back({name, reportName(a, a.tracks[k]), std::move(tracks)});
+  }
+  return out;
+}
+
+render::View checkArgs(const CompareArgs& a) {
+  if (!a.names.empty() && a.names.size() != a.tracks.size())
+    throw UsageError("--names: " + std::to_string(a.names.size()) + " names for " + std::to_string(a.tracks.size()) +
+                     " tracks files");
+  if (!a.transcript.empty() && a.audio.empty()) throw UsageError("--transcript needs --audio");
+  if (a.video.empty() != a.source.empty()) throw UsageError("--video and --source go together");
+  render::View view;
+  try {
+    view = render::parseView(a.view);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  if (view == render::View::Split) throw UsageError("--view: split does not fit a side-by-side panel");
+  return view;
+}
+
+void writeVideo(const CompareArgs& a, const compare::Comparison& c, const keys::KeySet& reference, render::View view,
+                const std::string& path) {
+  compare::SideBySideOptions options;
+  options.source = a.source;
+  options.audio = a.audio;
+  options.view = view;
+  if (view == render::View::Mouth) options.source_crop = compare::mouthCrop(reference);
+  Progress progress("side by side");
+  options.progress = [&](double f) { progress.update(f); };
+  std::vector<speechmap::FrameTracks> syncs;
+  std::vector<std::string> names;
+  for (const compare::Candidate& candidate : c.candidates) syncs.push_back(candidate.tracks), names.push_back(candidate.name);
+  compare::writeSideBySide(syncs, names, options, path);
+}
+
+int run(const CompareArgs& a) {
+  const render::View view = checkArgs(a);
+  // Existing outputs are refused before the work; all are written, then committed.
+  std::optional<Output> report, plot, video;
+  if (!a.report.empty()) report.emplace(a.report);
+  if (!a.plot.empty()) plot.emplace(a.plot);
+  if (!a.video.empty()) video.emplace(a.video);
+  if (!a.source.empty()) common::requireReadableFile(a.source, "video");
+  const face::MouthModel model(face::defaultRig());
+  const keys::KeySet referenceKeys = keys::readKeysFile(a.reference);
+  const compare::MouthSeries reference = compare::referenceSeries(referenceKeys, model, a.reference);
+  std::optional<audio::Audio> sound;
+  if (!a.audio.empty()) sound = audio::readSoundTrack(a.audio);
+  const compare::Comparison comparison = compare::compareSyncs(
+      reference, compare::bilabialFrames(phonesOf(a, sound), reference.fps), candidates(a), model);
+  std::fputs(compare::scoreTable(comparison).c_str(), stdout);
+  if (plot) {
+    std::vector<int> accents;
+    if (sound)
+      for (const auto& accent : audio::analyse(*sound, reference.fps).accents) accents.push_back(accent.frame);
+    std::vector<std::string> names;
+    for (const compare::Candidate& c : comparison.candidates) names.push_back(c.name);
+    compare::writeOpeningPlot(plot->path(), reference, comparison.series, names, accents);
+  }
+  if (video) writeVideo(a, comparison, referenceKeys, view, video->path());
+  if (report) report->write(compare::reportJson(comparison, reportName(a, a.reference)).dump(1) + "\n");
+  for (auto* out : {&report, &plot, &video})
+    if (*out) (*out)->commit();
+  return 0;
+}
+
+Runner setup(CLI::App& app) {
+  auto a = std::make_shared<CompareArgs>();
+  app.add_option("--reference", a->reference, "Traced keys of every frame (the actor's mouth)")->required();
+  app.add_option("tracks", a->tracks, "Tracks files (phonoscope sync) to score")->required();
+  app.add_option("--names", a->names, "Names of the tracks files, in order")->delimiter(',');
+  app.add_option("--phonemes", a->phonemes, "Phone timings (TSV, TextGrid, Rhubarb JSON) for closure hits");
+  app.add_option("--transcript", a->transcript, "Transcript aligned to --audio for closure hits");
+  app.add_option("--audio", a->audio, "The sound track (accents on the plot; alignment of --transcript)");
+  app.add_option("-o,--output", a->report, "JSON report ('-': standard output)");
+  app.add_option("--plot", a->plot, "PNG plot of the openings over time");
+  app.add_option("--video", a->video, "Side-by-side video: --source next to each sync rendered, with the sound");
+  app.add_option("--source", a->source, "The actor's video for --video");
+  app.add_option("--view", a->view, "View of the rendered panels (front, side, three-quarter, mouth)")
+      ->capture_default_str();
+  return [a]() { return run(*a); };
+}
+
+}  // namespace
+
+PHONOSCOPE_COMMAND("compare", "Score syncs against the traced mouth: errors, r, lag, closures, over-articulation", setup);
+
+}  // namespace phonoscope::cli

@@ -1,0 +1,137 @@
+// phonoscope pose: evaluates the face model for one pose: mouth measures as JSON, the
+// posed mesh (OBJ/PLY), and the frontal 2D mouth points as a one-key traced-keys file
+// (a synthetic key with known tensions, for testing the fit).
+#include "cli/command.h"
+#include "cli/output.h"
+#include "cli/render_options.h"
+#include "face/face_model.h"
+#include "face/measurements.h"
+#include "keys/keys.h"
+#include "fitting/model_space.h"
+#include "render/render.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+namespace phonoscope::cli {
+namespace {
+
+struct PoseArgs {
+  std::vector<std::string> sets;
+  std::string expression, rig, output, keys_out, view = "front", size = "640x480";
+  bool json = false;
+  int lip_samples = 8;
+  double pixels_per_mm = 4;
+};
+
+face::Pose parsePose(const PoseArgs& a) {
+  face::Pose pose;
+  if (!a.expression.empty()) {
+    try {
+      pose = face::expressionPose(a.expression);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("--expression: ") + e.what());
+    }
+  }
+  for (const std::string& s : a.sets) {
+    auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw UsageError("--set " + s + ": expected NAME=VALUE");
+    std::string name = s.substr(0, eq), text = s.substr(eq + 1);
+    double value;
+    try {
+      size_t used;
+      value = std::stod(text, &used);
+      if (used != text.size()) throw std::invalid_argument(text);
+    } catch (const std::exception&) {
+      throw UsageError("--set " + s + ": '" + text + "' is not a number");
+    }
+    pose[name] = value;
+  }
+  return pose;
+}
+
+nlohmann::json measuresJson(const face::MouthMeasures& m) {
+  nlohmann::json j = {{"width_mm", m.width_mm},       {"height_mm", m.height_mm},
+                      {"outer_height_mm", m.outer_height_mm}, {"area_mm2", m.area_mm2},
+                      {"protrusion_mm", m.protrusion_mm}};
+  for (const auto& [name, p] : m.points) j["points"][name] = {p.x(), p.y(), p.z()};
+  return j;
+}
+
+// The frontal projection of the mouth as a one-key keys file on a 360 x 288 image (the
+// GRID corpus frame size).
+keys::KeySet syntheticKey(const face::Rig& rig, const face::MouthMeasures& m, double ppm) {
+  face::Camera camera;
+  camera.pixels_per_mm = ppm;
+  keys::KeySet set;
+  set.fps = 25;
+  set.image_width = 360;
+  set.image_height = 288;
+  set.source = "phonoscope pose";
+  set.keys.push_back(fitting::modelMouthKey(rig, m, camera));
+  return set;
+}
+
+Runner setup(CLI::App& app) {
+  auto a = std::make_shared<PoseArgs>();
+  app.add_option("--set", a->sets, "Tension NAME=VALUE (0..1), repeatable")->type_name("NAME=VALUE");
+  app.add_option("--expression", a->expression, "Start from an expression: happy, sad, angry, surprise, fear, disgust");
+  app.add_option("--rig", a->rig, "Rig JSON file (default: the built-in rig)");
+  app.add_flag("--json", a->json, "Print the mouth measures and points as JSON");
+  app.add_option("-o,--output", a->output, "Write the posed mesh (.obj, .ply) or a rendered still (.png)");
+  app.add_option("--view", a->view, "View of a .png still: front, side, three-quarter, split, mouth");
+  app.add_option("--size", a->size, "Size of a .png still, WxH");
+  app.add_option("--keys-out", a->keys_out, "Write the frontal 2D mouth points as a one-key keys file");
+  app.add_option("--lip-samples", a->lip_samples, "Samples per lip patch side")->check(CLI::Range(2, 64));
+  app.add_option("--pixels-per-mm", a->pixels_per_mm, "Scale of the --keys-out projection")->check(CLI::PositiveNumber);
+  return [a]() {
+    face::Pose pose = parsePose(*a);
+    face::FaceModel model = face::defaultFace();
+    if (!a->rig.empty()) model.rig = face::readRig(a->rig);
+    face::MouthModel mouth(model.rig);
+    face::MouthMeasures measures;
+    try {
+      measures = face::measureMouth(mouth, pose);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("--set: ") + e.what());
+    }
+    if (!a->output.empty()) {
+      std::string ext = std::filesystem::path(a->output).extension().string();
+      if (ext != ".obj" && ext != ".ply" && ext != ".png")
+        throw UsageError("-o " + a->output + ": expected .obj, .ply or .png");
+      render::RenderOptions still;
+      if (ext == ".png") {
+        ClipArgs view;
+        view.view = a->view, view.size = a->size;
+        still = renderOptions(view);
+      }
+      face::PoseOptions options;
+      options.lip_samples = a->lip_samples;
+      face::TriangleMesh mesh = face::poseMesh(model, pose, options);
+      Output out(a->output);
+      if (ext == ".png")
+        render::renderStill(mesh, still, out.path());
+      else
+        face::writeMesh(mesh, out.path());
+      out.commit();
+    }
+    if (!a->keys_out.empty()) {
+      Output keysFile(a->keys_out);
+      keysFile.write(keys::keysJsonText(syntheticKey(model.rig, measures, a->pixels_per_mm)));
+      keysFile.commit();
+    }
+    if (a->json || (a->output.empty() && a->keys_out.empty()))
+      std::cout << measuresJson(measures).dump(1) << "\n";
+    return 0;
+  };
+}
+
+}  // namespace
+
+PHONOSCOPE_COMMAND("pose", "Evaluate the face model for one pose: measures, mesh, synthetic key", setup);
+
+}  // namespace phonoscope::cli

@@ -1,0 +1,149 @@
+// phonoscope sync: the per-frame tension tracks of the face for a sound track (SPEC 6),
+// from phoneme timings (a transcript aligned with PocketSphinx, or a timing file), from
+// muscle-fitted keys, or, with neither, from the sound's opening alone (pipeline/).
+#include "cli/command.h"
+#include "cli/output.h"
+#include "cli/progress.h"
+#include "common/text.h"
+#include "pipeline/pipeline.h"
+
+#include <cmath>
+#include <optional>
+
+namespace phonoscope::cli {
+namespace {
+
+namespace sm = speechmap;
+
+struct SyncArgs {
+  std::string audio, output;
+  std::string fit, keys, transcript, phonemes;  // at most one: the source of the keys
+  std::optional<double> fps;                     // default 25, or the fit's frame rate
+  std::string visemes, tier, sheet, phases;
+  std::string av_offset = "report";              // report | auto | a whole number of frames
+  sm::PhoneticOptions phonetic;
+  std::optional<double> raw_rate_hz;
+};
+
+void checkAvOffset(const std::string& text) {
+  if (text == "report" || text == "auto") return;
+  std::size_t used = 0;
+  try {
+    std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw UsageError("--av-offset must be 'report', 'auto' or a whole number of frames");
+}
+
+void checkArgs(const SyncArgs& args) {
+  const int sources = !args.fit.empty() + !args.keys.empty() + !args.transcript.empty() + !args.phonemes.empty();
+  if (sources > 1) throw UsageError("give one of --fit, --keys, --transcript, --phonemes");
+  if (args.fps && !(*args.fps > 0 && *args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
+  const sm::PhoneticOptions& p = args.phonetic;
+  if (!(p.articulation >= 0 && p.articulation <= 2)) throw UsageError("--articulation must be in 0..2");
+  if (!(std::fabs(p.lead_frames) <= 10)) throw UsageError("--lead must be within -10..10 frames");
+  if (p.min_closed_frames < 1 || p.min_closed_frames > 25) throw UsageError("--min-closed must be 1..25 frames");
+  checkAvOffset(args.av_offset);
+  const std::vector<std::string> outputs{args.output, args.sheet, args.phases};
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j)
+      if (!outputs[i].empty() && outputs[i] == outputs[j]) throw UsageError("two outputs name " + outputs[i]);
+}
+
+pipeline::SyncOptions syncOptions(const SyncArgs& args, const sm::VisemeTable& table) {
+  pipeline::SyncOptions o;
+  o.fps = args.fps;
+  o.phonetic = args.phonetic;
+  o.visemes = &table;
+  o.av_offset = args.av_offset == "report" ? pipeline::SyncOptions::AvOffset::Report
+                : args.av_offset == "auto" ? pipeline::SyncOptions::AvOffset::Correct
+                                           : pipeline::SyncOptions::AvOffset::Shift;
+  if (o.av_offset == pipeline::SyncOptions::AvOffset::Shift) o.av_shift_frames = std::stoi(args.av_offset);
+  o.exposure_sheet = !args.sheet.empty();
+  o.notes = [](const std::string& text) { note("sync", text); };
+  return o;
+}
+
+pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, const pipeline::SyncOptions& options) {
+  if (!args.transcript.empty()) return pipeline::syncFromTranscript(sound, common::textOrFile(args.transcript), options);
+  if (!args.phonemes.empty())
+    return pipeline::syncFromPhones(sound, sm::readPhoneFile(args.phonemes, args.tier), options, args.phonemes);
+  if (!args.keys.empty()) return pipeline::syncFromKeys(sound, keys::readKeysFile(args.keys), options, args.keys);
+  if (!args.fit.empty()) return pipeline::syncFromFit(sound, sm::readFittedKeys(args.fit), options, args.fit);
+  return pipeline::syncFromAudio(sound, options);
+}
+
+int run(const SyncArgs& args) {
+  checkArgs(args);
+  common::requireReadableFile(args.audio, "audio");
+  if (!args.phonemes.empty()) common::requireReadableFile(args.phonemes, "phoneme file");
+  if (!args.fit.empty()) common::requireReadableFile(args.fit, "fit");
+  if (!args.keys.empty()) common::requireReadableFile(args.keys, "keys");
+  const sm::VisemeTable table = args.visemes.empty() ? sm::defaultVisemeTable() : sm::readVisemeTable(args.visemes);
+  Output output(args.output);
+  std::optional<Output> sheet, phases;
+  if (!args.sheet.empty()) sheet.emplace(args.sheet);
+  if (!args.phases.empty()) phases.emplace(args.phases);
+
+  Progress progress("sync");
+  audio::ReadOptions read;
+  read.raw_rate_hz = args.raw_rate_hz.value_or(0);
+  const audio::Audio sound = args.raw_rate_hz ? audio::readAudio(args.audio, read) : audio::readSoundTrack(args.audio);
+  pipeline::SyncOptions options = syncOptions(args, table);
+  options.progress = [&progress](double f) { progress.update(0.1 + 0.85 * f); };
+  const pipeline::Sync sync = makeSync(args, sound, options);
+
+  output.write(sm::formatFrameTracks(sync.tracks));
+  if (sheet) sheet->write(sm::exposureSheetTsv(sync.sheet));
+  if (phases) {
+    sm::PhaseSet set;
+    for (const auto& [name, track] : sync.keys) set[name] = sm::phasesFromTrack(track);
+    phases->write(sm::formatPhases(set));
+  }
+  output.commit();
+  if (sheet) sheet->commit();
+  if (phases) phases->commit();
+  return 0;
+}
+
+Runner setup(CLI::App& app) {
+  auto args = std::make_shared<SyncArgs>();
+  app.add_option("audio", args->audio, "Sound track (WAV, FLAC, OGG, AIFF, ... or raw PCM)")->required();
+  app.add_option("-o,--output", args->output, "Tracks file to write (JSON, one value per frame; '-': standard output)")
+      ->required();
+  auto* fit = app.add_option("--fit", args->fit, "Muscle-fitted keys (the fit's JSON)");
+  auto* keys = app.add_option("--keys", args->keys, "Traced mouth keys, fitted here to the muscle model");
+  auto* transcript = app.add_option("--transcript", args->transcript,
+                                    "What is said: a text file, or the text itself (aligned with PocketSphinx)");
+  auto* phonemes = app.add_option("--phonemes", args->phonemes,
+                                  "Phone timings: TSV (start end phone), Praat TextGrid or Rhubarb JSON");
+  for (auto* a : {fit, keys, transcript, phonemes})
+    for (auto* b : {fit, keys, transcript, phonemes})
+      if (a != b) a->excludes(b);
+  app.add_option("--fps", args->fps, "Frame rate of the tracks (default 25, or the fit's)");
+  app.add_option("--visemes", args->visemes, "Phone -> viseme -> tension table replacing the built-in one");
+  app.add_option("--tier", args->tier, "TextGrid tier holding the phones (default: phones/phone/...)");
+  app.add_option("--lead", args->phonetic.lead_frames, "Frames by which mouth shapes lead the sound")
+      ->capture_default_str();
+  app.add_option("--min-closed", args->phonetic.min_closed_frames, "Frames a closed mouth (m b p) is held at least")
+      ->capture_default_str();
+  app.add_option("--articulation", args->phonetic.articulation, "Scale of every shape toward rest (0..2)")
+      ->capture_default_str();
+  app.add_flag("--coarticulation", args->phonetic.coarticulation,
+               "Blend shapes with Cohen & Massaro dominance functions instead of plain keys");
+  app.add_option("--av-offset", args->av_offset,
+                 "Fitted keys: 'report' the audio-visual offset, 'auto' correct it, or move keys N frames")
+      ->capture_default_str();
+  app.add_option("--sheet", args->sheet, "Also write the exposure sheet (TSV, one row per frame)");
+  app.add_option("--phases", args->phases, "Also write the keys as a parameter phase file (thesis 6.3.2)");
+  app.add_option("--raw-rate", args->raw_rate_hz, "Read AUDIO as headerless 16-bit mono PCM at this rate (Hz)");
+  return [args] { return run(*args); };
+}
+
+}  // namespace
+
+PHONOSCOPE_COMMAND("sync", "Tension tracks from a sound track and phonemes, a transcript or fitted keys", setup);
+
+}  // namespace phonoscope::cli

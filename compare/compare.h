@@ -1,0 +1,44 @@
+// Comparing syncs (SPEC 7): a candidate mouth (a sync's tracks measured through the face
+// model) against a reference (the actor's traced mouth on every frame), as the numbers a
+// researcher reports: per-frame width and opening error in % of the rest width, Pearson
+// correlation of the opening, bilabial closure hits, the best lag, and over-articulation.
+#pragma once
+
+#include "speechmap/measure.h"
+
+#include <string>
+#include <vector>
+
+namespace phonoscope::compare {
+
+using speechmap::MouthSeries;
+
+struct CompareOptions {
+  double rest_width_mm = 50;  // errors are given in % of this
+  int max_lag_frames = 5;     // the lag search runs over -max..+max
+  double closed_mm = 1.5;     // a closure is hit when the candidate's smallest opening near the
+                              // bilabial is at most this far above the actor's smallest there
+                              // (traced lips never quite meet, so the actor's closure is the mark)
+  int closure_tolerance = 1;  // frames either side of a bilabial that may hold the closure
+};
+
+struct SyncScore {
+  double width_error_pct = 0;    // mean |candidate - reference| width, % of rest width
+  double opening_error_pct = 0;  // likewise for the opening height
+  double opening_r = 0;          // Pearson r of the openings over the common frames
+  double closure_hit_rate = 0;   // share of bilabials the candidate closes about as far as the actor
+  int closures = 0;              // bilabials scored
+  int best_lag_frames = 0;       // shift of the candidate that best matches the reference
+                                 // (positive: the candidate lags behind)
+  double best_lag_r = 0;         // the correlation at that lag
+  double over_articulation = 0;  // total variation of the candidate's opening / reference's
+  int frames = 0;                // frames compared
+};
+
+// Scores `candidate` against `reference` over their common frames (the shorter length).
+// bilabial_frames: frames of /m b p/ (from the phoneme timings); empty leaves the hit rate 0.
+// Throws std::invalid_argument when the frame rates differ or there are fewer than 3 frames.
+SyncScore compareSync(const MouthSeries& candidate, const MouthSeries& reference,
+                      const std::vector<int>& bilabial_frames, const CompareOptions& options = {});
+
+}  // namespace phonoscope::compare

@@ -1,0 +1,58 @@
+// Forced alignment of a transcript to speech with PocketSphinx (Debian's 0.8+5prealpha and
+// its US English model): the known words, each phone with its start and end time. Every
+// phone is decoded as a word of its own in a grammar of the exact word sequence (optional
+// silences between), so the recogniser's segmentation gives the phone times directly.
+#pragma once
+
+#include "speechmap/phonemes.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace phonoscope::recognition {
+
+struct AlignOptions {
+  std::string model_dir = "/usr/share/pocketsphinx/model/en-us/en-us";  // 16 kHz acoustic model
+  std::string dictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
+};
+
+struct WordInterval {
+  double start_s = 0.0, end_s = 0.0;
+  std::string word;
+  bool guessed = false;  // not in the dictionary: pronounced by letter-to-sound rules
+};
+
+struct Alignment {
+  std::vector<speechmap::PhoneInterval> phones;      // ARPAbet, no stress digits, silences left out
+  std::vector<WordInterval> words;
+  std::vector<std::string> guessed_words; // distinct words whose pronunciation was guessed
+};
+
+// The words of a transcript as the dictionary spells them: lower case, punctuation
+// dropped (inner apostrophes kept), hyphenated words split, whole numbers spelt out.
+std::vector<std::string> transcriptWords(const std::string& transcript);
+
+// A pronunciation for a word the dictionary lacks, from simple English letter-to-sound
+// rules (ARPAbet phones separated by spaces). Crude, but always a pronunciation.
+std::string guessPronunciation(const std::string& word);
+
+class Aligner {
+ public:
+  // Loads the model and dictionary; throws std::runtime_error naming what is missing.
+  explicit Aligner(const AlignOptions& options = {});
+  ~Aligner();
+  Aligner(const Aligner&) = delete;
+  Aligner& operator=(const Aligner&) = delete;
+
+  // Aligns `transcript` to mono samples (-1..1) at 16 kHz; throws std::invalid_argument
+  // for another rate or an empty transcript, std::runtime_error when decoding fails.
+  Alignment align(const std::vector<float>& samples, double rate_hz,
+                  const std::string& transcript);
+
+ private:
+  struct Decoder;
+  std::unique_ptr<Decoder> decoder_;
+};
+
+}  // namespace phonoscope::recognition

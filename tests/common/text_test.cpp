@@ -1,0 +1,53 @@
+// Text in: files under a size limit, numbers parsed whole, UTF-8 checked.
+#include "common/text.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace phonoscope::common;
+
+namespace {
+
+std::string message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(Text, Utf8IsCheckedByTheStandardsRules) {
+  EXPECT_TRUE(isUtf8("plain"));
+  EXPECT_TRUE(isUtf8("caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80"));
+  EXPECT_FALSE(isUtf8("\xC3"));              // cut short
+  EXPECT_FALSE(isUtf8("\xC0\xAF"));          // overlong '/'
+  EXPECT_FALSE(isUtf8("\xED\xA0\x80"));      // a surrogate
+  EXPECT_FALSE(isUtf8("\xF4\x90\x80\x80"));  // past U+10FFFF
+  EXPECT_FALSE(isUtf8("\xFF"));
+  EXPECT_EQ(message([] { requireUtf8("a\xFF", "caption"); }), "caption: not UTF-8 text");
+}
+
+TEST(Text, NumbersAreParsedWhole) {
+  EXPECT_EQ(parseNumber("2.5", "x"), 2.5);
+  EXPECT_EQ(message([] { parseNumber("2.5s", "t.tsv:3"); }), "t.tsv:3: bad number '2.5s'");
+  EXPECT_EQ(message([] { parseNumber("1e999", "t"); }), "t: bad number '1e999'");
+  EXPECT_EQ(message([] { parseNumber("nan", "t"); }), "t: bad number 'nan'");
+  EXPECT_EQ(parseFrame("12", "x"), 12);
+  EXPECT_EQ(message([] { parseFrame("1.5", "x"); }), "x: frame '1.5' is not a whole number");
+}
+
+TEST(Text, FilesAreReadUnderALimit) {
+  const auto path = (std::filesystem::temp_directory_path() / ("phonoscope_text_" + std::to_string(::getpid()))).string();
+  std::ofstream(path) << std::string(2000, 'x');
+  EXPECT_EQ(readTextFile(path).size(), 2000u);
+  EXPECT_EQ(message([&] { readTextFile(path, "manifest", 1024); }),
+            path + ": larger than 1024 bytes (the limit for a manifest)");
+  std::filesystem::remove(path);
+  EXPECT_EQ(message([&] { readTextFile(path); }), path + ": no such file");
+  EXPECT_EQ(message([] { readTextFile("/"); }), "/: is not a file");
+}

@@ -1,0 +1,379 @@
+// `phonoscope export` as a user runs it, each format read back by a reader that shares no
+// code with the exporter: Python's json and csv modules (check_tracks.py), a Rhubarb and
+// Moho re-import (read_rhubarb.py), the Khronos glTF validator (npm gltf-validator) and a
+// GLB reader (read_glb.py). Rhubarb cues go through the speech map and come back out;
+// the glTF morph blend is compared with the face model itself.
+#include "face/face_model.h"
+#include "common/frames.h"
+#include "speechmap/speechmap.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace phonoscope {
+namespace {
+
+namespace fs = std::filesystem;
+namespace common = phonoscope::common;
+using nlohmann::json;
+
+constexpr const char* kValidatorPackage = "gltf-validator@2.0.0-dev.3.10";
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& command) {
+  Result r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
+  int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string quote(const fs::path& p) { return "'" + p.string() + "'"; }
+
+std::string readFile(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+std::string script(const char* name) {
+  return std::string(PHONOSCOPE_PYTHON3) + " " + quote(fs::path(PHONOSCOPE_EXPORT_TESTS) / name);
+}
+
+// Tracks file text: the speech map's shape, with the viseme hint when given.
+std::string tracksText(const speechmap::FrameTracks& tracks, const std::vector<std::string>& visemes = {}) {
+  json doc = json::parse(speechmap::formatFrameTracks(tracks));
+  if (!visemes.empty()) doc["visemes"] = visemes;
+  return doc.dump();
+}
+
+class ExportCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(std::string(PHONOSCOPE_PYTHON3).find("NOTFOUND"), std::string::npos) << "python3 not found";
+    dir_ = fs::temp_directory_path() /
+           ("phonoscope_export_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+  Result exportTo(const fs::path& tracks, const std::string& format, const fs::path& out,
+                  const std::string& extra = "") {
+    return run(std::string(PHONOSCOPE_CLI) + " --quiet export " + quote(tracks) + " --format " + format +
+               " -o " + quote(out) + " " + extra);
+  }
+
+  // Per-frame shapes of a Rhubarb TSV/JSON or Moho file, re-imported by read_rhubarb.py.
+  json reimport(const fs::path& file, const std::string& format, double fps, int frames) {
+    fs::path out = path(file.filename().string() + ".shapes.json");
+    Result r = run(script("read_rhubarb.py") + " " + quote(file) + " " + format + " " + std::to_string(fps) +
+                   " " + std::to_string(frames) + " " + quote(out));
+    EXPECT_EQ(r.status, 0) << format << ": " << r.output;
+    return r.status == 0 ? json::parse(readFile(out)) : json();
+  }
+
+  fs::path dir_;
+};
+
+speechmap::FrameTracks wavyTracks(double fps, int frames) {
+  speechmap::FrameTracks t{fps, frames, "phonetic", {}, {}};
+  for (const char* name : {"risorius_l", "jaw", "orbicularis_oris"})
+    for (int f = 0; f < frames; ++f)
+      t.tracks[name].push_back(0.5 + 0.5 * std::sin(0.37 * f + std::string(name).size()));
+  return t;
+}
+
+TEST_F(ExportCli, TensionTracksReadBackByPythonJsonAndCsv) {
+  speechmap::FrameTracks tracks = wavyTracks(30, 40);
+  std::vector<std::string> visemes(40, "AA");
+  visemes[7] = "F";
+  writeFile(path("plain.json"), tracksText(tracks));
+  writeFile(path("hinted.json"), tracksText(tracks, visemes));
+  // The renderer's shape, with a parameter absent from the first frame (rest there).
+  writeFile(path("frames.json"), R"({"fps":24,"frames":[{"jaw":0.25},{"jaw":0.5,"risorius_r":0.125},{"jaw":1}]})");
+  for (const char* input : {"plain.json", "hinted.json", "frames.json"})
+    for (const char* format : {"json", "tsv", "csv"}) {
+      fs::path out = path(std::string(input) + "." + format);
+      Result r = exportTo(path(input), format, out);
+      ASSERT_EQ(r.status, 0) << r.output;
+      Result check = run(script("check_tracks.py") + " " + quote(path(input)) + " " + quote(out) + " " + format);
+      EXPECT_EQ(check.status, 0) << input << " as " << format << ": " << check.output;
+    }
+  // The check itself fails on a changed value (it is not vacuous).
+  std::string csv = readFile(path("frames.json.csv"));
+  ASSERT_NE(csv.find(",0.25,"), std::string::npos) << csv;
+  csv.replace(csv.find(",0.25,"), 6, ",0.26,");
+  writeFile(path("changed.csv"), csv);
+  EXPECT_EQ(run(script("check_tracks.py") + " " + quote(path("frames.json")) + " " + quote(path("changed.csv")) +
+                " csv").status, 1);
+}
+
+// Rhubarb cues -> speech map phonetic keys -> tracks -> Rhubarb cues: at every cue's
+// centre, where the speech map keys the shape's viseme preset, the exported shape must be
+// the original one; TSV, JSON and Moho must agree frame by frame.
+struct Cue {
+  double start_s, end_s;
+  char shape;
+};
+const std::vector<Cue> kCues = {{0.00, 0.20, 'X'}, {0.20, 0.36, 'A'}, {0.36, 0.56, 'D'}, {0.56, 0.72, 'B'},
+                                {0.72, 0.92, 'F'}, {0.92, 1.12, 'C'}, {1.12, 1.28, 'G'}, {1.28, 1.48, 'E'},
+                                {1.48, 1.64, 'H'}, {1.64, 1.80, 'A'}, {1.80, 2.20, 'X'}};
+
+speechmap::FrameTracks tracksFromCues(double fps, std::vector<std::string>& visemes) {
+  json cues = json::array();
+  for (const Cue& c : kCues) cues.push_back({{"start", c.start_s}, {"end", c.end_s}, {"value", std::string(1, c.shape)}});
+  auto phones = speechmap::parseRhubarbJson(json{{"mouthCues", cues}}.dump(), "cues");
+  speechmap::PhoneticOptions options;
+  options.lead_frames = 0;  // keys on the cues' own frames
+  int frames = common::frameCount(kCues.back().end_s, fps);
+  auto keys = speechmap::phoneticTracks(phones, speechmap::defaultVisemeTable(), fps, frames, options);
+  visemes.assign(frames, "");
+  for (int f = 0; f < frames; ++f)
+    for (const Cue& c : kCues)
+      if (f / fps >= c.start_s - 1e-9 && f / fps < c.end_s - 1e-9 && c.shape != 'X')
+        visemes[f] = std::string("rhubarb:") + c.shape;
+  return speechmap::sampleTracks(keys, fps, frames, "phonetic");
+}
+
+void expectShapesAtCueCentres(const std::string& shapes, double fps, bool hinted, const std::string& what) {
+  for (const Cue& c : kCues) {
+    int centre = int(std::lround(0.5 * (c.start_s + c.end_s) * fps));
+    ASSERT_LT(centre, int(shapes.size()));
+    char expected = c.shape;
+    if (!hinted && (expected == 'G' || expected == 'H')) continue;
+    EXPECT_EQ(shapes[centre], expected) << what << ": cue at " << c.start_s << " s, frame " << centre
+                                        << ", shapes " << shapes;
+  }
+  if (!hinted) {
+    EXPECT_EQ(shapes.find_first_of("GH"), std::string::npos) << what << ": " << shapes;
+  }
+}
+
+TEST_F(ExportCli, RhubarbCuesSurviveTheRoundTripThroughTheSpeechMap) {
+  const double fps = 25;
+  std::vector<std::string> visemes;
+  speechmap::FrameTracks tracks = tracksFromCues(fps, visemes);
+  writeFile(path("hinted.json"), tracksText(tracks, visemes));
+  writeFile(path("plain.json"), tracksText(tracks));
+  for (bool hinted : {true, false}) {
+    fs::path input = path(hinted ? "hinted.json" : "plain.json");
+    std::string prefix = hinted ? "hinted" : "plain";
+    std::map<std::string, std::string> shapes;
+    for (const char* format : {"rhubarb-tsv", "rhubarb-json", "moho"}) {
+      fs::path out = path(prefix + "." + format);
+      Result r = exportTo(input, format, out, "--sound-file dialogue.wav");
+      ASSERT_EQ(r.status, 0) << r.output;
+      json back = reimport(out, format, fps, tracks.frame_count);
+      ASSERT_TRUE(back.is_object());
+      shapes[format] = back["shapes"];
+      expectShapesAtCueCentres(shapes[format], fps, hinted, prefix + " " + format);
+      if (std::string(format) == "rhubarb-json") {
+        EXPECT_EQ(back["metadata"]["soundFile"], "dialogue.wav");
+        EXPECT_NEAR(back["metadata"]["duration"].get<double>(), kCues.back().end_s, 0.005);
+      }
+    }
+    EXPECT_EQ(shapes["rhubarb-tsv"], shapes["rhubarb-json"]) << prefix;
+    EXPECT_EQ(shapes["rhubarb-tsv"], shapes["moho"]) << prefix;
+    int agree = 0;  // for the record: agreement over all frames, transitions included
+    for (int f = 0; f < tracks.frame_count; ++f)
+      for (const Cue& c : kCues)
+        if (f / fps >= c.start_s - 1e-9 && f / fps < c.end_s - 1e-9) agree += shapes["rhubarb-tsv"][f] == c.shape;
+    std::printf("%s: exported %s, %d of %d frames equal the source cues\n", prefix.c_str(),
+                shapes["rhubarb-tsv"].c_str(), agree, tracks.frame_count);
+  }
+}
+
+TEST_F(ExportCli, MohoSwitchDataAtAChosenFrameRate) {
+  std::vector<std::string> visemes;
+  speechmap::FrameTracks tracks = tracksFromCues(25, visemes);
+  writeFile(path("tracks.json"), tracksText(tracks, visemes));
+  for (double fps : {24.0, 30.0}) {
+    fs::path out = path("moho" + std::to_string(int(fps)) + ".dat");
+    Result r = exportTo(path("tracks.json"), "moho", out, "--fps " + std::to_string(fps));
+    ASSERT_EQ(r.status, 0) << r.output;
+    int frames = common::frameCount(kCues.back().end_s, fps);
+    json back = reimport(out, "moho", fps, frames);
+    ASSERT_TRUE(back.is_object());
+    expectShapesAtCueCentres(back["shapes"], fps, true, "moho at " + std::to_string(fps));
+  }
+}
+
+// The validator, installed into the build folder on first use (npm, pinned version).
+std::string validatorDir(std::string& problem) {
+  fs::path dir = PHONOSCOPE_EXPORT_TOOLS;
+  if (fs::exists(dir / "node_modules/gltf-validator/package.json")) return dir.string();
+  if (std::string(PHONOSCOPE_NPM).find("NOTFOUND") != std::string::npos) {
+    problem = "npm not found (scripts/deps.sh installs nodejs and npm)";
+    return "";
+  }
+  fs::create_directories(dir);
+  Result r = run("flock " + quote(dir / ".lock") + " " + PHONOSCOPE_NPM + " install --prefix " + quote(dir) +
+                 " --no-audit --no-fund --loglevel=error " + kValidatorPackage);
+  if (r.status != 0 || !fs::exists(dir / "node_modules/gltf-validator/package.json")) {
+    problem = "npm install " + std::string(kValidatorPackage) + " failed: " + r.output;
+    return "";
+  }
+  return dir.string();
+}
+
+double maxDistance_mm(const json& blend, const face::TriangleMesh& exact) {
+  double worst = 0;
+  for (size_t i = 0; i < exact.positions.size(); ++i) {
+    glm::vec3 d = glm::vec3(blend[i][0].get<float>(), blend[i][1].get<float>(), blend[i][2].get<float>()) -
+                  exact.positions[i];
+    worst = std::max(worst, double(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z)));
+  }
+  return worst;
+}
+
+// Validator counts from validate_gltf.js; fails the test when it could not run.
+void expectValid(const fs::path& glb, const std::string& validator) {
+  Result v = run(std::string(PHONOSCOPE_NODE) + " " + quote(fs::path(PHONOSCOPE_EXPORT_TESTS) / "validate_gltf.js") +
+                 " " + quote(validator) + " " + quote(glb));
+  ASSERT_EQ(v.status, 0) << v.output;
+  std::printf("%s: %s", glb.filename().c_str(), v.output.c_str());
+  int errors = -1, warnings = -1, infos = -1, hints = -1;
+  size_t at = v.output.find("errors ");
+  ASSERT_NE(at, std::string::npos) << v.output;
+  ASSERT_EQ(std::sscanf(v.output.c_str() + at, "errors %d warnings %d infos %d hints %d", &errors, &warnings,
+                        &infos, &hints), 4);
+  EXPECT_EQ(errors, 0) << v.output;
+  EXPECT_EQ(warnings, 0) << v.output;
+}
+
+TEST_F(ExportCli, GltfPassesTheKhronosValidatorAndItsMorphBlendFollowsTheFaceModel) {
+  std::string problem;
+  std::string validator = validatorDir(problem);
+  ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
+  ASSERT_EQ(std::string(PHONOSCOPE_NODE).find("NOTFOUND"), std::string::npos) << "node not found";
+
+  speechmap::FrameTracks tracks{24, 8, "fitted", {}, {}};
+  const std::vector<face::Pose> poses = {
+      {},
+      {{"jaw", 1.0}},
+      {{"orbicularis_oris", 1.0}},
+      {{"jaw", 0.3}, {"orbicularis_oris", 0.4}, {"risorius_l", 0.5}},
+      {{"zygomatic_major_l", 0.7}, {"zygomatic_major_r", 0.7}, {"jaw", 0.15}},
+      {{"blink", 0.5}},
+      {{"jaw", 0.5}},
+      {}};
+  for (const char* name : {"jaw", "orbicularis_oris", "risorius_l", "zygomatic_major_l", "zygomatic_major_r", "blink"})
+    for (const face::Pose& p : poses) tracks.tracks[name].push_back(p.count(name) ? p.at(name) : 0.0);
+  writeFile(path("tracks.json"), tracksText(tracks));
+  const face::FaceModel face = face::defaultFace();
+  const face::TriangleMesh rest = face::poseMesh(face, {});
+
+  // One target per parameter: exact where one parameter is at 0 or 1 (the targets
+  // themselves), within the reported figure elsewhere. Four in-betweens for the bending
+  // parameters (jaw, blink) make the half-way frames exact as well.
+  for (int inBetweens : {1, 4}) {
+    fs::path glb = path("face" + std::to_string(inBetweens) + ".glb");
+    Result r = exportTo(path("tracks.json"), "gltf", glb, "--in-betweens " + std::to_string(inBetweens));
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::printf("%s: %zu bytes for %d frames\n", glb.filename().c_str(), size_t(fs::file_size(glb)),
+                tracks.frame_count);
+    expectValid(glb, validator);
+
+    // Read back: targets, times and weights against the tracks (in the script), then the
+    // blend of each frame against the face model posed with that frame's tensions.
+    fs::path readout = path("glb" + std::to_string(inBetweens) + ".json");
+    Result g = run(script("read_glb.py") + " " + quote(glb) + " " + quote(path("tracks.json")) + " " +
+                   quote(readout) + " 0 1 2 3 4 5 6 7");
+    ASSERT_EQ(g.status, 0) << g.output;
+    json back = json::parse(readFile(readout));
+    EXPECT_EQ(back["vertices"].get<size_t>(), rest.positions.size());
+    EXPECT_EQ(back["triangles"].get<size_t>(), rest.triangles.size());
+    EXPECT_EQ(back["targets"].size(), inBetweens == 1 ? tracks.tracks.size() : tracks.tracks.size() + 2 * 3)
+        << back["targets"].dump();
+    const double reported = back["extras"]["phonoscope"]["linearisation_max_mm"].get<double>();
+    const std::set<int> exact = inBetweens == 1 ? std::set<int>{0, 1, 2, 7} : std::set<int>{0, 1, 2, 5, 6, 7};
+    double worstOther = 0;
+    for (int f = 0; f < tracks.frame_count; ++f) {
+      double d = maxDistance_mm(back["blend_mm"][std::to_string(f)], face::poseMesh(face, poses[f]));
+      std::printf("  frame %d: morph blend within %.4f mm of the face model\n", f, d);
+      if (exact.count(f)) {
+        EXPECT_LT(d, 0.005) << "frame " << f;
+      } else {
+        worstOther = std::max(worstOther, d);
+        EXPECT_LE(d, reported + 0.002) << "frame " << f;
+      }
+    }
+    EXPECT_NEAR(reported, worstOther, 0.002) << "the file's linearisation figure is the measured one";
+  }
+}
+
+TEST_F(ExportCli, BadInputGetsAOneLineErrorAndWritesNothing) {
+  writeFile(path("tracks.json"), tracksText(wavyTracks(25, 10)));
+  auto oneLine = [](const Result& r) { return std::count(r.output.begin(), r.output.end(), '\n') == 1; };
+
+  Result missing = exportTo(path("nope.json"), "csv", path("out.csv"));
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.output.find("nope.json"), std::string::npos) << missing.output;
+  EXPECT_TRUE(oneLine(missing)) << missing.output;
+
+  EXPECT_EQ(exportTo(path("tracks.json"), "fbx", path("out.fbx")).status, 2);
+  for (const char* fps : {"0", "-25", "5000", "nan", "abc"}) {
+    Result r = exportTo(path("tracks.json"), "moho", path("out.dat"), std::string("--fps ") + fps);
+    EXPECT_EQ(r.status, 2) << fps << ": " << r.output;
+  }
+  EXPECT_EQ(exportTo(path("tracks.json"), "gltf", path("out.glb"), "--in-betweens 0").status, 2);
+  EXPECT_EQ(exportTo(path("tracks.json"), "csv", path("out.csv"), "--in-betweens 2").status, 2);
+
+  writeFile(path("broken.json"), "{\"fps\": 25, \"frames\": [");
+  Result broken = exportTo(path("broken.json"), "tsv", path("out.tsv"));
+  EXPECT_EQ(broken.status, 1);
+  EXPECT_NE(broken.output.find("broken.json"), std::string::npos) << broken.output;
+  EXPECT_TRUE(oneLine(broken)) << broken.output;
+
+  writeFile(path("odd.json"), R"({"fps":25,"frames":[{"jaw":0.2,"nose_wiggle":0.5}]})");
+  for (const char* format : {"rhubarb-tsv", "gltf"}) {
+    Result odd = exportTo(path("odd.json"), format, path("odd.out"));
+    EXPECT_EQ(odd.status, 1) << format;
+    EXPECT_NE(odd.output.find("nose_wiggle"), std::string::npos) << odd.output;
+    EXPECT_TRUE(oneLine(odd)) << odd.output;
+  }
+
+  // Nothing written by the failures above, no temporaries left.
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name == "tracks.json" || name == "broken.json" || name == "odd.json") << name;
+  }
+
+  writeFile(path("kept.tsv"), "mine\n");
+  Result exists = exportTo(path("tracks.json"), "tsv", path("kept.tsv"));
+  EXPECT_EQ(exists.status, 1);
+  EXPECT_NE(exists.output.find("--force"), std::string::npos) << exists.output;
+  EXPECT_EQ(readFile(path("kept.tsv")), "mine\n");
+  Result forced = run(std::string(PHONOSCOPE_CLI) + " --quiet --force export " + quote(path("tracks.json")) +
+                      " --format tsv -o " + quote(path("kept.tsv")));
+  EXPECT_EQ(forced.status, 0) << forced.output;
+  EXPECT_EQ(readFile(path("kept.tsv")).rfind("frame\ttime_s\tjaw", 0), 0u);
+  EXPECT_EQ(exportTo(path("tracks.json"), "csv", path("no/such/folder/out.csv")).status, 1);
+}
+
+}  // namespace
+}  // namespace phonoscope

@@ -1,6 +1,0 @@
-# Tests of tracing mouth keys from video (fitting/trace.h) and of `phonoscope trace`.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
-phonoscope_test(fitting_trace_tests
-  SOURCES stabilise_test.cpp select_test.cpp grid_test.cpp bad_video_test.cpp cli_test.cpp
-  LIBS phonoscope_fitting ${OpenCV_LIBS})
-add_dependencies(fitting_trace_tests phonoscope)

@@ -1,1 +1,0 @@
-phonoscope_test(speechmap_compare_tests SOURCES compare_test.cpp LIBS phonoscope_speechmap)

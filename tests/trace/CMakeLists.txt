@@ -1,0 +1,6 @@
+# Tests of tracing mouth keys from video (trace/trace.h) and of `phonoscope trace`.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+phonoscope_test(trace_tests
+  SOURCES stabilise_test.cpp select_test.cpp grid_test.cpp bad_video_test.cpp cli_test.cpp
+  LIBS phonoscope_trace phonoscope_fitting ${OpenCV_LIBS})
+add_dependencies(trace_tests phonoscope)

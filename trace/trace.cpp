@@ -1,0 +1,347 @@
+// Tracing the face through a video: detection, landmark fitting, tracking, loss checks.
+#include "trace/trace.h"
+
+#include <dlib/image_processing.h>
+#include <dlib/image_processing/frontal_face_detector.h>
+#include <dlib/opencv.h>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <future>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace phonoscope::trace {
+
+struct LandmarkModel::Impl {
+  dlib::frontal_face_detector detector;
+  dlib::shape_predictor predictor;
+};
+
+LandmarkModel::LandmarkModel(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(path))
+    throw std::runtime_error(path + ": landmark model not found (Debian's libdlib-data provides " +
+                             std::string(kDefaultLandmarkModel) + ")");
+  if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": landmark model is not a file");
+  // The detector's model is decoded (a fifth of a second) while the predictor's is read.
+  std::future<dlib::frontal_face_detector> detector =
+      std::async(std::launch::async, [] { return dlib::get_frontal_face_detector(); });
+  try {
+    dlib::deserialize(path) >> impl_->predictor;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not a dlib shape predictor model (" +
+                             std::string(e.what()).substr(0, 120) + ")");
+  }
+  if (impl_->predictor.num_parts() != 68)
+    throw std::runtime_error(path + ": the model has " + std::to_string(impl_->predictor.num_parts()) +
+                             " points, tracing needs dlib's 68-point layout");
+  impl_->detector = detector.get();
+}
+
+LandmarkModel::~LandmarkModel() = default;
+
+namespace {
+
+using Points68 = std::array<Eigen::Vector2d, 68>;
+
+// dlib point i of a face is point kMirror68[i] of its mirror image.
+constexpr std::array<int, 68> kMirror68 = {
+    16, 15, 14, 13, 12, 11, 10, 9,  8,  7,  6,  5,  4,  3,  2,  1,  0,   // jaw line
+    26, 25, 24, 23, 22, 21, 20, 19, 18, 17,                              // brows
+    27, 28, 29, 30, 35, 34, 33, 32, 31,                                  // nose
+    45, 44, 43, 42, 47, 46, 39, 38, 37, 36, 41, 40,                      // eyes
+    54, 53, 52, 51, 50, 49, 48, 59, 58, 57, 56, 55,                      // outer lip
+    64, 63, 62, 61, 60, 67, 66, 65};                                     // inner lip
+
+// Where the face is, from the points that do not move with speech (nose, eyes 27-47):
+// their centroid and RMS spread. Mouth and jaw movement leave it unchanged.
+struct Anchor {
+  Eigen::Vector2d centre{0, 0};
+  double scale = 0;
+};
+
+Anchor anchorOf(const Points68& p) {
+  Anchor a;
+  for (int i = 27; i <= 47; ++i) a.centre += p[i];
+  a.centre /= 21.0;
+  for (int i = 27; i <= 47; ++i) a.scale += (p[i] - a.centre).squaredNorm();
+  a.scale = std::sqrt(a.scale / 21.0);
+  return a;
+}
+
+struct Box {
+  Eigen::Vector2d centre{0, 0};
+  double width = 0, height = 0;
+};
+
+double overlap(const Box& a, const Box& b) {  // intersection over union
+  double ix = std::max(0.0, std::min(a.centre.x() + a.width / 2, b.centre.x() + b.width / 2) -
+                                std::max(a.centre.x() - a.width / 2, b.centre.x() - b.width / 2));
+  double iy = std::max(0.0, std::min(a.centre.y() + a.height / 2, b.centre.y() + b.height / 2) -
+                                std::max(a.centre.y() - a.height / 2, b.centre.y() - b.height / 2));
+  double inter = ix * iy;
+  return inter / (a.width * a.height + b.width * b.height - inter);
+}
+
+Box boxOf(const dlib::rectangle& r, double scale) {
+  return {{(r.left() + r.right()) / 2.0 / scale, (r.top() + r.bottom()) / 2.0 / scale},
+          r.width() / scale, r.height() / scale};
+}
+
+// Follows one face from frame to frame. The predictor's face box rides on the last
+// frame's anchor (nose and eyes), which is steady, so the points do not inherit the
+// detector's box jitter; its place relative to the anchor is learnt from the detector
+// and follows the detector's boxes slowly (box_follow per frame). The detector runs every
+// frame on a small crop around the face to confirm it is still there, and on the whole
+// frame only when it is not (the first frame, or tracking lost).
+class FaceTracker {
+ public:
+  FaceTracker(const LandmarkModel& model, const TraceOptions& options)
+      : predictor_(model.impl().predictor), detector_(model.impl().detector), options_(options) {}
+
+  TracedFrame track(const cv::Mat& grey, int frame) {
+    TracedFrame out;
+    out.frame = frame;
+    std::optional<Box> seen;
+    if (anchor_) seen = detectNear(grey, boxFromAnchor(*anchor_));
+    if (seen) {
+      learnBox(*seen, *anchor_, options_.box_follow);
+    } else {
+      anchor_.reset();
+      seen = detect(grey);
+      if (!seen) return out;
+      out.detected = true;
+    }
+    Box box = anchor_ ? boxFromAnchor(*anchor_) : *seen;
+    out.points = predict(grey, box);
+    out.found = true;
+    bool fresh = !anchor_;
+    anchor_ = anchorOf(out.points);
+    if (fresh) learnBox(*seen, *anchor_, 1.0);
+    return out;
+  }
+
+ private:
+  Box boxFromAnchor(const Anchor& a) const {
+    return {a.centre + box_offset_ * a.scale, box_size_.x() * a.scale, box_size_.y() * a.scale};
+  }
+
+  // Moves the box's place relative to the anchor the fraction `rate` toward `box`.
+  void learnBox(const Box& box, const Anchor& a, double rate) {
+    box_offset_ += rate * ((box.centre - a.centre) / a.scale - box_offset_);
+    box_size_ += rate * (Eigen::Vector2d(box.width, box.height) / a.scale - box_size_);
+  }
+
+  // The largest face on the whole frame (scaled down for speed), if any.
+  std::optional<Box> detect(const cv::Mat& grey) {
+    double scale = std::min(1.0, double(options_.detect_max_width) / grey.cols);
+    cv::Mat small = grey;
+    if (scale < 1) cv::resize(grey, small, cv::Size(), scale, scale, cv::INTER_AREA);
+    std::vector<dlib::rectangle> faces = detector_(dlib::cv_image<unsigned char>(small));
+    std::optional<Box> best;
+    for (const dlib::rectangle& r : faces) {
+      Box b = boxOf(r, scale);
+      if (b.width >= options_.min_face_px && (!best || b.width > best->width)) best = b;
+    }
+    return best;
+  }
+
+  // The face near a box: a detection on a crop around it, scaled so the face is about
+  // 100 px wide (the detector's window is 80). Cheap; none when the face is gone.
+  std::optional<Box> detectNear(const cv::Mat& grey, const Box& last) {
+    double scale = 100.0 / last.width;
+    cv::Rect2d area(last.centre.x() - 0.8 * last.width, last.centre.y() - 0.8 * last.height, 1.6 * last.width,
+                    1.6 * last.height);
+    cv::Rect crop = cv::Rect(area) & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (crop.width < last.width / 2 || crop.height < last.height / 2) return std::nullopt;
+    cv::Mat patch;
+    cv::resize(grey(crop), patch, cv::Size(), scale, scale, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    std::optional<Box> best;
+    double best_overlap = 0.3;
+    for (const dlib::rectangle& r : detector_(dlib::cv_image<unsigned char>(patch))) {
+      Box b = boxOf(r, scale);
+      b.centre += Eigen::Vector2d(crop.x, crop.y);
+      if (double o = overlap(b, last); o > best_overlap) best_overlap = o, best = b;
+    }
+    return best;
+  }
+
+  // The 68 points in the box: the mean of the predictions on the face crop and on its
+  // mirror image, each with the box nudged a little (options.predict_samples in all).
+  // Averaging cancels much of the predictor's sensitivity to the exact box, which is what
+  // makes its inner-lip points jitter. The crop is enlarged predict_upscale times
+  // (bilinear), so dlib's integer points are 1/upscale of a pixel apart.
+  Points68 predict(const cv::Mat& grey, const Box& box) const {
+    double u = std::max(1, options_.predict_upscale);
+    cv::Rect2d area(box.centre.x() - 0.8 * box.width, box.centre.y() - 0.8 * box.height,
+                    1.6 * box.width, 1.6 * box.height);
+    cv::Rect crop = cv::Rect(area) & cv::Rect(0, 0, grey.cols, grey.rows);
+    cv::Mat patch, mirrored;
+    cv::resize(grey(crop), patch, cv::Size(), u, u, cv::INTER_LINEAR);
+    cv::flip(patch, mirrored, 1);
+    // OpenCV's resize maps pixel centres: big = (small + 0.5) * u - 0.5.
+    auto toPatch = [&](double x, double origin) { return (x - origin + 0.5) * u - 0.5; };
+    auto fromPatch = [&](double x, double origin) { return (x + 0.5) / u - 0.5 + origin; };
+    static const std::array<std::array<double, 3>, 6> nudges = {{  // dx, dy (box widths), scale
+        {0, 0, 1}, {0.03, 0.02, 1.03}, {-0.03, -0.02, 0.97}, {0.03, -0.02, 0.97}, {-0.03, 0.02, 1.03}, {0, 0, 1.05}}};
+    const int samples = std::clamp(options_.predict_samples, 1, 2 * int(nudges.size()));
+    // Samples [first, last) summed; the second half runs on another core when there is one.
+    auto predictSamples = [&](int first, int last) {
+      Points68 sum;
+      sum.fill(Eigen::Vector2d::Zero());
+      for (int s = first; s < last; ++s) {
+        bool mirror = s % 2 == 1;
+        const auto& [dx, dy, k] = nudges[s / 2];
+        double cx = toPatch(box.centre.x() + dx * box.width, crop.x);
+        double cy = toPatch(box.centre.y() + dy * box.height, crop.y);
+        double hw = k * box.width * u / 2, hh = k * box.height * u / 2;
+        if (mirror) cx = patch.cols - 1 - cx;
+        dlib::rectangle rect(std::lround(cx - hw), std::lround(cy - hh), std::lround(cx + hw), std::lround(cy + hh));
+        dlib::full_object_detection shape = predictor_(dlib::cv_image<unsigned char>(mirror ? mirrored : patch), rect);
+        for (int i = 0; i < 68; ++i) {
+          double x = shape.part(i).x(), y = shape.part(i).y();
+          if (mirror) x = patch.cols - 1 - x;
+          sum[mirror ? kMirror68[i] : i] += Eigen::Vector2d(fromPatch(x, crop.x), fromPatch(y, crop.y));
+        }
+      }
+      return sum;
+    };
+    const int half = std::thread::hardware_concurrency() > 1 ? samples / 2 : 0;
+    std::future<Points68> second = std::async(half > 0 ? std::launch::async : std::launch::deferred,
+                                              predictSamples, half, samples);
+    Points68 sum = predictSamples(0, half);
+    Points68 rest = second.get();
+    for (int i = 0; i < 68; ++i) sum[i] += rest[i];
+    for (Eigen::Vector2d& p : sum) p /= samples;
+    return sum;
+  }
+
+  const dlib::shape_predictor& predictor_;
+  dlib::frontal_face_detector detector_;  // a copy: detection uses scratch memory
+  TraceOptions options_;
+  std::optional<Anchor> anchor_;          // the last frame's, while tracking
+  Eigen::Vector2d box_offset_{0, 0}, box_size_{0, 0};  // the box relative to the anchor
+};
+
+void requireVideoFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(path)) throw std::runtime_error(path + ": video not found");
+  if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": video is not a file");
+  if (fs::file_size(path) == 0) throw std::runtime_error(path + ": empty file (zero-length video)");
+}
+
+}  // namespace
+
+namespace {
+
+cv::VideoCapture openVideo(const std::string& path) {
+  requireVideoFile(path);
+  cv::VideoCapture video(path, cv::CAP_FFMPEG);
+  if (!video.isOpened()) throw std::runtime_error(path + ": cannot be read as video (corrupt or unsupported)");
+  return video;
+}
+
+double frameRate(cv::VideoCapture& video, const std::string& path) {
+  const double fps = video.get(cv::CAP_PROP_FPS);
+  if (!std::isfinite(fps) || fps <= 0) throw std::runtime_error(path + ": video has no frame rate");
+  return fps;
+}
+
+}  // namespace
+
+double videoFrameRate(const std::string& path) {
+  cv::VideoCapture video = openVideo(path);
+  return frameRate(video, path);
+}
+
+Trace traceVideo(const std::string& path, const LandmarkModel& model, const TraceOptions& options,
+                 const std::function<void(double)>& progress) {
+  cv::VideoCapture video = openVideo(path);
+  Trace trace;
+  trace.source = path;
+  trace.fps = frameRate(video, path);
+  double expected_frames = video.get(cv::CAP_PROP_FRAME_COUNT);
+  FaceTracker tracker(model, options);
+  cv::Mat frame, grey;
+  while (video.read(frame)) {
+    if (frame.empty()) break;
+    if (trace.frames.empty()) {
+      trace.image_width = frame.cols;
+      trace.image_height = frame.rows;
+    }
+    if (frame.channels() == 1) grey = frame;
+    else cv::cvtColor(frame, grey, frame.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    trace.frames.push_back(tracker.track(grey, int(trace.frames.size())));
+    if (progress && expected_frames > 0) progress(std::min(1.0, trace.frames.size() / expected_frames));
+  }
+  if (trace.frames.empty()) throw std::runtime_error(path + ": video has no frames (corrupt or empty)");
+  if (framesWithoutFace(trace).size() == trace.frames.size())
+    throw std::runtime_error(path + ": no face found on any of its " + std::to_string(trace.frames.size()) +
+                             " frames");
+  if (options.stabilise) stabilise(trace.frames, options.stabiliser);
+  return trace;
+}
+
+std::vector<int> framesWithoutFace(const Trace& trace) {
+  std::vector<int> out;
+  for (const TracedFrame& f : trace.frames)
+    if (!f.found) out.push_back(f.frame);
+  return out;
+}
+
+std::vector<int> allFaceFrames(const Trace& trace) {
+  std::vector<int> out;
+  for (const TracedFrame& f : trace.frames)
+    if (f.found) out.push_back(f.frame);
+  return out;
+}
+
+std::string frameRanges(const std::vector<int>& frames) {
+  std::ostringstream out;
+  for (size_t i = 0; i < frames.size();) {
+    size_t j = i;
+    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
+    out << (i ? ", " : "") << frames[i];
+    if (j > i) out << "-" << frames[j];
+    i = j + 1;
+  }
+  return out.str();
+}
+
+namespace {
+
+keys::MouthKey keyOf(const TracedFrame& f, double fps) {
+  std::map<int, Eigen::Vector2d> points;
+  for (int i = 0; i < 68; ++i) points[i] = f.points[i];
+  return keys::keyFromDlib68(f.frame, f.frame / fps, points);
+}
+
+}  // namespace
+
+std::vector<double> innerOpenings(const Trace& trace) {
+  std::vector<double> out;
+  for (const TracedFrame& f : trace.frames)
+    out.push_back(f.found ? keys::innerOpening(keyOf(f, trace.fps)).value() : std::numeric_limits<double>::quiet_NaN());
+  return out;
+}
+
+keys::KeySet keysFromTrace(const Trace& trace, const std::vector<int>& frames) {
+  keys::KeySet set;
+  set.fps = trace.fps;
+  set.image_width = trace.image_width;
+  set.image_height = trace.image_height;
+  set.units = "px";
+  set.source = trace.source;
+  for (int n : frames)
+    if (n >= 0 && n < int(trace.frames.size()) && trace.frames[n].found)
+      set.keys.push_back(keyOf(trace.frames[n], trace.fps));
+  return set;
+}
+
+}  // namespace phonoscope::trace
