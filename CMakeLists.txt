@@ -32,6 +32,7 @@ endfunction()
 add_subdirectory(common)       # files, processes, CSV, text, statistics, frames
 add_subdirectory(audio)        # sound track -> accents, pauses, voicing, opening
 add_subdirectory(face)         # the face model: muscles, jaw, Bezier lips, head
+add_subdirectory(image)        # RGB images, PNG, text, lines
 add_subdirectory(keys)         # traced mouth keys: the format and its importers
 add_subdirectory(trace)        # video of the actor -> keys (dlib)
 add_subdirectory(fitting)      # keys -> muscle tensions (Ceres)

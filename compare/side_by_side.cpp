@@ -4,12 +4,10 @@
 #include "common/frames.h"
 #include "face/face_model.h"
 
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include "image/video.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 namespace phonoscope::compare {
@@ -17,89 +15,84 @@ namespace {
 
 int even(double x) { return std::max(2, 2 * int(std::lround(x / 2))); }
 
-// The source video's frames at the clip's times, read forward once, scaled to the panel.
+// A crop of `box` within a frame of `info`, as whole pixels; throws when it misses the frame.
+image::Crop cropOf(const PixelBox& box, const image::VideoInfo& info, const std::string& path) {
+  const int x0 = std::max(0, int(std::lround(box.x))), y0 = std::max(0, int(std::lround(box.y)));
+  const int x1 = std::min(info.width, int(std::lround(box.x + box.width)));
+  const int y1 = std::min(info.height, int(std::lround(box.y + box.height)));
+  if (x1 - x0 < 2 || y1 - y0 < 2) throw std::runtime_error(path + ": the crop is outside the frame");
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// The source video's frames at the clip's times, read forward once, cropped and scaled to
+// the panel by ffmpeg.
 class SourceFrames {
  public:
-  SourceFrames(const std::string& path, int height, const std::optional<PixelBox>& crop)
-      : path_(path), video_(path) {
-    if (!video_.isOpened()) throw std::runtime_error(path + ": not a video OpenCV reads");
-    fps_ = video_.get(cv::CAP_PROP_FPS);
-    if (!(fps_ > 0)) throw std::runtime_error(path + ": the video has no frame rate");
-    const double w = video_.get(cv::CAP_PROP_FRAME_WIDTH), h = video_.get(cv::CAP_PROP_FRAME_HEIGHT);
-    if (!(w > 0 && h > 0)) throw std::runtime_error(path + ": the video has no frame size");
-    const PixelBox box = crop.value_or(PixelBox{0, 0, w, h});
-    crop_ = cv::Rect(cv::Rect2d(box.x, box.y, box.width, box.height)) & cv::Rect(0, 0, int(w), int(h));
-    if (crop_.width < 2 || crop_.height < 2) throw std::runtime_error(path + ": the crop is outside the frame");
-    size_ = {even(height * double(crop_.width) / crop_.height), height};
+  SourceFrames(const std::string& path, int height, const std::optional<PixelBox>& crop) {
+    const image::VideoInfo info = image::probeVideo(path);
+    const image::Crop area = cropOf(crop.value_or(PixelBox{0, 0, double(info.width), double(info.height)}), info, path);
+    image::VideoFormat format;
+    if (crop) format.crop = area;
+    format.width = even(height * double(area.width) / area.height), format.height = height;
+    video_ = std::make_unique<image::VideoReader>(path, format);
+    path_ = path;
   }
-  cv::Size size() const { return size_; }
+  int width() const { return video_->width(); }
+  int height() const { return video_->height(); }
 
   // The frame showing at time_s (the last one once the video has ended).
-  render::Image at(double time_s) {
-    const int wanted = int(std::floor(time_s * fps_ + 1e-6));
-    while (index_ < wanted || last_.empty()) {
-      cv::Mat frame;
-      if (!video_.read(frame)) break;
-      last_ = frame;
+  const image::Image& at(double time_s) {
+    const int wanted = int(std::floor(time_s * video_->info().fps + 1e-6));
+    while (index_ < wanted || index_ < 0) {
+      if (!video_->next(next_)) break;
+      std::swap(last_, next_);
       ++index_;
     }
-    if (last_.empty()) throw std::runtime_error(path_ + ": the video has no frames");
-    cv::Mat scaled, rgb;
-    cv::resize(last_(crop_), scaled, size_, 0, 0, size_.width > crop_.width ? cv::INTER_CUBIC : cv::INTER_AREA);
-    cv::cvtColor(scaled, rgb, cv::COLOR_BGR2RGB);
-    render::Image image;
-    image.width = size_.width, image.height = size_.height;
-    image.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
-    return image;
+    if (index_ < 0) throw std::runtime_error(path_ + ": the video has no frames");
+    return last_;
   }
 
  private:
   std::string path_;
-  cv::VideoCapture video_;
-  double fps_ = 0;
-  cv::Rect crop_;
-  cv::Size size_;
-  cv::Mat last_;
+  std::unique_ptr<image::VideoReader> video_;
+  image::Image last_, next_;
   int index_ = -1;  // the frame in last_
 };
 
-}  // namespace
+// Panels of equal height next to each other, each labelled at its top left.
+class PanelRow {
+ public:
+  PanelRow(const std::vector<std::string>& labels, int height) {
+    const int size = std::max(11, int(std::lround(height / 600.0 * 30)));
+    for (const std::string& l : labels) labels_.emplace_back(l, size, 2);
+  }
 
-render::Image sideBySide(const std::vector<render::Image>& panels, const std::vector<std::string>& labels) {
-  if (panels.empty()) throw std::invalid_argument("side by side: no panels");
-  render::Image out;
-  out.height = panels.front().height;
-  for (const render::Image& p : panels) {
-    if (p.height != out.height) throw std::invalid_argument("side by side: panels of different heights");
-    out.width += p.width;
-  }
-  out.rgb.resize(std::size_t(out.width) * out.height * 3);
-  int left = 0;
-  for (const render::Image& p : panels) {
-    for (int y = 0; y < p.height; ++y) std::memcpy(out.pixel(left, y), p.pixel(0, y), std::size_t(p.width) * 3);
-    left += p.width;
-  }
-  cv::Mat mat(out.height, out.width, CV_8UC3, out.rgb.data());
-  const double scale = std::max(0.4, out.height / 600.0);
-  left = 0;
-  for (std::size_t k = 0; k < panels.size(); ++k) {
-    if (k < labels.size() && !labels[k].empty()) {
-      const cv::Point origin(left + 8, int(34 * scale));
-      cv::putText(mat, labels[k], origin, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(20, 20, 20), 4, cv::LINE_AA);
-      cv::putText(mat, labels[k], origin, cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  image::Image compose(const std::vector<image::Image>& panels) const {
+    int width = 0;
+    for (const image::Image& p : panels) width += p.width;
+    image::Image out(width, panels.front().height);
+    int left = 0;
+    for (std::size_t k = 0; k < panels.size(); ++k) {
+      image::paste(out, panels[k], left, 0);
+      if (k < labels_.size()) image::drawText(out, labels_[k], left + 6, 6, {255, 255, 255});
+      left += panels[k].width;
     }
-    left += panels[k].width;
+    return out;
   }
-  return out;
-}
+
+ private:
+  std::vector<image::TextLine> labels_;
+};
+
+}  // namespace
 
 void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std::vector<std::string>& names,
                      const SideBySideOptions& options, const std::string& path) {
   if (syncs.empty()) throw std::invalid_argument("side by side: no syncs");
   SourceFrames source(options.source, options.panel_height, options.source_crop);
   render::RenderOptions panel;
-  panel.width = source.size().width;
-  panel.height = source.size().height;
+  panel.width = source.width();
+  panel.height = source.height();
   panel.view = options.view;
   render::Renderer renderer(panel);
   const face::FaceModel model = face::defaultFace();
@@ -114,6 +107,7 @@ void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std
   clip.progress = options.progress;
   std::vector<std::string> labels = {"actor"};
   labels.insert(labels.end(), names.begin(), names.end());
+  const PanelRow row(labels, panel.height);
   render::writeImageClip(
       [&](int frame) {
         std::vector<render::Image> panels = {source.at(frame / clip.fps)};
@@ -122,7 +116,7 @@ void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std
           renderer.submit(face::poseMesh(model, speechmap::snapshot(sync, frame)));
         }
         while (renderer.pending() > 0) panels.push_back(renderer.collect());
-        return sideBySide(panels, labels);
+        return row.compose(panels);
       },
       clip, path);
 }

@@ -13,7 +13,7 @@
 namespace phonoscope::compare {
 
 struct SideBySideOptions {
-  std::string source;                  // the actor's video (any format OpenCV reads)
+  std::string source;                  // the actor's video (any format ffmpeg reads)
   std::string audio;                   // sound to mux; empty: the source's own
   render::View view = render::View::Front;
   int panel_height = 360;              // pixels; each panel is as wide as the source's aspect
@@ -21,10 +21,6 @@ struct SideBySideOptions {
                                         // e.g. the actor's mouth for the mouth view)
   std::function<void(double)> progress;
 };
-
-// Panels of equal height next to each other, each labelled at its top left. Throws
-// std::invalid_argument when there are none or the heights differ.
-render::Image sideBySide(const std::vector<render::Image>& panels, const std::vector<std::string>& labels);
 
 // Writes `path` (a video file, or a folder of PNGs ending in '/'): the source, then one
 // panel per tracks file, labelled with `names`. The tracks' frame rate is the clip's; the

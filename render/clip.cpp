@@ -78,7 +78,8 @@ struct Job {
 // Writes jobs on its own thread, in order; a bounded queue keeps memory flat.
 class FrameWriter {
  public:
-  FrameWriter(const ClipOptions& options, const std::string& path) : options_(options), path_(path) {
+  FrameWriter(const ClipOptions& options, const std::string& path)
+      : options_(options), path_(path), caption_(options.caption, options.render.width, options.render.height) {
     if (options.format == ClipFormat::Video) {
       common::ChildOptions child;
       child.pipe_input = true;
@@ -139,7 +140,7 @@ class FrameWriter {
           queue_.pop_front();
           space_.notify_one();
         }
-        drawCaption(job.image, options_.caption);
+        caption_.draw(job.image);
         for (int k = 0; k < job.repeat; ++k) write(job.image, k > 0);
       }
     } catch (...) {
@@ -162,7 +163,7 @@ class FrameWriter {
       if (again)
         fs::copy_file(lastFile_, file);
       else
-        writePng(image, file.string());
+        image::writePng(image, file.string());
       lastFile_ = file;
     }
     ++written_;
@@ -170,6 +171,7 @@ class FrameWriter {
 
   const ClipOptions& options_;
   std::string path_;
+  const image::Caption caption_;
   std::unique_ptr<common::ChildProcess> ffmpeg_;
   std::thread thread_;
   std::mutex mutex_;

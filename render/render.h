@@ -1,13 +1,15 @@
 // Rendering the face for animators and lip-reading teachers: shaded frames drawn offscreen
 // with OpenGL 3.3 core (EGL on Mesa's surfaceless platform, llvmpipe when there is no GPU;
 // OSMesa as the fallback), with no window and no display. Stills go to PNG; clips go
-// through the ffmpeg program (H.264 with the sound as AAC) or to numbered PNG frames.
+// through the ffmpeg program (H.264 with the sound as AAC) or to numbered PNG frames, a
+// caption burned in when asked.
 // Coordinates are the face frame of face/mesh.h (mm, mouth centre at the origin, +x the
 // face's left, +y up, +z toward a frontal camera).
 #pragma once
 
 #include "face/mesh.h"
 #include "face/pose.h"
+#include "image/image.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -53,13 +55,8 @@ glm::vec3 parseColour(const std::string& text);
 // background outside 0..1).
 void validate(const RenderOptions& options);
 
-// 8-bit RGB, rows top to bottom.
-struct Image {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;
-  const std::uint8_t* pixel(int x, int y) const { return &rgb[(std::size_t(y) * width + x) * 3]; }
-  std::uint8_t* pixel(int x, int y) { return &rgb[(std::size_t(y) * width + x) * 3]; }
-};
+// Frames are 8-bit RGB images (image/image.h).
+using image::Image;
 
 // One camera of a view: a viewport of the image (pixels, top-left origin) and the
 // world-to-clip transform. The split view has two (front left, side right).
@@ -102,13 +99,6 @@ class Renderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// PNG files through OpenCV; errors throw "path: problem".
-void writePng(const Image& image, const std::string& path);
-Image readPng(const std::string& path);
-
-// Burns `text` in at the bottom centre: white with a dark outline, sized to the image.
-void drawCaption(Image& image, const std::string& text);
 
 // Renders one still (with an optional caption) to a PNG file.
 void renderStill(const face::TriangleMesh& mesh, const RenderOptions& options,

@@ -2,20 +2,25 @@
 // and its frame number written, so the animator can spot bad keys at a glance.
 #include "trace/trace.h"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
+#include "image/video.h"
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
 
 namespace phonoscope::trace {
 
 namespace {
 
-const cv::Scalar kOuter(80, 220, 80), kInner(60, 60, 255), kOther(255, 200, 0), kText(255, 255, 255);
+const image::Rgb kOuter{80, 220, 80}, kInner{255, 60, 60}, kOther{0, 200, 255}, kText{255, 255, 255};
+const image::Rgb kBackground{40, 40, 40};
+
+// Where a frame's pixel lands in a cell: p_cell = (p - origin) * zoom.
+struct CellView {
+  Eigen::Vector2d origin;
+  double zoom;
+  Eigen::Vector2d toCell(const Eigen::Vector2d& p) const { return (p - origin) * zoom; }
+};
 
 // The mouth points of a key in drawing order: a closed outer loop, a closed inner loop.
 std::vector<Eigen::Vector2d> loop(const keys::MouthKey& key, const char* prefix, int count) {
@@ -44,36 +49,39 @@ double halfSpan(const keys::KeySet& keys) {
   return std::max(10.0, 1.1 * widths[widths.size() / 2]);
 }
 
-void drawLoop(cv::Mat& cell, const std::vector<Eigen::Vector2d>& points, const cv::Matx23d& to_cell,
-              const cv::Scalar& colour) {
-  std::vector<cv::Point> poly;
+void drawLoop(image::Image& cell, const std::vector<Eigen::Vector2d>& points, const CellView& view,
+              const image::Rgb& colour) {
+  if (points.size() > 1)  // a closed loop
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Eigen::Vector2d a = view.toCell(points[k]), b = view.toCell(points[(k + 1) % points.size()]);
+      image::drawLine(cell, a.x(), a.y(), b.x(), b.y(), colour);
+    }
   for (const Eigen::Vector2d& p : points) {
-    cv::Vec3d q(p.x(), p.y(), 1.0);
-    cv::Vec2d c = to_cell * q;
-    poly.emplace_back(int(std::lround(c[0] * 4)), int(std::lround(c[1] * 4)));  // 2 bits of sub-pixel
+    const Eigen::Vector2d c = view.toCell(p);
+    image::drawDot(cell, c.x(), c.y(), 2, colour);
   }
-  if (poly.size() > 1) cv::polylines(cell, poly, true, colour, 1, cv::LINE_AA, 2);
-  for (const cv::Point& q : poly) cv::circle(cell, q, 2 * 4, colour, cv::FILLED, cv::LINE_AA, 2);
 }
 
-cv::Mat drawCell(const cv::Mat& frame, const keys::MouthKey& key, double half, int width, int height) {
-  cv::Mat cell(height, width, CV_8UC3, cv::Scalar(40, 40, 40));
-  if (!key.points.empty()) {
-    Eigen::Vector2d centre = mouthCentre(key);
-    double zoom = width / (2 * half);
-    cv::Matx23d to_cell(zoom, 0, width / 2.0 - zoom * centre.x(), 0, zoom, height / 2.0 - zoom * centre.y());
-    cv::warpAffine(frame, cell, to_cell, cell.size(), cv::INTER_CUBIC, cv::BORDER_CONSTANT, cv::Scalar(40, 40, 40));
-    drawLoop(cell, loop(key, "outer_", 12), to_cell, kOuter);
-    drawLoop(cell, loop(key, "inner_", 8), to_cell, kInner);
-    for (const auto& [name, p] : key.points)
-      if (name.rfind("outer_", 0) != 0 && name.rfind("inner_", 0) != 0 && !keys::pointAliases().count(name))
-        drawLoop(cell, {p}, to_cell, kOther);
-  } else {
-    cv::putText(cell, "measures only", {6, height / 2}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kText, 1, cv::LINE_AA);
+void label(image::Image& cell, const std::string& text, int x, int y, int size) {
+  image::drawText(cell, image::TextLine(text, size, 2), x, y, kText);
+}
+
+image::Image drawCell(const image::Image& frame, const keys::MouthKey& key, double half, int width, int height) {
+  if (key.points.empty()) {
+    image::Image cell(width, height, kBackground);
+    label(cell, "measures only", 6, height / 2 - 8, 12);
+    label(cell, std::to_string(key.frame), 4, 2, 14);
+    return cell;
   }
-  std::string label = std::to_string(key.frame);
-  cv::putText(cell, label, {5, 16}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::putText(cell, label, {5, 16}, cv::FONT_HERSHEY_SIMPLEX, 0.5, kText, 1, cv::LINE_AA);
+  const double zoom = width / (2 * half);
+  const CellView view{mouthCentre(key) - Eigen::Vector2d(width / 2.0, height / 2.0) / zoom, zoom};
+  image::Image cell = image::resampled(frame, width, height, view.origin.x(), view.origin.y(), 1 / zoom, kBackground);
+  drawLoop(cell, loop(key, "outer_", 12), view, kOuter);
+  drawLoop(cell, loop(key, "inner_", 8), view, kInner);
+  for (const auto& [name, p] : key.points)
+    if (name.rfind("outer_", 0) != 0 && name.rfind("inner_", 0) != 0 && !keys::pointAliases().count(name))
+      drawLoop(cell, {p}, view, kOther);
+  label(cell, std::to_string(key.frame), 4, 2, 14);
   return cell;
 }
 
@@ -84,32 +92,27 @@ void writeReviewSheet(const std::string& video, const keys::KeySet& keys, const 
   if (keys.keys.empty()) throw std::runtime_error(png_path + ": no keys to review");
   if (options.columns < 1 || options.cell_width < 16)
     throw std::invalid_argument("review sheet needs at least 1 column of 16 px");
-  if (!std::filesystem::is_regular_file(video)) throw std::runtime_error(video + ": video not found");
-  cv::VideoCapture capture(video, cv::CAP_FFMPEG);
-  if (!capture.isOpened()) throw std::runtime_error(video + ": cannot be read as video (corrupt or unsupported)");
+  image::VideoReader capture(video);
 
   const int columns = std::min<int>(options.columns, int(keys.keys.size()));
   const int rows = int((keys.keys.size() + columns - 1) / columns);
   const int w = options.cell_width, h = options.cell_width * 3 / 4, gap = 2;
-  cv::Mat sheet(rows * (h + gap) + gap, columns * (w + gap) + gap, CV_8UC3, cv::Scalar(0, 0, 0));
+  image::Image sheet(columns * (w + gap) + gap, rows * (h + gap) + gap);
   const double half = halfSpan(keys);
-  cv::Mat frame;
+  image::Image frame;
   int n = -1;
-  for (size_t i = 0; i < keys.keys.size(); ++i) {
+  for (std::size_t i = 0; i < keys.keys.size(); ++i) {
     const keys::MouthKey& key = keys.keys[i];
     while (n < key.frame) {
-      if (!capture.read(frame))
-        throw std::runtime_error(video + ": has no frame " + std::to_string(key.frame) + " (key " +
-                                 std::to_string(i) + "; the video has " + std::to_string(n + 1) + " frames)");
+      if (!capture.next(frame))
+        throw std::runtime_error(video + ": has no frame " + std::to_string(key.frame) + " (key " + std::to_string(i) +
+                                 "; the video has " + std::to_string(n + 1) + " frames)");
       ++n;
     }
-    if (frame.channels() == 1) cv::cvtColor(frame, frame, cv::COLOR_GRAY2BGR);
-    if (frame.channels() == 4) cv::cvtColor(frame, frame, cv::COLOR_BGRA2BGR);
-    cv::Mat cell = drawCell(frame, key, half, w, h);
-    int r = int(i) / columns, c = int(i) % columns;
-    cell.copyTo(sheet(cv::Rect(gap + c * (w + gap), gap + r * (h + gap), w, h)));
+    const int r = int(i) / columns, c = int(i) % columns;
+    image::paste(sheet, drawCell(frame, key, half, w, h), gap + c * (w + gap), gap + r * (h + gap));
   }
-  if (!cv::imwrite(png_path, sheet)) throw std::runtime_error(png_path + ": cannot write the review sheet");
+  image::writePng(sheet, png_path);
 }
 
 }  // namespace phonoscope::trace

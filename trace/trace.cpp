@@ -1,11 +1,12 @@
 // Tracing the face through a video: detection, landmark fitting, tracking, loss checks.
 #include "trace/trace.h"
 
+#include "image/video.h"
+
 #include <dlib/image_processing.h>
 #include <dlib/image_processing/frontal_face_detector.h>
 #include <dlib/opencv.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -238,45 +239,26 @@ void requireVideoFile(const std::string& path) {
 
 }  // namespace
 
-namespace {
-
-cv::VideoCapture openVideo(const std::string& path) {
-  requireVideoFile(path);
-  cv::VideoCapture video(path, cv::CAP_FFMPEG);
-  if (!video.isOpened()) throw std::runtime_error(path + ": cannot be read as video (corrupt or unsupported)");
-  return video;
-}
-
-double frameRate(cv::VideoCapture& video, const std::string& path) {
-  const double fps = video.get(cv::CAP_PROP_FPS);
-  if (!std::isfinite(fps) || fps <= 0) throw std::runtime_error(path + ": video has no frame rate");
-  return fps;
-}
-
-}  // namespace
-
 double videoFrameRate(const std::string& path) {
-  cv::VideoCapture video = openVideo(path);
-  return frameRate(video, path);
+  requireVideoFile(path);
+  return image::probeVideo(path).fps;
 }
 
 Trace traceVideo(const std::string& path, const LandmarkModel& model, const TraceOptions& options,
                  const std::function<void(double)>& progress) {
-  cv::VideoCapture video = openVideo(path);
+  requireVideoFile(path);
+  image::VideoReader video(path);
   Trace trace;
   trace.source = path;
-  trace.fps = frameRate(video, path);
-  double expected_frames = video.get(cv::CAP_PROP_FRAME_COUNT);
+  trace.fps = video.info().fps;
+  trace.image_width = video.width(), trace.image_height = video.height();
+  const double expected_frames = video.info().frame_count;
   FaceTracker tracker(model, options);
-  cv::Mat frame, grey;
-  while (video.read(frame)) {
-    if (frame.empty()) break;
-    if (trace.frames.empty()) {
-      trace.image_width = frame.cols;
-      trace.image_height = frame.rows;
-    }
-    if (frame.channels() == 1) grey = frame;
-    else cv::cvtColor(frame, grey, frame.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+  std::vector<std::uint8_t> rgb;
+  cv::Mat grey;
+  while (video.next(rgb)) {
+    // Grey as OpenCV weighs it (0.299 R + 0.587 G + 0.114 B), the tracker's input.
+    cv::cvtColor(cv::Mat(video.height(), video.width(), CV_8UC3, rgb.data()), grey, cv::COLOR_RGB2GRAY);
     trace.frames.push_back(tracker.track(grey, int(trace.frames.size())));
     if (progress && expected_frames > 0) progress(std::min(1.0, trace.frames.size() / expected_frames));
   }

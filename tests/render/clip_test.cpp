@@ -11,6 +11,7 @@
 
 using namespace phonoscope;
 using namespace phonoscope::render;
+using phonoscope::image::readPng;
 namespace fs = std::filesystem;
 
 namespace {
@@ -169,7 +170,7 @@ TEST(Clip, CaptionIsBurnedIntoEveryFrame) {
   for (const char* name : {"000000.png", "000001.png"}) {
     Image a = readPng((plain / name).string()), b = readPng((captioned / name).string());
     Image expected = a;
-    drawCaption(expected, "pa ba ma");
+    phonoscope::image::Caption("pa ba ma", a.width, a.height).draw(expected);
     EXPECT_EQ(b.rgb, expected.rgb);
     EXPECT_NE(a.rgb, b.rgb);
   }

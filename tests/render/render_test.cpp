@@ -263,28 +263,6 @@ TEST(Renderer, RejectsBadOptionsAndMeshes) {
   EXPECT_THROW(renderer.render(broken), std::runtime_error);
 }
 
-TEST(Images, PngRoundTripAndCaption) {
-  std::string path = test::tempPath("roundtrip.png");
-  Image im = Renderer(small()).render(test::sphere({0, 55, 0}, 60, 24, Material::Skin));
-  writePng(im, path);
-  Image back = readPng(path);
-  ASSERT_EQ(back.width, im.width);
-  EXPECT_EQ(back.rgb, im.rgb);  // PNG is lossless
-  Image captioned = im;
-  drawCaption(captioned, "ma pa ba");
-  // The caption sits in the bottom fifth and changes it; the rest is untouched.
-  int changedBottom = 0;
-  for (int y = 0; y < im.height; ++y)
-    for (int x = 0; x < im.width; ++x)
-      if (!std::equal(im.pixel(x, y), im.pixel(x, y) + 3, captioned.pixel(x, y))) {
-        ASSERT_GT(y, im.height * 4 / 5);
-        ++changedBottom;
-      }
-  EXPECT_GT(changedBottom, 50);
-  EXPECT_THROW(writePng(im, "/nonexistent-folder/x.png"), std::runtime_error);
-  EXPECT_THROW(readPng("/nonexistent-folder/x.png"), std::runtime_error);
-}
-
 TEST(Options, TextFormsParseAndBadOnesNameTheText) {
   EXPECT_EQ(parseSize("640x480"), glm::ivec2(640, 480));
   EXPECT_THROW(parseSize("0x480"), std::runtime_error);

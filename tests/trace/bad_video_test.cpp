@@ -49,7 +49,7 @@ TEST(BadVideo, MissingEmptyAndCorruptFiles) {
   EXPECT_EQ(traceError(empty.string()), empty.string() + ": empty file (zero-length video)");
   std::string e = traceError(corrupt.string());
   EXPECT_EQ(e.rfind(corrupt.string() + ": ", 0), 0u) << e;
-  EXPECT_TRUE(e.find("cannot be read as video") != std::string::npos || e.find("has no frames") != std::string::npos) << e;
+  EXPECT_TRUE(e.find("not a video ffmpeg reads") != std::string::npos || e.find("has no frames") != std::string::npos) << e;
   fs::remove(empty);
   fs::remove(corrupt);
 }

@@ -1,0 +1,9 @@
+# image: the 8-bit RGB image, PNG files (libpng), text (FreeType, DejaVu Sans), lines,
+# dots and resampled regions: what frames, stills, plots and contact sheets are made of.
+# Video files decoded to frames (image/video.h, the ffmpeg program). Public headers:
+# image/image.h, image/video.h. Uses: common, libpng, FreeType, nlohmann-json.
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+phonoscope_library(image)
+target_link_libraries(phonoscope_image PUBLIC phonoscope_common PRIVATE PNG::PNG Freetype::Freetype
+  nlohmann_json::nlohmann_json)
