@@ -20,12 +20,33 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Static libraries go into modules (shared objects) too: position-independent code.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(PHONOSCOPE_MODULE_OUTPUT_DIR "${CMAKE_BINARY_DIR}/modules")
+
 # phonoscope_library(NAME): the library of a stage folder, from every .cpp in it; the
 # project root is its include root (headers are named "stage/header.h").
 function(phonoscope_library name)
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
   add_library(phonoscope_${name} STATIC ${_sources})
   target_include_directories(phonoscope_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+endfunction()
+
+# phonoscope_module(NAME LIBS ...): the stage's module (common/module.h), from every .cpp
+# in its module/ folder, as modules/phonoscope-NAME.so: self-contained (the static
+# libraries it uses linked in, their symbols kept private), exporting only its entry.
+add_custom_target(phonoscope_modules)
+function(phonoscope_module name)
+  cmake_parse_arguments(M "" "" "LIBS" ${ARGN})
+  file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/module/*.cpp")
+  add_library(phonoscope_${name}_module MODULE ${_sources})
+  target_include_directories(phonoscope_${name}_module PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(phonoscope_${name}_module PRIVATE ${M_LIBS})
+  target_link_options(phonoscope_${name}_module PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--no-undefined)
+  set_target_properties(phonoscope_${name}_module PROPERTIES PREFIX "" OUTPUT_NAME "phonoscope-${name}"
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY "${PHONOSCOPE_MODULE_OUTPUT_DIR}")
+  add_dependencies(phonoscope_modules phonoscope_${name}_module)
 endfunction()
 
 # The libraries in the order the data flows through them (SPEC 1; README "Architecture").

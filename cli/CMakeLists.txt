@@ -7,3 +7,4 @@ target_include_directories(phonoscope PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(phonoscope PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json
   phonoscope_pipeline phonoscope_batch phonoscope_exporters)
 set_target_properties(phonoscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(phonoscope phonoscope_modules)

@@ -1,6 +1,7 @@
 # recognition: phone timings from the sound: a transcript force-aligned with PocketSphinx
-# (Debian's US English model). Public header: recognition/align.h. Uses: speechmap (the
-# phone timing type), PocketSphinx.
+# (Debian's US English model). Public header: recognition/align.h; internal:
+# recognition/detail/; the module: recognition/module/. Uses: speechmap (the phone timing
+# type), PocketSphinx (in the module).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx)
 # Debian's pocketsphinx.pc names /usr/include/sphinxbase, which does not exist: keep the
@@ -12,5 +13,7 @@ foreach(_dir ${POCKETSPHINX_INCLUDE_DIRS})
   endif()
 endforeach()
 phonoscope_library(recognition)
-target_include_directories(phonoscope_recognition PRIVATE ${_sphinx_includes})
-target_link_libraries(phonoscope_recognition PUBLIC phonoscope_speechmap PRIVATE ${POCKETSPHINX_LINK_LIBRARIES})
+target_link_libraries(phonoscope_recognition PUBLIC phonoscope_speechmap)
+# PocketSphinx, loaded by the commands that align (recognition/detail/aligner_module.h).
+phonoscope_module(recognition LIBS phonoscope_recognition ${POCKETSPHINX_LINK_LIBRARIES})
+target_include_directories(phonoscope_recognition_module PRIVATE ${_sphinx_includes})

@@ -12,6 +12,10 @@
 
 namespace phonoscope::recognition {
 
+namespace detail {
+struct Decoder;
+}
+
 struct AlignOptions {
   std::string model_dir = "/usr/share/pocketsphinx/model/en-us/en-us";  // 16 kHz acoustic model
   std::string dictionary = "/usr/share/pocketsphinx/model/en-us/cmudict-en-us.dict";
@@ -51,8 +55,7 @@ class Aligner {
                   const std::string& transcript);
 
  private:
-  struct Decoder;
-  std::unique_ptr<Decoder> decoder_;
+  detail::Decoder* decoder_;  // the recogniser module's
 };
 
 }  // namespace phonoscope::recognition

@@ -13,6 +13,7 @@ packages=(
   ffmpeg
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us pocketsphinx-testdata
   espeak-ng libespeak-ng-dev
+  libpng-dev libfreetype-dev fonts-dejavu-core
   nodejs $(command -v npm >/dev/null || echo npm)  # export tests: Khronos glTF validator (npm)
 )
 

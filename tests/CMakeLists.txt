@@ -11,6 +11,7 @@ function(phonoscope_test name)
     PHONOSCOPE_SHARED_DIR="${PHONOSCOPE_SHARED_DIR}"
     PHONOSCOPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PHONOSCOPE_CLI="$<TARGET_FILE:phonoscope>")
+  add_dependencies(${name} phonoscope_modules)  # the stages load their modules at run time
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 

@@ -23,6 +23,10 @@ namespace phonoscope::trace {
 inline constexpr const char* kDefaultLandmarkModel =
     "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
 
+namespace detail {
+struct Landmarks;  // the tracker module's (trace/detail/tracker_module.h)
+}
+
 // The face detector and the 68-point shape predictor. Loading takes about a second:
 // load once per process and share. Throws "path: problem" for a missing or bad model.
 class LandmarkModel {
@@ -31,11 +35,10 @@ class LandmarkModel {
   ~LandmarkModel();
   LandmarkModel(const LandmarkModel&) = delete;
   LandmarkModel& operator=(const LandmarkModel&) = delete;
-  struct Impl;
-  const Impl& impl() const { return *impl_; }
+  const detail::Landmarks& landmarks() const { return *impl_; }
 
  private:
-  std::unique_ptr<Impl> impl_;
+  detail::Landmarks* impl_;
 };
 
 // Edge-preserving temporal smoothing (a bilateral filter in time): each point becomes the

@@ -1,4 +1,9 @@
-#include "recognition/align.h"
+// The recogniser's module (common/module.h): forced alignment with PocketSphinx. Every
+// phone is decoded as a word of its own in a grammar of the exact word sequence (optional
+// silences between), so the recogniser's segmentation gives the phone times directly.
+#include "recognition/detail/aligner_module.h"
+
+#include "common/module.h"
 
 #include <pocketsphinx.h>
 #include <sphinxbase/err.h>
@@ -9,104 +14,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
-namespace phonoscope::recognition {
+namespace phonoscope::recognition::detail {
+
+struct Decoder;
 
 namespace {
-
-// ---- transcript words ----
-
-const char* const kOnes[] = {"zero", "one", "two", "three", "four", "five", "six", "seven",
-                             "eight", "nine", "ten", "eleven", "twelve", "thirteen", "fourteen",
-                             "fifteen", "sixteen", "seventeen", "eighteen", "nineteen"};
-const char* const kTens[] = {"", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy",
-                             "eighty", "ninety"};
-
-void spellNumber(long n, std::vector<std::string>& out) {
-  if (n < 20) {
-    out.push_back(kOnes[n]);
-    return;
-  }
-  if (n < 100) {
-    out.push_back(kTens[n / 10]);
-    if (n % 10) out.push_back(kOnes[n % 10]);
-    return;
-  }
-  const std::pair<long, const char*> scales[] = {
-      {1000000000L, "billion"}, {1000000L, "million"}, {1000L, "thousand"}, {100L, "hundred"}};
-  for (const auto& [scale, name] : scales) {
-    if (n < scale) continue;
-    spellNumber(n / scale, out);
-    out.push_back(name);
-    if (n % scale) spellNumber(n % scale, out);
-    return;
-  }
-}
-
-void addToken(const std::string& token, std::vector<std::string>& out) {
-  std::string word;
-  for (std::size_t i = 0; i < token.size(); ++i) {
-    const unsigned char c = token[i];
-    const bool innerApostrophe = c == '\'' && !word.empty() && i + 1 < token.size() &&
-                                 std::isalpha(static_cast<unsigned char>(token[i + 1]));
-    if (std::isalnum(c) || innerApostrophe) word += char(std::tolower(c));
-  }
-  if (word.empty()) return;
-  const bool number = std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isdigit(c); });
-  if (number && word.size() <= 12) spellNumber(std::stol(word), out);
-  else if (number) for (char d : word) out.push_back(kOnes[d - '0']);
-  else out.push_back(word);
-}
-
-// ---- letter-to-sound rules for words the dictionary lacks ----
-
-bool isVowelLetter(char c) { return std::string("aeiouy").find(c) != std::string::npos; }
-
-struct Rule {
-  const char* letters;
-  const char* phones;
-};
-
-// Longest spellings first; c and g soften before e, i, y; a final e is silent.
-const Rule kRules[] = {
-    {"tion", "SH AH N"}, {"sion", "ZH AH N"}, {"ough", "AO"}, {"eigh", "EY"}, {"tch", "CH"},
-    {"igh", "AY"}, {"sch", "S K"}, {"dge", "JH"}, {"ph", "F"}, {"sh", "SH"}, {"ch", "CH"},
-    {"th", "TH"}, {"wh", "W"}, {"ck", "K"}, {"ng", "NG"}, {"qu", "K W"}, {"kn", "N"},
-    {"wr", "R"}, {"gh", ""}, {"ee", "IY"}, {"ea", "IY"}, {"oo", "UW"}, {"ou", "AW"},
-    {"ow", "OW"}, {"oi", "OY"}, {"oy", "OY"}, {"ai", "EY"}, {"ay", "EY"}, {"au", "AO"},
-    {"aw", "AO"}, {"ie", "IY"}, {"ei", "EY"}, {"ey", "IY"}, {"er", "ER"}, {"ir", "ER"},
-    {"ur", "ER"}, {"ar", "AA R"}, {"or", "AO R"}, {"a", "AE"}, {"b", "B"}, {"d", "D"},
-    {"e", "EH"}, {"f", "F"}, {"h", "HH"}, {"i", "IH"}, {"j", "JH"}, {"k", "K"}, {"l", "L"},
-    {"m", "M"}, {"n", "N"}, {"o", "AA"}, {"p", "P"}, {"q", "K"}, {"r", "R"}, {"s", "S"},
-    {"t", "T"}, {"u", "AH"}, {"v", "V"}, {"w", "W"}, {"x", "K S"}, {"z", "Z"},
-};
-
-std::string letterPhones(const std::string& w, std::size_t& i) {
-  const char c = w[i];
-  const char next = i + 1 < w.size() ? w[i + 1] : '\0';
-  const bool soft = next == 'e' || next == 'i' || next == 'y';
-  if (c == 'c') return ++i, soft ? "S" : "K";
-  if (c == 'g') return ++i, soft ? "JH" : "G";
-  if (c == 'y') {
-    ++i;
-    return i == 1 ? "Y" : (i == w.size() ? "IY" : "IH");
-  }
-  if (c == 'e' && i + 1 == w.size() && w.size() > 2) return ++i, "";
-  if (i + 1 < w.size() && c == next && !isVowelLetter(c)) ++i;  // doubled consonant
-  for (const Rule& r : kRules) {
-    const std::size_t n = std::char_traits<char>::length(r.letters);
-    if (w.compare(i, n, r.letters) == 0) {
-      i += n;
-      return r.phones;
-    }
-  }
-  ++i;  // a letter without a sound (an apostrophe, a digit)
-  return "";
-}
-
-// ---- PocketSphinx ----
 
 // The phone words: each ARPAbet phone is also a dictionary word "ph_<phone>".
 std::string phoneWord(const std::string& phone) {
@@ -127,36 +43,10 @@ struct Token {
   double start_s, end_s;
 };
 
+
 }  // namespace
 
-std::vector<std::string> transcriptWords(const std::string& transcript) {
-  std::vector<std::string> words;
-  std::string token;
-  for (char c : transcript + " ") {
-    if (std::isspace(static_cast<unsigned char>(c)) || c == '-') {
-      addToken(token, words);
-      token.clear();
-    } else {
-      token += c;
-    }
-  }
-  return words;
-}
-
-std::string guessPronunciation(const std::string& word) {
-  std::string letters;
-  for (char c : word)
-    if (std::isalpha(static_cast<unsigned char>(c)))
-      letters += char(std::tolower(static_cast<unsigned char>(c)));
-  std::string phones;
-  for (std::size_t i = 0; i < letters.size();) {
-    const std::string p = letterPhones(letters, i);
-    if (!p.empty()) phones += (phones.empty() ? "" : " ") + p;
-  }
-  return phones.empty() ? "AH" : phones;
-}
-
-struct Aligner::Decoder {
+struct Decoder {
   cmd_ln_t* config = nullptr;
   ps_decoder_t* ps = nullptr;
   std::vector<std::string> phoneSet;
@@ -193,7 +83,10 @@ struct Aligner::Decoder {
   }
 };
 
-Aligner::Aligner(const AlignOptions& options) : decoder_(std::make_unique<Decoder>()) {
+namespace {
+
+Decoder* openDecoder(const AlignOptions& options) {
+  auto decoder_ = std::make_unique<Decoder>();
   namespace fs = std::filesystem;
   if (!fs::is_directory(options.model_dir))
     throw std::runtime_error(options.model_dir +
@@ -216,11 +109,10 @@ Aligner::Aligner(const AlignOptions& options) : decoder_(std::make_unique<Decode
   // k / frate (7.8 ms for the en-us model), not at k / frate.
   const double window_s = cmd_ln_float32_r(decoder_->config, "-wlen");
   decoder_->frame_shift_s = std::max(0.0, window_s / 2 - 0.5 / decoder_->frame_rate);
+  return decoder_.release();
 }
 
-Aligner::~Aligner() = default;
-
-namespace {
+void closeDecoder(Decoder* decoder) { delete decoder; }
 
 struct WordPlan {
   std::string word;
@@ -286,14 +178,11 @@ std::vector<int> chosenVariants(const std::vector<WordPlan>& plan, const std::ve
   return chosen;
 }
 
-}  // namespace
-
-Alignment Aligner::align(const std::vector<float>& samples, double rate_hz,
-                         const std::string& transcript) {
+Alignment align(Decoder* decoder, const std::vector<float>& samples, double rate_hz, const std::string& transcript) {
   if (std::fabs(rate_hz - 16000.0) > 0.5)
     throw std::invalid_argument("the aligner needs 16 kHz audio (got " +
                                 std::to_string(int(rate_hz)) + " Hz): resample first");
-  Decoder& d = *decoder_;
+  Decoder& d = *decoder;
   Alignment result;
   std::vector<WordPlan> plan;
   for (const std::string& word : transcriptWords(transcript)) {
@@ -349,4 +238,9 @@ Alignment Aligner::align(const std::vector<float>& samples, double rate_hz,
   return result;
 }
 
-}  // namespace phonoscope::recognition
+const AlignerModule kModule{openDecoder, closeDecoder, align};
+
+}  // namespace
+}  // namespace phonoscope::recognition::detail
+
+PHONOSCOPE_MODULE(recognition, phonoscope::recognition::detail::kModule)

@@ -1,5 +1,8 @@
-// Tracing the face through a video: detection, landmark fitting, tracking, loss checks.
-#include "trace/trace.h"
+// The tracker's module (common/module.h): dlib's face detector and 68-point shape
+// predictor following one face through a video, frame by frame.
+#include "trace/detail/tracker_module.h"
+
+#include "common/module.h"
 
 #include "image/video.h"
 
@@ -17,14 +20,17 @@
 #include <stdexcept>
 #include <thread>
 
-namespace phonoscope::trace {
+namespace phonoscope::trace::detail {
 
-struct LandmarkModel::Impl {
+struct Landmarks {
   dlib::frontal_face_detector detector;
   dlib::shape_predictor predictor;
 };
 
-LandmarkModel::LandmarkModel(const std::string& path) : impl_(std::make_unique<Impl>()) {
+namespace {
+
+Landmarks* loadLandmarks(const std::string& path) {
+  auto impl_ = std::make_unique<Landmarks>();
   namespace fs = std::filesystem;
   if (!fs::exists(path))
     throw std::runtime_error(path + ": landmark model not found (Debian's libdlib-data provides " +
@@ -43,11 +49,10 @@ LandmarkModel::LandmarkModel(const std::string& path) : impl_(std::make_unique<I
     throw std::runtime_error(path + ": the model has " + std::to_string(impl_->predictor.num_parts()) +
                              " points, tracing needs dlib's 68-point layout");
   impl_->detector = detector.get();
+  return impl_.release();
 }
 
-LandmarkModel::~LandmarkModel() = default;
-
-namespace {
+void freeLandmarks(Landmarks* landmarks) { delete landmarks; }
 
 using Points68 = std::array<Eigen::Vector2d, 68>;
 
@@ -103,8 +108,8 @@ Box boxOf(const dlib::rectangle& r, double scale) {
 // frame only when it is not (the first frame, or tracking lost).
 class FaceTracker {
  public:
-  FaceTracker(const LandmarkModel& model, const TraceOptions& options)
-      : predictor_(model.impl().predictor), detector_(model.impl().detector), options_(options) {}
+  FaceTracker(const Landmarks& model, const TraceOptions& options)
+      : predictor_(model.predictor), detector_(model.detector), options_(options) {}
 
   TracedFrame track(const cv::Mat& grey, int frame) {
     TracedFrame out;
@@ -230,23 +235,8 @@ class FaceTracker {
   Eigen::Vector2d box_offset_{0, 0}, box_size_{0, 0};  // the box relative to the anchor
 };
 
-void requireVideoFile(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (!fs::exists(path)) throw std::runtime_error(path + ": video not found");
-  if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": video is not a file");
-  if (fs::file_size(path) == 0) throw std::runtime_error(path + ": empty file (zero-length video)");
-}
-
-}  // namespace
-
-double videoFrameRate(const std::string& path) {
-  requireVideoFile(path);
-  return image::probeVideo(path).fps;
-}
-
-Trace traceVideo(const std::string& path, const LandmarkModel& model, const TraceOptions& options,
-                 const std::function<void(double)>& progress) {
-  requireVideoFile(path);
+Trace traceFrames(const std::string& path, const Landmarks& model, const TraceOptions& options,
+                  const std::function<void(double)>& progress) {
   image::VideoReader video(path);
   Trace trace;
   trace.source = path;
@@ -270,60 +260,9 @@ Trace traceVideo(const std::string& path, const LandmarkModel& model, const Trac
   return trace;
 }
 
-std::vector<int> framesWithoutFace(const Trace& trace) {
-  std::vector<int> out;
-  for (const TracedFrame& f : trace.frames)
-    if (!f.found) out.push_back(f.frame);
-  return out;
-}
-
-std::vector<int> allFaceFrames(const Trace& trace) {
-  std::vector<int> out;
-  for (const TracedFrame& f : trace.frames)
-    if (f.found) out.push_back(f.frame);
-  return out;
-}
-
-std::string frameRanges(const std::vector<int>& frames) {
-  std::ostringstream out;
-  for (size_t i = 0; i < frames.size();) {
-    size_t j = i;
-    while (j + 1 < frames.size() && frames[j + 1] == frames[j] + 1) ++j;
-    out << (i ? ", " : "") << frames[i];
-    if (j > i) out << "-" << frames[j];
-    i = j + 1;
-  }
-  return out.str();
-}
-
-namespace {
-
-keys::MouthKey keyOf(const TracedFrame& f, double fps) {
-  std::map<int, Eigen::Vector2d> points;
-  for (int i = 0; i < 68; ++i) points[i] = f.points[i];
-  return keys::keyFromDlib68(f.frame, f.frame / fps, points);
-}
+const TrackerModule kModule{loadLandmarks, freeLandmarks, traceFrames};
 
 }  // namespace
+}  // namespace phonoscope::trace::detail
 
-std::vector<double> innerOpenings(const Trace& trace) {
-  std::vector<double> out;
-  for (const TracedFrame& f : trace.frames)
-    out.push_back(f.found ? keys::innerOpening(keyOf(f, trace.fps)).value() : std::numeric_limits<double>::quiet_NaN());
-  return out;
-}
-
-keys::KeySet keysFromTrace(const Trace& trace, const std::vector<int>& frames) {
-  keys::KeySet set;
-  set.fps = trace.fps;
-  set.image_width = trace.image_width;
-  set.image_height = trace.image_height;
-  set.units = "px";
-  set.source = trace.source;
-  for (int n : frames)
-    if (n >= 0 && n < int(trace.frames.size()) && trace.frames[n].found)
-      set.keys.push_back(keyOf(trace.frames[n], trace.fps));
-  return set;
-}
-
-}  // namespace phonoscope::trace
+PHONOSCOPE_MODULE(trace, phonoscope::trace::detail::kModule)
