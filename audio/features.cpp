@@ -8,6 +8,7 @@
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
+#include <thread>
 
 namespace phonoscope::audio {
 namespace {
@@ -163,6 +164,26 @@ void windowedPower(FftPair& fft, const FrameLayout& l, const std::vector<float>&
   for (int k = 0; k <= l.fft_size / 2; ++k) power[k] = X[k][0] * X[k][0] + X[k][1] * X[k][1];
 }
 
+// Frames first..last of `f`: their levels, their flux bands' levels (band_db, kFluxBands
+// per frame) and their periodicity. Frames are independent: ranges run on threads of
+// their own, each with its own FFTs.
+void analyseFrames(const Audio& audio, const FrameLayout& l, std::size_t first, std::size_t last, Features& f,
+                   std::vector<float>& band_db) {
+  FftPair spectrum(l.fft_size), autocorrelation(l.fft_size);
+  std::vector<float> power(l.fft_size / 2 + 1);
+  std::vector<double> head(l.window + 1), tail(l.window + 1);
+  for (std::size_t i = first; i < last; ++i) {
+    const long start = static_cast<long>(i * l.hop) - l.window / 2;  // centred on i * hop
+    windowedPower(spectrum, l, audio.samples, start, power);
+    f.speech_db[i] = decibels(bandPower(power, l.speech, l.scale));
+    f.vowel_db[i] = decibels(bandPower(power, l.vowel, l.scale));
+    for (int b = 0; b < kFluxBands; ++b)
+      band_db[i * kFluxBands + b] = decibels(bandPower(power, l.flux_bands[b], l.scale));
+    f.periodicity[i] = static_cast<float>(periodicity(autocorrelation, audio.samples, start,
+                                                      l.window, l.lag_min, l.lag_max, head, tail));
+  }
+}
+
 }  // namespace
 
 Features shortTimeFeatures(const Audio& audio, const AnalysisOptions& o) {
@@ -174,25 +195,23 @@ Features shortTimeFeatures(const Audio& audio, const AnalysisOptions& o) {
   f.vowel_db.resize(frames);
   f.flux.resize(frames);
   f.periodicity.resize(frames);
-
-  FftPair spectrum(l.fft_size), autocorrelation(l.fft_size);
-  std::vector<float> power(l.fft_size / 2 + 1);
-  std::vector<float> band_db(kFluxBands), previous_db(kFluxBands, decibels(0));
-  std::vector<double> head(l.window + 1), tail(l.window + 1);
+  std::vector<float> band_db(frames * kFluxBands);
+  // A thread per core for long tracks (a minute of speech is 6,000 frames).
+  const std::size_t threads = frames < 2000 ? 1 : std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t < threads; ++t)
+    workers.emplace_back(analyseFrames, std::cref(audio), std::cref(l), frames * t / threads,
+                         frames * (t + 1) / threads, std::ref(f), std::ref(band_db));
+  analyseFrames(audio, l, 0, frames / threads, f, band_db);
+  for (std::thread& w : workers) w.join();
+  // The flux: the mean rise of the band levels from the frame before (silence before the first).
   for (size_t i = 0; i < frames; ++i) {
-    const long start = static_cast<long>(i * l.hop) - l.window / 2;  // centred on i * hop
-    windowedPower(spectrum, l, audio.samples, start, power);
-    f.speech_db[i] = decibels(bandPower(power, l.speech, l.scale));
-    f.vowel_db[i] = decibels(bandPower(power, l.vowel, l.scale));
     double rise = 0;
     for (int b = 0; b < kFluxBands; ++b) {
-      band_db[b] = decibels(bandPower(power, l.flux_bands[b], l.scale));
-      rise += std::max(0.0f, band_db[b] - previous_db[b]);
+      const float before = i ? band_db[(i - 1) * kFluxBands + b] : decibels(0);
+      rise += std::max(0.0f, band_db[i * kFluxBands + b] - before);
     }
     f.flux[i] = static_cast<float>(rise / kFluxBands);
-    previous_db.swap(band_db);
-    f.periodicity[i] = static_cast<float>(periodicity(autocorrelation, audio.samples, start,
-                                                      l.window, l.lag_min, l.lag_max, head, tail));
   }
   return f;
 }
