@@ -18,7 +18,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -38,28 +37,6 @@ constexpr double kLinearBend_mm = 0.01;  // a parameter bending less is linear (
 // glTF enums.
 constexpr int kFloat = 5126, kUnsignedShort = 5123, kUnsignedInt = 5125;
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963, kTriangles = 4;
-
-// Look of each face::Material: the renderer's sRGB colours, roughness, two-sidedness.
-struct Look {
-  std::array<float, 3> srgb;
-  float roughness;
-  bool double_sided;
-};
-constexpr std::array<Look, face::kMaterialCount> kLooks{{
-    {{0.87f, 0.68f, 0.58f}, 0.65f, false},   // skin
-    {{0.76f, 0.34f, 0.36f}, 0.45f, false},   // lip
-    {{0.94f, 0.92f, 0.85f}, 0.30f, true},    // teeth
-    {{0.09f, 0.025f, 0.03f}, 0.90f, true},   // cavity
-    {{0.95f, 0.94f, 0.92f}, 0.25f, false},   // sclera
-    {{0.30f, 0.45f, 0.62f}, 0.25f, false},   // iris
-    {{0.03f, 0.03f, 0.04f}, 0.20f, false},   // pupil
-    {{0.30f, 0.21f, 0.15f}, 0.90f, false},   // brow
-}};
-
-// glTF's baseColorFactor is linear: the sRGB transfer function inverted (IEC 61966-2-1).
-double linearFromSrgb(double c) {
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
 
 // The binary chunk and the JSON objects that point into it.
 class GltfBuilder {
@@ -272,15 +249,15 @@ double linearisationError_mm(const face::FaceModel& face, const speechmap::Frame
 }
 
 ordered_json material(face::Material m) {
-  const Look& look = kLooks[int(m)];
-  ordered_json colour = ordered_json::array();
-  for (float c : look.srgb) colour.push_back(linearFromSrgb(c));
-  colour.push_back(1.0);
+  // glTF's baseColorFactor is linear light: the authored sRGB colour decoded.
+  const face::MaterialLook& look = face::materialLook(m);
+  const glm::dvec3 linear = face::linearRgb(m);
+  const ordered_json colour = {linear.r, linear.g, linear.b, 1.0};
   ordered_json mat = {{"name", face::materialName(m)},
                       {"pbrMetallicRoughness",
                        {{"baseColorFactor", colour}, {"metallicFactor", 0.0},
                         {"roughnessFactor", look.roughness}}}};
-  if (look.double_sided) mat["doubleSided"] = true;
+  if (look.two_sided) mat["doubleSided"] = true;
   return mat;
 }
 

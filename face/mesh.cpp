@@ -19,18 +19,7 @@ void silenceOpenMesh() {
   omout().disable();
   omlog().disable();
 }
-
-// Vertex colours that stand for the materials in PLY files.
-constexpr unsigned char kMaterialColour[kMaterialCount][3] = {
-    {224, 172, 150}, {190, 90, 95}, {240, 236, 222}, {40, 12, 14},
-    {250, 250, 248}, {70, 110, 150}, {10, 10, 12},   {90, 60, 40}};
 }  // namespace
-
-const char* materialName(Material m) {
-  static const char* names[kMaterialCount] = {"skin",   "lip",  "teeth", "cavity",
-                                              "sclera", "iris", "pupil", "brow"};
-  return names[static_cast<int>(m)];
-}
 
 void computeNormals(TriangleMesh& mesh) {
   mesh.normals.assign(mesh.positions.size(), glm::vec3(0.f));
@@ -66,7 +55,7 @@ void writeMesh(const TriangleMesh& mesh, const std::string& path) {
   for (size_t i = 0; i < mesh.positions.size(); ++i) {
     const auto& p = mesh.positions[i];
     v.push_back(om.add_vertex(OMesh::Point(p.x, p.y, p.z)));
-    const auto* c = kMaterialColour[static_cast<int>(mesh.materials[i])];
+    const auto& c = materialLook(mesh.materials[i]).ply_colour;
     om.set_color(v.back(), OMesh::Color(c[0], c[1], c[2]));
   }
   for (const auto& t : mesh.triangles) om.add_face(v[t.x], v[t.y], v[t.z]);
@@ -94,9 +83,10 @@ TriangleMesh readMesh(const std::string& path) {
     Material m = Material::Skin;
     if (options.vertex_has_color()) {
       auto c = om.color(vh);
-      for (int k = 0; k < kMaterialCount; ++k)
-        if (c[0] == kMaterialColour[k][0] && c[1] == kMaterialColour[k][1] && c[2] == kMaterialColour[k][2])
-          m = static_cast<Material>(k);
+      for (int k = 0; k < kMaterialCount; ++k) {
+        const auto& label = materialLook(static_cast<Material>(k)).ply_colour;
+        if (c[0] == label[0] && c[1] == label[1] && c[2] == label[2]) m = static_cast<Material>(k);
+      }
     }
     mesh.materials.push_back(m);
   }

@@ -4,17 +4,14 @@
 // skin, teeth, eyes and the mouth cavity differently from one vertex buffer.
 #pragma once
 
+#include "face/material.h"
+
 #include <glm/vec3.hpp>
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace phonoscope::face {
-
-enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow };
-constexpr int kMaterialCount = 8;
-const char* materialName(Material m);
 
 struct TriangleMesh {
   std::vector<glm::vec3> positions;
@@ -33,7 +30,8 @@ void append(TriangleMesh& mesh, const TriangleMesh& part);
 void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi);
 
 // OBJ or PLY by the file's extension, through OpenMesh. Throws with the path and the
-// problem on failure. Materials are kept in PLY (as vertex colours), not in OBJ.
+// problem on failure. Materials are kept in PLY (as vertex colours, materialLook's
+// ply_colour), not in OBJ.
 void writeMesh(const TriangleMesh& mesh, const std::string& path);
 TriangleMesh readMesh(const std::string& path);
 

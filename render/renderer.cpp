@@ -102,27 +102,10 @@ out vec4 fragColour;
 void main() { fragColour = vec4(vColour, 1.0); }
 )";
 
-// Material colours (display values) and Blinn-Phong specular (strength, shininess), in the order of
-// face::Material: skin, lip (redder), teeth, cavity (dark, so the opening reads), sclera,
-// iris, pupil, brow.
-struct Surface {
-  glm::vec3 colour;
-  float specular, shininess;
-};
-constexpr std::array<Surface, face::kMaterialCount> kSurfaces{{
-    {{0.87f, 0.68f, 0.58f}, 0.10f, 16.f},
-    {{0.76f, 0.34f, 0.36f}, 0.25f, 32.f},
-    {{0.94f, 0.92f, 0.85f}, 0.35f, 48.f},
-    {{0.09f, 0.025f, 0.03f}, 0.00f, 1.f},
-    {{0.95f, 0.94f, 0.92f}, 0.50f, 64.f},
-    {{0.30f, 0.45f, 0.62f}, 0.50f, 64.f},
-    {{0.03f, 0.03f, 0.04f}, 0.60f, 96.f},
-    {{0.30f, 0.21f, 0.15f}, 0.03f, 8.f},
-}};
-
 // Closed surfaces seen from outside are drawn with back faces culled (half the work for
-// the head); the mouth cavity and the teeth, seen from within or on both sides, are not.
-bool twoSided(Material m) { return m == Material::Cavity || m == Material::Teeth; }
+// the head); the two-sided materials (the mouth cavity and the teeth, seen from within or
+// on both sides) are not.
+bool twoSided(Material m) { return face::materialLook(m).two_sided; }
 
 // The triangles reordered: one-sided first (`oneSided` of them), then two-sided.
 std::vector<glm::uvec3> cullingOrder(const std::vector<glm::uvec3>& triangles,
@@ -138,7 +121,10 @@ std::vector<glm::uvec3> cullingOrder(const std::vector<glm::uvec3>& triangles,
   return ordered;
 }
 
-float linear(float display) { return display * display; }  // gamma 2, as the shaders
+// The inverse of the shaders' toDisplay (c -> sqrt(c), gamma 2): a material's authored
+// display value comes back out unchanged where the light is 1. This is the pair of that
+// gamma-2 output, not the sRGB decoding (face::linearRgb).
+float undoDisplayGamma(float display) { return display * display; }
 
 std::string glError(const char* what, GLenum code) {
   char hex[16];
@@ -317,9 +303,10 @@ class Canvas {
     std::array<glm::vec4, face::kMaterialCount> material;
     std::array<float, face::kMaterialCount> shininess;
     for (int i = 0; i < face::kMaterialCount; ++i) {
-      const Surface& s = kSurfaces[i];
-      material[i] = {linear(s.colour.r), linear(s.colour.g), linear(s.colour.b), s.specular};
-      shininess[i] = s.shininess;
+      const face::MaterialLook& look = face::materialLook(static_cast<Material>(i));
+      material[i] = {undoDisplayGamma(look.srgb.r), undoDisplayGamma(look.srgb.g),
+                     undoDisplayGamma(look.srgb.b), look.specular};
+      shininess[i] = look.shininess;
     }
     gl_->Uniform4fv(gl_->GetUniformLocation(program_, "uMaterial"), face::kMaterialCount,
                     glm::value_ptr(material[0]));

@@ -1,0 +1,35 @@
+#include "face/material.h"
+
+#include <cmath>
+
+namespace phonoscope::face {
+
+namespace {
+
+// Skin; lip (redder); teeth; cavity (dark, so the opening reads); sclera; iris; pupil; brow.
+// The PLY colours are labels read back by readMesh, not the 8-bit rounding of srgb.
+constexpr std::array<MaterialLook, kMaterialCount> kMaterialLooks{{
+    {"skin", {0.87f, 0.68f, 0.58f}, 0.10f, 16.f, 0.65f, false, {224, 172, 150}},
+    {"lip", {0.76f, 0.34f, 0.36f}, 0.25f, 32.f, 0.45f, false, {190, 90, 95}},
+    {"teeth", {0.94f, 0.92f, 0.85f}, 0.35f, 48.f, 0.30f, true, {240, 236, 222}},
+    {"cavity", {0.09f, 0.025f, 0.03f}, 0.00f, 1.f, 0.90f, true, {40, 12, 14}},
+    {"sclera", {0.95f, 0.94f, 0.92f}, 0.50f, 64.f, 0.25f, false, {250, 250, 248}},
+    {"iris", {0.30f, 0.45f, 0.62f}, 0.50f, 64.f, 0.25f, false, {70, 110, 150}},
+    {"pupil", {0.03f, 0.03f, 0.04f}, 0.60f, 96.f, 0.20f, false, {10, 10, 12}},
+    {"brow", {0.30f, 0.21f, 0.15f}, 0.03f, 8.f, 0.90f, false, {90, 60, 40}},
+}};
+
+double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+}  // namespace
+
+const MaterialLook& materialLook(Material m) { return kMaterialLooks[static_cast<int>(m)]; }
+
+const char* materialName(Material m) { return materialLook(m).name; }
+
+glm::dvec3 linearRgb(Material m) {
+  const glm::vec3& c = materialLook(m).srgb;
+  return {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)};
+}
+
+}  // namespace phonoscope::face

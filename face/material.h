@@ -1,0 +1,40 @@
+// The face's materials and how each one looks, in one table for every consumer: the
+// renderer (Blinn-Phong specular strength and shininess), the glTF exporter (PBR
+// roughness, two-sidedness) and the PLY writer (the vertex colour that stands for the
+// material). Colours are authored as sRGB display values; linearRgb decodes them with the
+// sRGB transfer function of IEC 61966-2-1:
+//
+//   C_linear = C / 12.92                      for C <= 0.04045,
+//   C_linear = ((C + 0.055) / 1.055)^2.4      otherwise.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstdint>
+
+namespace phonoscope::face {
+
+// One material per vertex: the renderer shades lips, skin, teeth, eyes and the mouth
+// cavity differently from one vertex buffer.
+enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow };
+constexpr int kMaterialCount = 8;
+
+struct MaterialLook {
+  const char* name;
+  glm::vec3 srgb;       // colour as authored, sRGB display values 0..1
+  float specular;       // Blinn-Phong highlight strength (renderer)
+  float shininess;      // Blinn-Phong exponent (renderer)
+  float roughness;      // PBR roughness (glTF)
+  bool two_sided;       // seen from within or from both sides (cavity, teeth): no culling
+  std::array<std::uint8_t, 3> ply_colour;  // the vertex colour standing for it in PLY files
+};
+
+const MaterialLook& materialLook(Material m);
+const char* materialName(Material m);  // materialLook(m).name: "skin", "lip", ...
+
+// The material's colour in linear light (the sRGB decoding above), for formats that store
+// linear colour such as glTF's baseColorFactor.
+glm::dvec3 linearRgb(Material m);
+
+}  // namespace phonoscope::face
