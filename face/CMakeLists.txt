@@ -1,7 +1,9 @@
 # The face model (SPEC 2): mesh, rig, muscles, jaw, Bezier-patch lips, teeth, eyes,
-# mouth measurements. No rendering and no video I/O here.
+# mouth measurements. No rendering and no video I/O here. Internal headers: face/detail/.
+# OpenMesh is private to mesh.cpp (mesh file I/O).
 find_package(OpenMesh REQUIRED)
-file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/detail/*.cpp")
 add_library(phonoscope_face STATIC ${_sources})
 target_include_directories(phonoscope_face PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(phonoscope_face PUBLIC Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json

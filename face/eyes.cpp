@@ -65,7 +65,7 @@ TriangleMesh eyeball(const V& centre, const V& focus, double pupil, const Eyebal
   return mesh;
 }
 
-void closeLid(const EyeOpening& eye, double blink, std::vector<glm::vec3>& skin) {
+void closeLid(const EyeOpening& eye, const V& centre, double blink, std::vector<glm::vec3>& skin) {
   if (blink <= 0) return;
   // Per margin column: the turn about the x axis through the eye centre that takes the
   // upper margin onto the lower, and what is left over (zero at rest).
@@ -73,10 +73,10 @@ void closeLid(const EyeOpening& eye, double blink, std::vector<glm::vec3>& skin)
   std::vector<double> angle(columns, 0);
   std::vector<V> rest(columns, V::Zero());
   auto turn = [&](const V& p, double a) -> V {
-    return eye.centre + Eigen::AngleAxisd(a, V::UnitX()) * (p - eye.centre);
+    return centre + Eigen::AngleAxisd(a, V::UnitX()) * (p - centre);
   };
   for (size_t j = 0; j < columns; ++j) {
-    V u = toEigen(skin[eye.upper[j]]) - eye.centre, l = toEigen(skin[eye.lower[j]]) - eye.centre;
+    V u = toEigen(skin[eye.upper[j]]) - centre, l = toEigen(skin[eye.lower[j]]) - centre;
     angle[j] = std::remainder(std::atan2(l.z(), l.y()) - std::atan2(u.z(), u.y()), 2 * M_PI);
     rest[j] = toEigen(skin[eye.lower[j]]) - turn(toEigen(skin[eye.upper[j]]), angle[j]);
   }

@@ -1,10 +1,10 @@
 #include "face/face_model.h"
 
+#include "face/detail/head_shape.h"
+#include "face/detail/rigging.h"
+#include "face/detail/stitch.h"
 #include "face/eyes.h"
-#include "face/head_model.h"
-#include "face/stitch.h"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -14,9 +14,132 @@ namespace {
 
 glm::vec3 toGlm(const Vec3& v) { return glm::vec3(v.x(), v.y(), v.z()); }
 
+std::vector<glm::vec3> toGlm(const std::vector<Vec3>& points) {
+  std::vector<glm::vec3> out;
+  out.reserve(points.size());
+  for (const Vec3& p : points) out.push_back(toGlm(p));
+  return out;
+}
+
+// What each part's step reads: the head and its rigging, the tensions (in
+// rig.parameters() order) and the posed lips with their protrusion.
+struct Posing {
+  const Head& head;
+  const HeadRigging& rigging;
+  const std::vector<double>& params;
+  int n;              // lip samples per patch side
+  double protrusion;  // mm forward per unit protrusion weight
+  LipSurface lips;
+};
+
+// The lips' control points moved by the jaw and the muscles, then forward by the
+// protrusion their narrowing calls for (as MouthModel), and the surface at n samples.
+Posing poseLips(const FaceModel& face, const HeadRigging& rigging, const std::vector<double>& params, int n) {
+  std::vector<Vec3> control(rigging.lips.size());
+  rigging.lips.deform(params.data(), control.data());
+  const double protrusion =
+      protrusionAmount(face.rig.protrusion, rigging.rest_width, mouthWidth(face.rig, control.data()));
+  rigging.lips.protrude(protrusion, control.data());
+  return {face.head, rigging, params, n, protrusion, rigging.tessellation(n)->evaluate(control)};
+}
+
+// The lips open the mesh, so their vertex indices hold in it.
+void appendLips(const LipSurface& lips, PosedFace& posed) {
+  TriangleMesh& out = posed.mesh;
+  out.positions = lips.mesh.positions;
+  out.materials = lips.mesh.materials;
+  out.triangles = lips.mesh.triangles;
+  posed.lips = {0, unsigned(out.positions.size()), 0, out.triangles.size()};
+  posed.lip_ring = lips.outer_ring;
+}
+
+// Appends a part that meets the lips at `seam`, at its posed positions: with the lips at
+// the seam's own rate its ring is the lips' loop (merged); at another rate the ring and
+// its strip are left out (the caller zips the band to the loop). Returns each rest
+// vertex's index in the mesh (~0u for the ring left out).
+std::vector<unsigned> appendAtSeam(const TriangleMesh& rest, const std::vector<glm::vec3>& posed,
+                                   const LipSeam& seam, const std::vector<unsigned>& loop, int n,
+                                   TriangleMesh& out, PosedFace::Part& part) {
+  const bool sameRate = n == seam.samples;
+  std::vector<unsigned> remap(posed.size(), ~0u);
+  std::vector<bool> skipped(posed.size(), false);
+  for (size_t k = 0; k < seam.ring.size(); ++k) {
+    if (sameRate) remap[seam.ring[k]] = loop[k];
+    skipped[seam.ring[k]] = !sameRate;
+  }
+  part.first_vertex = static_cast<unsigned>(out.positions.size());
+  for (unsigned v = 0; v < posed.size(); ++v) {
+    if (remap[v] != ~0u || skipped[v]) continue;
+    remap[v] = static_cast<unsigned>(out.positions.size());
+    out.positions.push_back(posed[v]);
+    out.materials.push_back(rest.materials[v]);
+  }
+  part.end_vertex = static_cast<unsigned>(out.positions.size());
+  part.first_triangle = out.triangles.size();
+  for (size_t t = 0; t < rest.triangles.size(); ++t) {
+    if (!sameRate && seam.strip[t]) continue;
+    const auto& tri = rest.triangles[t];
+    out.triangles.emplace_back(remap[tri.x], remap[tri.y], remap[tri.z]);
+  }
+  part.end_triangle = out.triangles.size();
+  return remap;
+}
+
+std::vector<unsigned> mapped(const std::vector<unsigned>& vertices, const std::vector<unsigned>& remap) {
+  std::vector<unsigned> out;
+  for (unsigned v : vertices) out.push_back(remap[v]);
+  return out;
+}
+
+// The skin: the rig on the face, the lids, then its ring on the lips' outer ring (or at
+// another rate, its band zipped to it). Returns the skin's vertex indices in the mesh.
+std::vector<unsigned> appendSkin(const Posing& p, PosedFace& posed) {
+  const Skin& skin = p.head.skin;
+  std::vector<glm::vec3> moved = toGlm(p.rigging.skin.deform(p.params.data(), p.protrusion));
+  for (int e = 0; e < 2; ++e) closeLid(skin.eye_openings[e], p.head.eyes.centres[e], p.params[p.rigging.blink], moved);
+  TriangleMesh& out = posed.mesh;
+  std::vector<unsigned> remap = appendAtSeam(skin.mesh, moved, skin.mouth, p.lips.outer_ring, p.n, out, posed.skin);
+  posed.seam.first_triangle = out.triangles.size();
+  if (p.n != skin.mouth.samples)
+    zipAround(mapped(skin.mouth.band, remap), skin.mouth.band_forward, p.lips.outer_ring, out.positions,
+              out.triangles);
+  posed.seam.end_triangle = out.triangles.size();
+  return remap;
+}
+
+// The cavity: all muscles at its front, the jaw alone behind; its ring on the lips' inner
+// lines (or at another rate, the ring behind zipped to them).
+void appendCavity(const Posing& p, PosedFace& posed) {
+  const Cavity& cavity = p.head.cavity;
+  const std::vector<glm::vec3> moved = toGlm(p.rigging.cavity.deform(p.params.data(), p.protrusion));
+  const std::vector<unsigned> inner = innerRing(p.lips);
+  TriangleMesh& out = posed.mesh;
+  const std::vector<unsigned> remap = appendAtSeam(cavity.mesh, moved, cavity.mouth, inner, p.n, out, posed.cavity);
+  posed.cavity_seam.first_triangle = out.triangles.size();
+  if (p.n != cavity.mouth.samples)
+    zipRings(mapped(cavity.mouth.band, remap), cavity.mouth.samples, cavity.mouth.band_forward, inner, p.n,
+             out.triangles);
+  posed.cavity_seam.end_triangle = out.triangles.size();
+}
+
+// The eye sockets' linings behind the lid margins (skin: the skin's indices in the mesh).
+void appendSocketLinings(const Head& head, const std::vector<unsigned>& skin, PosedFace& posed) {
+  TriangleMesh& out = posed.mesh;
+  posed.linings = {unsigned(out.positions.size()), 0, out.triangles.size(), 0};
+  for (int e = 0; e < 2; ++e) {
+    const EyeOpening& eye = head.skin.eye_openings[e];
+    posed.upper_margin[e] = mapped(eye.upper, skin);
+    posed.lower_margin[e] = mapped(eye.lower, skin);
+    addSocketLining(head.eyes.centres[e], posed.upper_margin[e], posed.lower_margin[e], eye.forward,
+                    head.eyes.radius + 0.35, out);
+  }
+  posed.linings.end_vertex = unsigned(out.positions.size());
+  posed.linings.end_triangle = out.triangles.size();
+}
+
 // Appends `rest` moved by a deformer (or as it is) and its triangles; returns the part.
-PosedFace::Part appendMoved(TriangleMesh& out, const TriangleMesh& rest, const Deformer* deformer,
-                            const double* params) {
+PosedFace::Part appendMoved(const TriangleMesh& rest, const Deformer* deformer, const double* params,
+                            TriangleMesh& out) {
   PosedFace::Part part;
   part.first_vertex = static_cast<unsigned>(out.positions.size());
   part.first_triangle = out.triangles.size();
@@ -34,6 +157,26 @@ PosedFace::Part appendMoved(TriangleMesh& out, const TriangleMesh& rest, const D
   return part;
 }
 
+// Both eyeballs turned toward the focus, the pupils dilated.
+void appendEyeballs(const Posing& p, const glm::vec3& focus, PosedFace& posed) {
+  TriangleMesh& out = posed.mesh;
+  posed.eyeballs = {unsigned(out.positions.size()), 0, out.triangles.size(), 0};
+  EyeballOptions options;
+  options.radius = p.head.eyes.radius;
+  for (int e = 0; e < 2; ++e) {
+    posed.pupil[e] = static_cast<unsigned>(out.positions.size());
+    append(out, eyeball(p.head.eyes.centres[e], Vec3(focus.x, focus.y, focus.z), p.params[p.rigging.pupil], options));
+  }
+  posed.eyeballs.end_vertex = unsigned(out.positions.size());
+  posed.eyeballs.end_triangle = out.triangles.size();
+}
+
+// The head's rigging; throws when it has none.
+const HeadRigging& boundRigging(const FaceModel& face) {
+  if (!face.head.rigging) throw std::runtime_error("face model: the head is not bound to a rig");
+  return *face.head.rigging;
+}
+
 }  // namespace
 
 FaceModel defaultFace() {
@@ -45,154 +188,39 @@ FaceModel defaultFace() {
   return face;
 }
 
+FaceModel makeFace(const HeadOptions& options) {
+  const HeadProportions standard;
+  const HeadProportions& p = options.proportions;
+  Rig rig = defaultRig();
+  if (p.face_width != standard.face_width || p.face_length != standard.face_length ||
+      p.nose_size != standard.nose_size)
+    rig = placeRig(rig, HeadShape(p).landmarks());
+  return {buildHead(options, rig), rig};
+}
+
 TriangleMesh poseMesh(const FaceModel& face, const Pose& pose, const PoseOptions& options) {
   return poseFace(face, pose, options).mesh;
 }
 
 PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& options) {
-  const Rig& rig = face.rig;
-  const Head& head = face.head;
-  if (!head.rigging) throw std::runtime_error("face model: the head is not bound to a rig");
-  const HeadRigging& rigging = *head.rigging;
-  const int n = options.lip_samples, m = head.ring_samples;
+  const HeadRigging& bound = boundRigging(face);
+  const int n = options.lip_samples;
   if (n < 2 || n > 64) throw std::runtime_error("lip_samples must be 2..64, got " + std::to_string(n));
-  const std::vector<double> params = parameterVector(rig, pose);
-  if (rigging.parameters != rig.parameters() ||
-      rigging.lips.size() != static_cast<int>(rig.lips.control.size()))
+  const std::vector<double> params = parameterVector(face.rig, pose);
+  if (bound.parameters != face.rig.parameters() || bound.lips.size() != static_cast<int>(face.rig.lips.control.size()))
     throw std::runtime_error("face model: the head is bound to another rig (see bindHead)");
-
-  // Lip control points: jaw, muscles, then protrusion from the narrowing (as MouthModel).
-  std::vector<Vec3> control(rigging.lips.size());
-  rigging.lips.deform(params.data(), control.data());
-  const double width = (control[rig.corner_l] - control[rig.corner_r]).norm();
-  const double protrusion = rig.protrusion.gain * std::max(0.0, rigging.rest_width - width);
-  rigging.lips.protrude(protrusion, control.data());
-  LipSurface lips = rigging.tessellation(n)->evaluate(control);
-
+  const Posing posing = poseLips(face, bound, params, n);
   PosedFace posed;
-  TriangleMesh& out = posed.mesh;
-  out.positions = lips.mesh.positions;
-  out.materials = lips.mesh.materials;
-  out.triangles = lips.mesh.triangles;
-  posed.lips = {0, unsigned(out.positions.size()), 0, out.triangles.size()};
-  posed.lip_ring = lips.outer_ring;
-
-  // Skin: the rig on the face, the lids, then its ring on the posed lip boundary.
-  std::vector<glm::vec3> skin(head.skin.positions.size());
-  {
-    std::vector<Vec3> jaw(rigging.skin_jaw.size()), full(rigging.skin.size());
-    rigging.skin_jaw.deform(params.data(), jaw.data());
-    rigging.skin.deform(params.data(), full.data());
-    for (size_t i = 0; i < full.size(); ++i) {
-      const unsigned v = head.skin_muscled[i];
-      jaw[v] += head.skin_muscle_share[v] * (full[i] - jaw[v]);
-    }
-    rigging.skin_jaw.protrude(protrusion, jaw.data());
-    for (size_t v = 0; v < jaw.size(); ++v) skin[v] = toGlm(jaw[v]);
-  }
-  for (const EyeOpening& eye : head.eyes) closeLid(eye, params[rigging.blink], skin);
-  // At the ring's own rate the ring is the lips' outer ring; at another, the skin's next
-  // loop out is zipped to it.
-  const bool sameRate = n == m;
-  const unsigned skinFirst = static_cast<unsigned>(out.positions.size());
-  std::vector<unsigned> remap(skin.size(), ~0u);
-  std::vector<bool> skipped(skin.size(), false);
-  for (size_t k = 0; k < head.mouth_ring.size(); ++k) {
-    if (sameRate) remap[head.mouth_ring[k]] = lips.outer_ring[k];
-    skipped[head.mouth_ring[k]] = !sameRate;
-  }
-  for (unsigned v = 0; v < skin.size(); ++v) {
-    if (remap[v] != ~0u || skipped[v]) continue;
-    remap[v] = static_cast<unsigned>(out.positions.size());
-    out.positions.push_back(skin[v]);
-    out.materials.push_back(head.skin.materials[v]);
-  }
-  posed.skin.first_vertex = skinFirst;
-  posed.skin.end_vertex = static_cast<unsigned>(out.positions.size());
-  posed.skin.first_triangle = out.triangles.size();
-  for (size_t t = 0; t < head.skin.triangles.size(); ++t) {
-    if (!sameRate && head.skin_ring_triangle[t]) continue;
-    const auto& tri = head.skin.triangles[t];
-    out.triangles.emplace_back(remap[tri.x], remap[tri.y], remap[tri.z]);
-  }
-  posed.skin.end_triangle = posed.seam.first_triangle = out.triangles.size();
-  if (!sameRate) {
-    glm::vec3 centre(0.f);
-    for (unsigned v : lips.outer_ring) centre += out.positions[v] / float(lips.outer_ring.size());
-    std::vector<unsigned> lipLoop = lips.outer_ring, band;
-    for (unsigned v : head.mouth_band) band.push_back(remap[v]);
-    std::vector<double> sl = anglesAround(lipLoop, out.positions, centre, 0);
-    std::vector<double> sb = anglesAround(band, out.positions, centre, sl[0]);
-    const bool forward = head.band_forward;
-    zipLoops(band, sb, forward, lipLoop, sl, 2 * M_PI, out.triangles);
-  }
-  posed.seam.end_triangle = out.triangles.size();
-
-  // Cavity: all muscles at its front, the jaw alone behind; its ring on the inner lines (or
-  // at another rate, the ring behind zipped to them).
-  {
-    std::vector<Vec3> full(rigging.cavity.size()), jaw(rigging.cavity.size());
-    rigging.cavity.deform(params.data(), full.data());
-    rigging.cavity_jaw.deform(params.data(), jaw.data());
-    for (size_t i = 0; i < full.size(); ++i)
-      full[i] = jaw[i] + head.cavity_muscle_share[i] * (full[i] - jaw[i]);
-    rigging.cavity.protrude(protrusion, full.data());
-    const unsigned first = static_cast<unsigned>(out.positions.size());
-    const std::vector<unsigned> inner = innerRing(lips);
-    std::vector<unsigned> map(full.size(), ~0u);
-    std::vector<bool> skip(full.size(), false);
-    for (size_t k = 0; k < head.cavity_ring.size(); ++k) {
-      if (sameRate) map[head.cavity_ring[k]] = inner[k];
-      skip[head.cavity_ring[k]] = !sameRate;
-    }
-    for (unsigned v = 0; v < full.size(); ++v) {
-      if (map[v] != ~0u || skip[v]) continue;
-      map[v] = static_cast<unsigned>(out.positions.size());
-      out.positions.push_back(toGlm(full[v]));
-      out.materials.push_back(Material::Cavity);
-    }
-    posed.cavity = {first, unsigned(out.positions.size()), out.triangles.size(), 0};
-    for (size_t t = sameRate ? 0 : head.cavity_front_triangles; t < head.cavity.triangles.size(); ++t) {
-      const auto& tri = head.cavity.triangles[t];
-      out.triangles.emplace_back(map[tri.x], map[tri.y], map[tri.z]);
-    }
-    posed.cavity.end_triangle = posed.cavity_seam.first_triangle = out.triangles.size();
-    if (!sameRate) {
-      std::vector<unsigned> band;
-      for (unsigned v : head.cavity_band) band.push_back(map[v]);
-      zipRings(band, m, head.cavity_band_forward, inner, n, out.triangles);
-    }
-    posed.cavity_seam.end_triangle = out.triangles.size();
-  }
-
-  // The eye sockets' linings behind the lid margins.
-  posed.linings = {unsigned(out.positions.size()), 0, out.triangles.size(), 0};
-  for (int e = 0; e < 2; ++e) {
-    const EyeOpening& eye = head.eyes[e];
-    for (unsigned v : eye.upper) posed.upper_margin[e].push_back(remap[v]);
-    for (unsigned v : eye.lower) posed.lower_margin[e].push_back(remap[v]);
-    addSocketLining(eye.centre, posed.upper_margin[e], posed.lower_margin[e], eye.forward,
-                    head.eye_radius + 0.35, out);
-  }
-  posed.linings.end_vertex = unsigned(out.positions.size());
-  posed.linings.end_triangle = out.triangles.size();
-
-  posed.upper_teeth = appendMoved(out, head.upper_teeth, nullptr, params.data());
-  posed.lower_teeth = appendMoved(out, head.lower_teeth, &rigging.lower_teeth, params.data());
-
-  posed.brows = appendMoved(out, head.brows, &rigging.brows, params.data());
-
-  posed.eyeballs = {unsigned(out.positions.size()), 0, out.triangles.size(), 0};
-  const Vec3 focus(options.focus.x, options.focus.y, options.focus.z);
-  for (int e = 0; e < 2; ++e) {
-    posed.pupil[e] = static_cast<unsigned>(out.positions.size());
-    EyeballOptions eyeOptions;
-    eyeOptions.radius = head.eye_radius;
-    append(out, eyeball(head.eyes[e].centre, focus, params[rigging.pupil], eyeOptions));
-  }
-  posed.eyeballs.end_vertex = unsigned(out.positions.size());
-  posed.eyeballs.end_triangle = out.triangles.size();
-  computeNormals(out);
+  appendLips(posing.lips, posed);
+  const std::vector<unsigned> skin = appendSkin(posing, posed);
+  appendCavity(posing, posed);
+  appendSocketLinings(face.head, skin, posed);
+  const TriangleMesh& upper = face.head.teeth.upper, &lower = face.head.teeth.lower;
+  posed.upper_teeth = appendMoved(upper, nullptr, params.data(), posed.mesh);
+  posed.lower_teeth = appendMoved(lower, &bound.lower_teeth, params.data(), posed.mesh);
+  posed.brows = appendMoved(face.head.brows, &bound.brows, params.data(), posed.mesh);
+  appendEyeballs(posing, options.focus, posed);
+  computeNormals(posed.mesh);
   return posed;
 }
 

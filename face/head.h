@@ -1,18 +1,28 @@
-// The procedural head's skin (SPEC 2.7, 10): the sculpted shape of face/head_shape.h sampled
-// on a latitude-longitude grid about a point inside the head, with three slits in the grid
-// opened into the mouth hole and the two almond eye openings. The mouth hole's ring lies on
-// the rig's lip outer boundary at rest, so the lips stitch into it; near the ring the skin's
-// jaw and protrusion weights blend into the lips' own, so skin and lips move together.
+// The procedural head (SPEC 2.7, 10): skin with a mouth hole and two eye openings, the
+// teeth, the mouth cavity, the eyes and the brows, built from a sculpted shape for a rig
+// and bound to it. The skin's mouth ring and the cavity's front ring lie on the rig's rest
+// lip lines, so the posed lips (face/face_model.h) close both seams at any tessellation.
 #pragma once
 
-#include "face/head_shape.h"
+#include "face/detail/cavity.h"
+#include "face/detail/skin.h"
+#include "face/detail/teeth.h"
+#include "face/eyes.h"
 #include "face/mesh.h"
 #include "face/rig.h"
 
-#include <array>
-#include <vector>
+#include <map>
+#include <memory>
+#include <string>
 
 namespace phonoscope::face {
+
+// Proportions of a head, as scales of the SPEC 10 adult (each 0.75..1.3).
+struct HeadProportions {
+  double face_width = 1.0;   // across: cheekbones 135, jaw angles 105, pupils 63, mouth 50
+  double face_length = 1.0;  // up and down: nasion to chin 120, nose base to lip line 20
+  double nose_size = 1.0;    // nose length, projection (tip 20 in front of the lips), alae 35
+};
 
 struct HeadOptions {
   // The mouth ring is the lip outer boundary sampled at m points per patch side (4(m-1)
@@ -23,37 +33,24 @@ struct HeadOptions {
   HeadProportions proportions;
 };
 
-// One eye opening: the lid margins meet at the canthi.
-struct EyeOpening {
-  Eigen::Vector3d centre{0, 0, 0};     // the eyeball's centre
-  std::vector<unsigned> upper, lower;  // margins, inner to outer canthus; both start and end
-                                       // at the same canthus vertices
-  std::vector<unsigned> lid;           // upper-lid skin that follows a blink (margin included)
-  std::vector<int> lid_column;         // per lid vertex: the index in `upper` it follows
-  std::vector<float> lid_weight;       // per lid vertex: share of the lid's closing rotation
-  bool forward = true;                 // skin triangles run along `upper` in its order
+struct HeadRigging;  // the parts bound to a rig (face/detail/rigging.h)
+
+// The head without the lips; rest positions in the face frame.
+struct Head {
+  Skin skin;                              // with the mouth ring and the eye openings
+  Teeth teeth;                            // upper (fixed) and lower (with the jaw)
+  Cavity cavity;                          // its front ring on the inner lip lines
+  Eyes eyes;                              // the eyeballs' centres and radius
+  TriangleMesh brows;                     // material Brow, on the skin above the eyes
+  std::map<std::string, Vec3> landmarks;  // the head's own, under the rig's names
+  std::shared_ptr<const HeadRigging> rigging;  // for the rig it was built with (bindHead)
 };
 
-struct Skin {
-  TriangleMesh mesh;                 // rest positions, material Skin
-  int ring_samples = 8;              // m
-  std::vector<unsigned> mouth_ring;  // 4(m-1) vertices in LipSurface::outer_ring's order
-  bool ring_forward = true;          // skin triangles run along mouth_ring in its order
-  // For lips tessellated at another rate than m: the skin without the triangles touching
-  // the ring (ring_triangle), whose edge around the mouth is mouth_band (in ring order).
-  std::vector<bool> ring_triangle;
-  std::vector<unsigned> mouth_band;
-  bool band_forward = true;          // the remaining skin runs along mouth_band in its order
-  std::array<EyeOpening, 2> eyes;    // left (+x), right
-  std::vector<double> jaw_weight, protrusion_weight;  // per vertex, the lips' at the ring
-  // Where the muscles act (the face, fading out toward the ears): per vertex 1 .. 0, and
-  // the vertices where it is above 0. Behind, the jaw alone moves the skin.
-  std::vector<double> muscle_share;
-  std::vector<unsigned> muscled;
-};
+// The head for `options` with its parts placed for `rig` and bound to it. Throws on
+// options out of range (see HeadOptions, HeadProportions).
+Head buildHead(const HeadOptions& options, const Rig& rig);
 
-// The skin of `shape` with its mouth ring on `rig`'s rest lips. Throws on options out of
-// range (ring samples 3..32, steps 0.5..20 degrees).
-Skin buildSkin(const HeadShape& shape, const HeadOptions& options, const Rig& rig);
+// (Re)binds a head's parts to a rig: call after changing the rig a head was built with.
+void bindHead(Head& head, const Rig& rig);
 
 }  // namespace phonoscope::face

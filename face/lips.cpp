@@ -2,7 +2,6 @@
 
 #include <glm/geometric.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -11,51 +10,43 @@ namespace phonoscope::face {
 
 namespace {
 
-using Blend = std::vector<std::pair<int, double>>;
+using Grid = std::vector<std::vector<unsigned>>;  // per patch: vertex of sample (a, b) at [b*n+a]
 
-// A sample's blend of control points. Samples on shared boundaries blend the same control
-// points with the same weights, so they merge into one vertex.
-Blend sampleBlend(const LipPatches& lips, int patch, double u, double v) {
-  auto bu = bernstein(u), bv = bernstein(v);
-  std::map<int, double> sum;
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i)
-      if (bu[i] * bv[j] != 0) sum[controlIndex(lips, patch, j, i)] += bu[i] * bv[j];
-  return Blend(sum.begin(), sum.end());
-}
-
-std::vector<std::pair<int, long long>> keyOf(const Blend& blend) {
+// A blend as a map key: weights rounded to 2^-40, so equal blends merge exactly.
+std::vector<std::pair<int, long long>> keyOf(const PatchBlend& blend) {
   std::vector<std::pair<int, long long>> key;
   for (auto [index, w] : blend) key.emplace_back(index, std::llround(w * 1099511627776.0));
   return key;
 }
 
-glm::vec3 blendPosition(const Blend& blend, const std::vector<Eigen::Vector3d>& control) {
+glm::vec3 blendPosition(const PatchBlend& blend, const std::vector<Eigen::Vector3d>& control) {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   for (auto [index, w] : blend) x += w * control[index];
   return glm::vec3(x.x(), x.y(), x.z());
 }
 
-}  // namespace
-
-LipTessellation::LipTessellation(const LipPatches& lips, int n) : n_(n) {
-  if (n < 2) throw std::runtime_error("lip tessellation needs at least 2 samples per side");
+// The n x n samples of each patch as vertices, samples with equal blends merged.
+Grid sampleGrid(const LipPatches& lips, int n, std::vector<PatchBlend>& blends) {
   std::map<std::vector<std::pair<int, long long>>, unsigned> vertexOf;
-  std::vector<std::vector<unsigned>> grid(4, std::vector<unsigned>(n * n));
+  Grid grid(4, std::vector<unsigned>(n * n));
   for (int p = 0; p < 4; ++p)
     for (int b = 0; b < n; ++b)
       for (int a = 0; a < n; ++a) {
-        Blend blend = sampleBlend(lips, p, double(a) / (n - 1), double(b) / (n - 1));
-        auto [it, fresh] = vertexOf.emplace(keyOf(blend), static_cast<unsigned>(blends_.size()));
-        if (fresh) blends_.push_back(blend);
+        PatchBlend blend = patchBlend(lips, p, double(a) / (n - 1), double(b) / (n - 1));
+        auto [it, fresh] = vertexOf.emplace(keyOf(blend), static_cast<unsigned>(blends.size()));
+        if (fresh) blends.push_back(blend);
         grid[p][b * n + a] = it->second;
       }
-  // Triangles oriented away from a point inside the mouth, behind the rest lips.
-  std::vector<glm::vec3> rest;
+  return grid;
+}
+
+// Two triangles per grid cell (none where merged samples collapse one), oriented away
+// from a point inside the mouth, behind the rest lips.
+std::vector<glm::uvec3> gridTriangles(const Grid& grid, int n, const std::vector<glm::vec3>& rest) {
   glm::vec3 inside(0.f);
-  for (const Blend& blend : blends_) rest.push_back(blendPosition(blend, lips.control));
   for (const auto& x : rest) inside += x / float(rest.size());
   inside.z -= 15.f;
+  std::vector<glm::uvec3> triangles;
   for (int p = 0; p < 4; ++p)
     for (int b = 0; b + 1 < n; ++b)
       for (int a = 0; a + 1 < n; ++a) {
@@ -66,11 +57,14 @@ LipTessellation::LipTessellation(const LipPatches& lips, int n) : n_(n) {
           glm::vec3 normal = glm::cross(rest[t.y] - rest[t.x], rest[t.z] - rest[t.x]);
           glm::vec3 centre = (rest[t.x] + rest[t.y] + rest[t.z]) / 3.f;
           if (glm::dot(normal, centre - inside) < 0) std::swap(t.y, t.z);
-          topology_.mesh.triangles.push_back(t);
+          triangles.push_back(t);
         }
       }
-  topology_.mesh.materials.assign(blends_.size(), Material::Lip);
-  // Boundary loops: v = 0 around the mouth, v = 1 along each lip's inner line.
+  return triangles;
+}
+
+// Boundary loops: v = 0 around the mouth, v = 1 along each lip's inner line.
+void boundaryLoops(const Grid& grid, int n, LipSurface& surface) {
   auto row = [&](int patch, int b, bool towardCorner) {
     std::vector<unsigned> r;
     for (int k = 0; k < n; ++k) r.push_back(grid[patch][b * n + (towardCorner ? k : n - 1 - k)]);
@@ -82,10 +76,30 @@ LipTessellation::LipTessellation(const LipPatches& lips, int n) : n_(n) {
   };
   std::vector<unsigned> upper = join(row(kUpperRight, 0, false), row(kUpperLeft, 0, true));
   std::vector<unsigned> lower = join(row(kLowerLeft, 0, false), row(kLowerRight, 0, true));
-  topology_.outer_ring = upper;
-  topology_.outer_ring.insert(topology_.outer_ring.end(), lower.begin() + 1, lower.end() - 1);
-  topology_.inner_upper = join(row(kUpperRight, n - 1, false), row(kUpperLeft, n - 1, true));
-  topology_.inner_lower = join(row(kLowerRight, n - 1, false), row(kLowerLeft, n - 1, true));
+  surface.outer_ring = upper;
+  surface.outer_ring.insert(surface.outer_ring.end(), lower.begin() + 1, lower.end() - 1);
+  surface.inner_upper = join(row(kUpperRight, n - 1, false), row(kUpperLeft, n - 1, true));
+  surface.inner_lower = join(row(kLowerRight, n - 1, false), row(kLowerLeft, n - 1, true));
+}
+
+}  // namespace
+
+PatchBlend patchBlend(const LipPatches& lips, int patch, double u, double v) {
+  std::map<int, double> sum;
+  forEachPatchTerm(lips, patch, u, v, [&](int index, double w) {
+    if (w != 0) sum[index] += w;
+  });
+  return PatchBlend(sum.begin(), sum.end());
+}
+
+LipTessellation::LipTessellation(const LipPatches& lips, int n) {
+  if (n < 2) throw std::runtime_error("lip tessellation needs at least 2 samples per side");
+  const Grid grid = sampleGrid(lips, n, blends_);
+  std::vector<glm::vec3> rest;
+  for (const PatchBlend& blend : blends_) rest.push_back(blendPosition(blend, lips.control));
+  topology_.mesh.triangles = gridTriangles(grid, n, rest);
+  topology_.mesh.materials.assign(blends_.size(), Material::Lip);
+  boundaryLoops(grid, n, topology_);
 }
 
 LipSurface LipTessellation::evaluate(const std::vector<Eigen::Vector3d>& control) const {
@@ -94,10 +108,6 @@ LipSurface LipTessellation::evaluate(const std::vector<Eigen::Vector3d>& control
   for (size_t k = 0; k < blends_.size(); ++k) out.mesh.positions[k] = blendPosition(blends_[k], control);
   computeNormals(out.mesh);
   return out;
-}
-
-LipSurface tessellateLips(const LipPatches& lips, const std::vector<Eigen::Vector3d>& control, int n) {
-  return LipTessellation(lips, n).evaluate(control);
 }
 
 }  // namespace phonoscope::face

@@ -4,6 +4,13 @@
 // vermilion, to the inner lip line where the lips meet (v=1). Neighbouring patches share
 // control points (the centre column between halves, the corner column between upper and
 // lower), so the surface is C0 by construction and G1 across the centre at rest.
+//
+// A patch point is the tensor-product Bernstein sum (thesis A.6)
+//
+//   S(u, v) = sum_{j=0..3} sum_{i=0..3} B_i(u) B_j(v) P_ji,   B_k(t) = C(3,k) t^k (1-t)^(3-k),
+//
+// so a point at fixed (u, v) is a fixed blend of control points (patchBlend): the lips,
+// the seams and the fitted mouth model evaluate poses as weighted sums of them.
 #pragma once
 
 #include "face/mesh.h"
@@ -11,6 +18,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace phonoscope::face {
@@ -27,23 +35,35 @@ inline int controlIndex(const LipPatches& lips, int patch, int j, int i) {
   return lips.patches[patch][j * 4 + i];
 }
 
-// Cubic Bernstein weights at t.
+// Cubic Bernstein weights B_0..B_3 at t.
 template <class T>
 std::array<T, 4> bernstein(const T& t) {
   T s = T(1.0) - t;
   return {s * s * s, T(3.0) * s * s * t, T(3.0) * s * t * t, t * t * t};
 }
 
+// The 16 terms of S(u, v): term(control index, B_i(u) B_j(v)) for j, then i, from 0 to 3.
+template <class Term>
+void forEachPatchTerm(const LipPatches& lips, int patch, double u, double v, Term&& term) {
+  const auto bu = bernstein(u), bv = bernstein(v);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) term(controlIndex(lips, patch, j, i), bu[i] * bv[j]);
+}
+
 // The patch surface at (u, v) from (posed) control points.
 template <class T>
 Eigen::Matrix<T, 3, 1> evaluatePatch(const LipPatches& lips, const Eigen::Matrix<T, 3, 1>* control,
                                      int patch, double u, double v) {
-  auto bu = bernstein(u), bv = bernstein(v);
   Eigen::Matrix<T, 3, 1> p = Eigen::Matrix<T, 3, 1>::Zero();
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) p += control[controlIndex(lips, patch, j, i)] * T(bu[i] * bv[j]);
+  forEachPatchTerm(lips, patch, u, v, [&](int index, double w) { p += control[index] * T(w); });
   return p;
 }
+
+// A point's blend of control points: (control index, weight) pairs, one per control
+// point with a nonzero weight, by index. Points on shared boundaries blend the same
+// control points with the same weights, whichever patch they are taken from.
+using PatchBlend = std::vector<std::pair<int, double>>;
+PatchBlend patchBlend(const LipPatches& lips, int patch, double u, double v);
 
 // The tessellated lips: n x n samples per patch, shared boundary samples merged.
 struct LipSurface {
@@ -60,17 +80,12 @@ struct LipSurface {
 class LipTessellation {
  public:
   LipTessellation(const LipPatches& lips, int n);
-  int samples() const { return n_; }
   // The surface for posed control points (one per lips.control entry), with normals.
   LipSurface evaluate(const std::vector<Eigen::Vector3d>& control) const;
 
  private:
-  int n_;
-  std::vector<std::vector<std::pair<int, double>>> blends_;  // per vertex
-  LipSurface topology_;                                      // no positions yet
+  std::vector<PatchBlend> blends_;  // per vertex
+  LipSurface topology_;             // no positions yet
 };
-
-// One-off convenience: LipTessellation(lips, n).evaluate(control).
-LipSurface tessellateLips(const LipPatches& lips, const std::vector<Eigen::Vector3d>& control, int n);
 
 }  // namespace phonoscope::face

@@ -38,7 +38,7 @@ MouthMeasures measureMouth(const MouthModel& model, const Pose& pose) {
   auto at = [&](const std::vector<Vec3>& v, const char* name) { return v[model.pointIndex(name)]; };
   MouthMeasures m;
   for (size_t k = 0; k < points.size(); ++k) m.points[model.pointNames()[k]] = points[k];
-  m.width_mm = (at(points, "corner_l") - at(points, "corner_r")).norm();
+  m.width_mm = mouthWidth(model.rig(), control.data());
   m.height_mm = std::max(0.0, at(points, "upper_inner_mid").y() - at(points, "lower_inner_mid").y());
   m.outer_height_mm = at(points, "upper_outer_mid").y() - at(points, "lower_outer_mid").y();
   m.area_mm2 = innerArea(model, control);

@@ -1,7 +1,6 @@
 #include "face/mouth_model.h"
 
 #include <algorithm>
-#include <map>
 
 namespace phonoscope::face {
 
@@ -53,15 +52,10 @@ MouthModel::MouthModel(const Rig& rig)
       parameters_(rig.parameters()),
       lips_(rig, rig.lips.control, rig.lip_jaw_weight, rig.lip_protrusion_weight),
       skin_(rig, skinPoints(rig), skinJaw(rig), std::vector<double>(skinPoints(rig).size(), 0.0)),
-      rest_width_((rig.lips.control[rig.corner_l] - rig.lips.control[rig.corner_r]).norm()) {
+      rest_width_(mouthWidth(rig, rig.lips.control.data())) {
   for (const PointDef& d : kLipPoints) {
     point_names_.push_back(d.name);
-    auto bu = bernstein(d.u), bv = bernstein(d.v);
-    std::map<int, double> sum;
-    for (int j = 0; j < 4; ++j)
-      for (int i = 0; i < 4; ++i)
-        if (bu[i] * bv[j] != 0) sum[controlIndex(rig.lips, d.patch, j, i)] += bu[i] * bv[j];
-    blends_.emplace_back(sum.begin(), sum.end());
+    blends_.push_back(patchBlend(rig.lips, d.patch, d.u, d.v));
   }
   point_names_.push_back("jaw");
   std::vector<double> rest(parameters_.size(), 0.0);

@@ -3,7 +3,7 @@
 // differentiates it exactly; cheap enough for thousands of evaluations per key.
 #pragma once
 
-#include "face/deformer.h"
+#include "face/detail/deformer.h"
 #include "face/pose.h"
 #include "face/rig.h"
 
@@ -41,7 +41,7 @@ class MouthModel {
   Rig rig_;
   std::vector<std::string> parameters_, point_names_;
   Deformer lips_, skin_;  // skin_: skin points that are measured (the jaw extremity)
-  std::vector<std::vector<std::pair<int, double>>> blends_;  // per lip point: control, weight
+  std::vector<PatchBlend> blends_;  // per lip point
   double rest_width_;
   std::vector<Vec3> rest_points_;
 };
@@ -50,11 +50,7 @@ template <class T>
 void MouthModel::evaluate(const T* params, Eigen::Matrix<T, 3, 1>* control,
                           Eigen::Matrix<T, 3, 1>* points) const {
   lips_.deform(params, control);
-  // Protrusion follows the narrowing of the mouth (thesis 5.9, Fromkin).
-  T width = (control[rig_.corner_l] - control[rig_.corner_r]).norm();
-  T narrowing = T(rest_width_) - width;
-  if (narrowing < T(0.0)) narrowing = T(0.0);
-  lips_.protrude(T(rig_.protrusion.gain) * narrowing, control);
+  lips_.protrude(protrusionAmount(rig_.protrusion, rest_width_, mouthWidth(rig_, control)), control);
   const size_t lipPoints = blends_.size();
   for (size_t k = 0; k < lipPoints; ++k) {
     points[k].setZero();

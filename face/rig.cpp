@@ -112,22 +112,17 @@ std::string rigToJson(const Rig& rig) {
   return j.dump(1);
 }
 
-Rig rigFromJson(const std::string& text, const std::string& source) {
-  Reader r{source};
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    r.fail("json", e.what());
-  }
-  if (!j.is_object()) r.fail("json", "expected an object");
-  Rig rig;
-  auto items = [&](const char* key) {
-    return j.contains(key) && j[key].is_array() ? j[key] : json::array();
-  };
+namespace {
+
+// The array under `key`, or an empty one.
+json items(const json& j, const char* key) { return j.contains(key) && j[key].is_array() ? j[key] : json::array(); }
+
+std::string indexed(const char* what, int n) { return std::string(what) + "[" + std::to_string(n) + "]"; }
+
+void readLinear(const Reader& r, const json& j, std::vector<LinearMuscle>& out) {
   int n = 0;
-  for (const auto& m : items("linear")) {
-    std::string w = "linear[" + std::to_string(n++) + "]";
+  for (const auto& m : items(j, "linear")) {
+    const std::string w = indexed("linear", n++);
     LinearMuscle x;
     x.name = r.text(m, "name", w);
     x.parameter = m.value("parameter", x.name);
@@ -139,11 +134,14 @@ Rig rigFromJson(const std::string& text, const std::string& source) {
     x.spring = r.number(m, "spring", w, 0, 1);
     x.elasticity = r.number(m, "elasticity", w, 1, 100);
     x.max_contraction = r.number(m, "max_contraction", w, 0, 1e3);
-    rig.linear.push_back(x);
+    out.push_back(x);
   }
-  n = 0;
-  for (const auto& m : items("sphincter")) {
-    std::string w = "sphincter[" + std::to_string(n++) + "]";
+}
+
+void readSphincters(const Reader& r, const json& j, std::vector<SphincterMuscle>& out) {
+  int n = 0;
+  for (const auto& m : items(j, "sphincter")) {
+    const std::string w = indexed("sphincter", n++);
     SphincterMuscle x;
     x.name = r.text(m, "name", w);
     x.parameter = m.value("parameter", x.name);
@@ -153,11 +151,14 @@ Rig rigFromJson(const std::string& text, const std::string& source) {
     x.semi_x = r.number(m, "semi_x", w, 1e-6, 1e4);
     x.semi_y = r.number(m, "semi_y", w, 1e-6, 1e4);
     x.spring = r.number(m, "spring", w, 0, 1);
-    rig.sphincters.push_back(x);
+    out.push_back(x);
   }
-  n = 0;
-  for (const auto& m : items("sheet")) {
-    std::string w = "sheet[" + std::to_string(n++) + "]";
+}
+
+void readSheets(const Reader& r, const json& j, std::vector<SheetMuscle>& out) {
+  int n = 0;
+  for (const auto& m : items(j, "sheet")) {
+    const std::string w = indexed("sheet", n++);
     SheetMuscle x;
     x.name = r.text(m, "name", w);
     x.parameter = m.value("parameter", x.name);
@@ -167,28 +168,42 @@ Rig rigFromJson(const std::string& text, const std::string& source) {
     x.end_extension = r.number(m, "end_extension", w, 1e-6, 1e4);
     x.spring = r.number(m, "spring", w, 0, 1);
     x.max_contraction = r.number(m, "max_contraction", w, 0, 1e3);
-    rig.sheets.push_back(x);
+    out.push_back(x);
   }
+}
+
+Jaw readJaw(const Reader& r, const json& j) {
   if (!j.contains("jaw") || !j["jaw"].is_object()) r.fail("jaw", "missing");
   const json& jaw = j["jaw"];
-  rig.jaw.joint_l = r.vec(jaw.value("joint_l", json()), "jaw.joint_l");
-  rig.jaw.joint_r = r.vec(jaw.value("joint_r", json()), "jaw.joint_r");
-  if ((rig.jaw.joint_l - rig.jaw.joint_r).norm() < 1e-6) r.fail("jaw", "joints coincide");
-  rig.jaw.max_deg = r.number(jaw, "max_deg", "jaw", 0, 60);
-  rig.jaw.blend_mm = r.number(jaw, "blend_mm", "jaw", 1e-3, 1e3);
-  rig.jaw.chin_y = r.number(jaw, "chin_y", "jaw", -1e4, 1e4);
-  if (j.contains("protrusion")) {
-    const json& p = j["protrusion"];
-    rig.protrusion.gain = r.number(p, "gain", "protrusion", 0, 10);
-    rig.protrusion.centre = r.vec(p.value("centre", json()), "protrusion.centre");
-    rig.protrusion.radius_x = r.number(p, "radius_x", "protrusion", 1e-3, 1e4);
-    rig.protrusion.radius_y = r.number(p, "radius_y", "protrusion", 1e-3, 1e4);
-  }
+  Jaw x;
+  x.joint_l = r.vec(jaw.value("joint_l", json()), "jaw.joint_l");
+  x.joint_r = r.vec(jaw.value("joint_r", json()), "jaw.joint_r");
+  if ((x.joint_l - x.joint_r).norm() < 1e-6) r.fail("jaw", "joints coincide");
+  x.max_deg = r.number(jaw, "max_deg", "jaw", 0, 60);
+  x.blend_mm = r.number(jaw, "blend_mm", "jaw", 1e-3, 1e3);
+  x.chin_y = r.number(jaw, "chin_y", "jaw", -1e4, 1e4);
+  return x;
+}
+
+// Optional: the defaults when absent.
+Protrusion readProtrusion(const Reader& r, const json& j) {
+  Protrusion x;
+  if (!j.contains("protrusion")) return x;
+  const json& p = j["protrusion"];
+  x.gain = r.number(p, "gain", "protrusion", 0, 10);
+  x.centre = r.vec(p.value("centre", json()), "protrusion.centre");
+  x.radius_x = r.number(p, "radius_x", "protrusion", 1e-3, 1e4);
+  x.radius_y = r.number(p, "radius_y", "protrusion", 1e-3, 1e4);
+  return x;
+}
+
+// The lip control points with their weights, the four patches' indices and the corners.
+void readLips(const Reader& r, const json& j, Rig& rig) {
   if (!j.contains("lips") || !j["lips"].is_object()) r.fail("lips", "missing");
   const json& lips = j["lips"];
-  n = 0;
+  int n = 0;
   for (const auto& c : lips.value("control", json::array())) {
-    std::string w = "lips.control[" + std::to_string(n++) + "]";
+    const std::string w = indexed("lips.control", n++);
     rig.lips.control.push_back(r.vec(c.value("position", json()), w + ".position"));
     rig.lip_jaw_weight.push_back(r.number(c, "jaw_weight", w, 0, 1));
     rig.lip_protrusion_weight.push_back(r.number(c, "protrusion_weight", w, 0, 1));
@@ -198,11 +213,11 @@ Rig rigFromJson(const std::string& text, const std::string& source) {
   if (patches.size() != 4) r.fail("lips.patches", "expected 4 patches of 16 control indices");
   for (int p = 0; p < 4; ++p) {
     if (!patches[p].is_array() || patches[p].size() != 16)
-      r.fail("lips.patches[" + std::to_string(p) + "]", "expected 16 control indices");
+      r.fail(indexed("lips.patches", p), "expected 16 control indices");
     for (int k = 0; k < 16; ++k) {
       const json& e = patches[p][k];
       if (!e.is_number_integer() || e.get<int>() < 0 || e.get<int>() >= count)
-        r.fail("lips.patches[" + std::to_string(p) + "]", "control index out of range");
+        r.fail(indexed("lips.patches", p), "control index out of range");
       rig.lips.patches[p][k] = e.get<int>();
     }
   }
@@ -213,9 +228,39 @@ Rig rigFromJson(const std::string& text, const std::string& source) {
   }
   rig.corner_l = lips["corner_l"].get<int>();
   rig.corner_r = lips["corner_r"].get<int>();
+}
+
+std::map<std::string, Vec3> readLandmarks(const Reader& r, const json& j) {
+  std::map<std::string, Vec3> out;
   if (j.contains("landmarks") && j["landmarks"].is_object())
-    for (const auto& [name, p] : j["landmarks"].items())
-      rig.landmarks[name] = r.vec(p, "landmarks." + name);
+    for (const auto& [name, p] : j["landmarks"].items()) out[name] = r.vec(p, "landmarks." + name);
+  return out;
+}
+
+json parseObject(const Reader& r, const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    r.fail("json", e.what());
+  }
+  if (!j.is_object()) r.fail("json", "expected an object");
+  return j;
+}
+
+}  // namespace
+
+Rig rigFromJson(const std::string& text, const std::string& source) {
+  const Reader r{source};
+  const json j = parseObject(r, text);
+  Rig rig;
+  readLinear(r, j, rig.linear);
+  readSphincters(r, j, rig.sphincters);
+  readSheets(r, j, rig.sheets);
+  rig.jaw = readJaw(r, j);
+  rig.protrusion = readProtrusion(r, j);
+  readLips(r, j, rig);
+  rig.landmarks = readLandmarks(r, j);
   return rig;
 }
 

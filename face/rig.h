@@ -60,12 +60,26 @@ struct Jaw {
   double chin_y = -45;    // the jaw's lowest point: the weight fades out below it (neck)
 };
 
-// Thesis 5.9 (after Fromkin): lips move forward by gain * max(0, W_rest - W).
+// Protrusion (thesis 5.9 after Fromkin; SPEC 2.5): after the muscles and the jaw, the
+// lips move forward (+z) by
+//
+//   kappa * max(0, W_rest - W),
+//
+// W the corner-to-corner mouth width, each point by that times its protrusion weight.
 struct Protrusion {
   double gain = 0.22;                    // kappa, mm forward per mm of narrowing
   Vec3 centre{0, -1, 0};                 // lip centre
   double radius_x = 18, radius_y = 22;   // Gaussian reach of the weight on the skin
 };
+
+// The forward motion kappa * max(0, W_rest - W) for mouth width `width` (any scalar type:
+// double or ceres::Jet).
+template <class T>
+T protrusionAmount(const Protrusion& protrusion, double rest_width, const T& width) {
+  T narrowing = T(rest_width) - width;
+  if (narrowing < T(0.0)) narrowing = T(0.0);
+  return T(protrusion.gain) * narrowing;
+}
 
 struct Rig {
   std::vector<LinearMuscle> linear;
@@ -82,6 +96,13 @@ struct Rig {
   // "jaw", then every parameter the muscles name (first-use order), then "blink", "pupil".
   std::vector<std::string> parameters() const;
 };
+
+// The mouth width W (SPEC 2.8): corner to corner over lip control points (posed, or the
+// rest ones: rig.lips.control).
+template <class T>
+T mouthWidth(const Rig& rig, const Eigen::Matrix<T, 3, 1>* control) {
+  return (control[rig.corner_l] - control[rig.corner_r]).norm();
+}
 
 // The project's default rig (SPEC 10 proportions; mouth centre at the origin).
 Rig defaultRig();

@@ -2,7 +2,7 @@
 // triangle-triangle intersection, ray casting.
 #pragma once
 
-#include "face/head_model.h"
+#include "face/face_model.h"
 
 #include <glm/vec3.hpp>
 

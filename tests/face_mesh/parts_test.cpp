@@ -42,13 +42,13 @@ TEST(Teeth, LowerTurnWithTheJawUpperStay) {
   const double jaw = 0.8;
   PosedFace posed = poseFace(face(), {{"jaw", jaw}, {"risorius_l", 0.6}, {"orbicularis_oris", 0.5}});
   const Head& head = face().head;
-  ASSERT_EQ(posed.upper_teeth.end_vertex - posed.upper_teeth.first_vertex, head.upper_teeth.positions.size());
-  ASSERT_EQ(posed.lower_teeth.end_vertex - posed.lower_teeth.first_vertex, head.lower_teeth.positions.size());
-  for (size_t i = 0; i < head.upper_teeth.positions.size(); ++i)
-    EXPECT_EQ(posed.mesh.positions[posed.upper_teeth.first_vertex + i], head.upper_teeth.positions[i]);
+  ASSERT_EQ(posed.upper_teeth.end_vertex - posed.upper_teeth.first_vertex, head.teeth.upper.positions.size());
+  ASSERT_EQ(posed.lower_teeth.end_vertex - posed.lower_teeth.first_vertex, head.teeth.lower.positions.size());
+  for (size_t i = 0; i < head.teeth.upper.positions.size(); ++i)
+    EXPECT_EQ(posed.mesh.positions[posed.upper_teeth.first_vertex + i], head.teeth.upper.positions[i]);
   double drop = 0;
-  for (size_t i = 0; i < head.lower_teeth.positions.size(); ++i) {
-    const glm::vec3& rest = head.lower_teeth.positions[i];
+  for (size_t i = 0; i < head.teeth.lower.positions.size(); ++i) {
+    const glm::vec3& rest = head.teeth.lower.positions[i];
     Vec3 expected = jawTurn(face().rig, Vec3(rest.x, rest.y, rest.z), jaw);
     const glm::vec3& got = posed.mesh.positions[posed.lower_teeth.first_vertex + i];
     EXPECT_NEAR((Vec3(got.x, got.y, got.z) - expected).norm(), 0, 1e-3);
@@ -61,13 +61,13 @@ TEST(Teeth, UpperIncisorsJustBelowTheLipLine) {
   const auto& lips = face().rig.lips;
   const Vec3 line = lips.control[controlIndex(lips, kUpperRight, 3, 0)];
   float lowest = 1e9f, front = -1e9f;
-  for (const auto& p : face().head.upper_teeth.positions)
+  for (const auto& p : face().head.teeth.upper.positions)
     if (std::abs(p.x) < 4) lowest = std::min(lowest, p.y), front = std::max(front, p.z);
   EXPECT_GT(lowest, line.y() - 2.01);
   EXPECT_LT(lowest, line.y() - 0.99);
   EXPECT_LT(front, line.z() - 3);  // behind the lips
   float lowerTop = -1e9f;
-  for (const auto& p : face().head.lower_teeth.positions)
+  for (const auto& p : face().head.teeth.lower.positions)
     if (std::abs(p.x) < 4) lowerTop = std::max(lowerTop, p.y);
   EXPECT_LT(lowerTop, lowest);  // the incisors do not collide
 }
@@ -78,20 +78,21 @@ TEST(Eyes, BothLookAtTheFocus) {
     options.focus = focus;
     PosedFace posed = poseFace(face(), {}, options);
     for (int e = 0; e < 2; ++e) {
-      const Vec3& c = face().head.eyes[e].centre;
+      const Vec3& c = face().head.eyes.centres[e];
       glm::vec3 pupil = posed.mesh.positions[posed.pupil[e]];
       Vec3 gaze = (Vec3(pupil.x, pupil.y, pupil.z) - c).normalized();
       Vec3 want = (Vec3(focus.x, focus.y, focus.z) - c).normalized();
       EXPECT_GT(gaze.dot(want), 1 - 1e-6) << "eye " << e;
       EXPECT_EQ(posed.mesh.materials[posed.pupil[e]], Material::Pupil);
-      EXPECT_NEAR((Vec3(pupil.x, pupil.y, pupil.z) - c).norm(), face().head.eye_radius, 1e-3);
+      EXPECT_NEAR((Vec3(pupil.x, pupil.y, pupil.z) - c).norm(), face().head.eyes.radius, 1e-3);
     }
   }
 }
 
 double pupilRadius(const Pose& pose) {
   PosedFace posed = poseFace(face(), pose);
-  const glm::vec3 centre = face().head.eye_centre_l, pole = posed.mesh.positions[posed.pupil[0]];
+  const Vec3& c = face().head.eyes.centres[0];
+  const glm::vec3 centre(c.x(), c.y(), c.z()), pole = posed.mesh.positions[posed.pupil[0]];
   glm::vec3 axis = glm::normalize(pole - centre);
   double widest = 0;
   for (unsigned v = posed.pupil[0]; v < posed.pupil[1]; ++v) {  // the left eyeball
@@ -116,7 +117,7 @@ std::pair<double, Material> eyeOpening(const Pose& pose, int e) {
   for (size_t j = 0; j < posed.upper_margin[e].size(); ++j)
     gap = std::max(gap, double(glm::length(posed.mesh.positions[posed.upper_margin[e][j]] -
                                             posed.mesh.positions[posed.lower_margin[e][j]])));
-  const Vec3& c = face().head.eyes[e].centre;
+  const Vec3& c = face().head.eyes.centres[e];
   auto hit = firstHit(posed.mesh, glm::vec3(c.x(), c.y(), 200), glm::vec3(0, 0, -1));
   return {gap, hit.value_or(Material::Cavity)};
 }

@@ -37,11 +37,11 @@ int openEdges(const TriangleMesh& mesh) {
 }
 
 TEST(SecondTopology, IsAnotherGridAndShape) {
-  EXPECT_NE(other().head.skin.positions.size(), standard().head.skin.positions.size());
-  EXPECT_EQ(other().head.mouth_ring.size(), 4u * (6 - 1));
+  EXPECT_NE(other().head.skin.mesh.positions.size(), standard().head.skin.mesh.positions.size());
+  EXPECT_EQ(other().head.skin.mouth.ring.size(), 4u * (6 - 1));
   glm::vec3 lo1, hi1, lo2, hi2;
-  bounds(standard().head.skin, lo1, hi1);
-  bounds(other().head.skin, lo2, hi2);
+  bounds(standard().head.skin.mesh, lo1, hi1);
+  bounds(other().head.skin.mesh, lo2, hi2);
   EXPECT_NEAR((hi2.x - lo2.x) / (hi1.x - lo1.x), 1.08, 0.03);
   const auto& rig = other().rig;
   EXPECT_NEAR((rig.lips.control[rig.corner_l] - rig.lips.control[rig.corner_r]).norm(), 50 * 1.08, 0.5);
@@ -90,11 +90,12 @@ TEST(Eyes, SkinStaysOutsideTheEyeballs) {
   for (const FaceModel* model : {&standard(), &other()})
     for (const Pose& pose : {Pose{}, Pose{{"blink", 1.0}}, Pose{{"blink", 0.5}, {"frontalis_inner_l", 1.0}}}) {
       PosedFace posed = poseFace(*model, pose);
-      for (const glm::vec3& c : {model->head.eye_centre_l, model->head.eye_centre_r}) {
+      for (const Vec3& e : model->head.eyes.centres) {
+        const glm::vec3 c(e.x(), e.y(), e.z());
         double nearest = 1e9;
         for (unsigned v = posed.skin.first_vertex; v < posed.skin.end_vertex; ++v)
           nearest = std::min(nearest, double(glm::length(posed.mesh.positions[v] - c)));
-        EXPECT_GT(nearest, model->head.eye_radius + 0.2);
+        EXPECT_GT(nearest, model->head.eyes.radius + 0.2);
       }
     }
 }

@@ -1,8 +1,7 @@
-#include "face/stitch.h"
+#include "face/detail/stitch.h"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace phonoscope::face {
 
@@ -17,20 +16,38 @@ RingSample ringSample(int k, int m) {
                    : RingSample{kLowerRight, double(j - half) / half};
 }
 
-std::vector<std::pair<int, double>> ringBlend(const LipPatches& lips, int k, int m, double v) {
-  RingSample s = ringSample(k, m);
-  auto bu = bernstein(s.u), bv = bernstein(v);
-  std::map<int, double> sum;
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i)
-      if (bu[i] * bv[j] != 0) sum[controlIndex(lips, s.patch, j, i)] += bu[i] * bv[j];
-  return {sum.begin(), sum.end()};
+PatchBlend ringBlend(const LipPatches& lips, int k, int m, double v) {
+  const RingSample s = ringSample(k, m);
+  return patchBlend(lips, s.patch, s.u, v);
+}
+
+RingPoint ringPoint(const Rig& rig, int k, int m, double v) {
+  RingPoint p;
+  for (auto [index, w] : ringBlend(rig.lips, k, m, v)) {
+    p.position += w * rig.lips.control[index];
+    p.jaw += w * rig.lip_jaw_weight[index];
+    p.protrusion += w * rig.lip_protrusion_weight[index];
+  }
+  return p;
+}
+
+std::vector<glm::uvec3> offStrip(const LipSeam& seam, const std::vector<glm::uvec3>& triangles) {
+  std::vector<glm::uvec3> kept;
+  for (size_t t = 0; t < triangles.size(); ++t)
+    if (!seam.strip[t]) kept.push_back(triangles[t]);
+  return kept;
 }
 
 std::vector<unsigned> innerRing(const LipSurface& lips) {
   std::vector<unsigned> ring = lips.inner_upper;
   ring.insert(ring.end(), lips.inner_lower.rbegin() + 1, lips.inner_lower.rend() - 1);
   return ring;
+}
+
+glm::vec3 loopCentre(const std::vector<unsigned>& loop, const std::vector<glm::vec3>& positions) {
+  glm::vec3 centre(0.f);
+  for (unsigned v : loop) centre += positions[v] / float(loop.size());
+  return centre;
 }
 
 void zipLoops(const std::vector<unsigned>& a, const std::vector<double>& sa, bool a_forward,
@@ -66,6 +83,14 @@ void zipRings(const std::vector<unsigned>& a, int ma, bool a_forward,
   zipLoops(a, positions(a.size(), ma), a_forward, b, positions(b.size(), mb), 4, out);
 }
 
+void zipAround(std::vector<unsigned> band, bool band_forward, std::vector<unsigned> loop,
+               const std::vector<glm::vec3>& positions, std::vector<glm::uvec3>& out) {
+  const glm::vec3 centre = loopCentre(loop, positions);
+  const std::vector<double> sl = anglesAround(loop, positions, centre, 0);
+  const std::vector<double> sb = anglesAround(band, positions, centre, sl[0]);
+  zipLoops(band, sb, band_forward, loop, sl, 2 * M_PI, out);
+}
+
 std::vector<double> anglesAround(std::vector<unsigned>& loop, const std::vector<glm::vec3>& positions,
                                  const glm::vec3& centre, double start) {
   auto angle = [&](unsigned v) {
@@ -83,13 +108,6 @@ std::vector<double> anglesAround(std::vector<unsigned>& loop, const std::vector<
   for (size_t k = 1; k < loop.size(); ++k)
     s.push_back(s.back() + std::remainder(angle(loop[k]) - angle(loop[k - 1]), 2 * M_PI));
   return s;
-}
-
-bool hasDirectedEdge(const std::vector<glm::uvec3>& triangles, unsigned from, unsigned to) {
-  for (const auto& t : triangles)
-    for (int e = 0; e < 3; ++e)
-      if (t[e] == from && t[(e + 1) % 3] == to) return true;
-  return false;
 }
 
 }  // namespace phonoscope::face

@@ -1,8 +1,11 @@
-// The sculpted shape of the procedural head (SPEC 2.7, 10): a signed distance field made of
-// smooth unions and subtractions of simple solids (ellipsoids, capsules, tapered capsules),
-// placed from the SPEC 10 adult proportions and scaled by the head options. The skin mesh
-// samples it along rays from a point inside the head (face/head.h).
+// Internal to the face library (face/detail/). The sculpted shape of the procedural head
+// (SPEC 2.7, 10): a signed distance field made of smooth unions and subtractions of simple
+// solids (ellipsoids, capsules, tapered capsules), placed from the SPEC 10 adult
+// proportions and scaled by the head's proportions. The skin mesh samples it along rays
+// from a point inside the head (face/detail/skin.h).
 #pragma once
+
+#include "face/head.h"
 
 #include <Eigen/Core>
 
@@ -10,13 +13,6 @@
 #include <string>
 
 namespace phonoscope::face {
-
-// Proportions of a head, as scales of the SPEC 10 adult (each 0.75..1.3).
-struct HeadProportions {
-  double face_width = 1.0;   // across: cheekbones 135, jaw angles 105, pupils 63, mouth 50
-  double face_length = 1.0;  // up and down: nasion to chin 120, nose base to lip line 20
-  double nose_size = 1.0;    // nose length, projection (tip 20 in front of the lips), alae 35
-};
 
 class HeadShape {
  public:

@@ -1,15 +1,23 @@
-#include "face/deformer.h"
+#include "face/detail/deformer.h"
 
-#include <algorithm>
 #include <map>
 
 namespace phonoscope::face {
 
 namespace {
 
-double smoothstep(double edge0, double edge1, double x) {
-  double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
-  return t * t * (3 - 2 * t);
+std::vector<unsigned> muscled(const std::vector<double>& share) {
+  std::vector<unsigned> out;
+  for (unsigned v = 0; v < share.size(); ++v)
+    if (share[v] > 0) out.push_back(v);
+  return out;
+}
+
+template <class T>
+std::vector<T> pick(const std::vector<T>& all, const std::vector<unsigned>& subset) {
+  std::vector<T> out;
+  for (unsigned v : subset) out.push_back(all[v]);
+  return out;
 }
 
 }  // namespace
@@ -36,6 +44,18 @@ double protrusionWeight(const Rig& rig, const Vec3& p) {
   return std::exp(-(dx * dx + dy * dy)) * front;
 }
 
+Rig jawOnly(const Rig& rig) {
+  Rig r = rig;
+  r.linear.clear(), r.sphincters.clear(), r.sheets.clear();
+  return r;
+}
+
+std::vector<Vec3> restPositions(const TriangleMesh& mesh) {
+  std::vector<Vec3> out;
+  for (const glm::vec3& p : mesh.positions) out.emplace_back(p.x, p.y, p.z);
+  return out;
+}
+
 Deformer::Deformer(const Rig& rig, std::vector<Vec3> rest, std::vector<double> jaw_weight,
                    std::vector<double> protrusion_weight)
     : rest_(std::move(rest)),
@@ -59,6 +79,24 @@ Deformer::Deformer(const Rig& rig, std::vector<Vec3> rest, std::vector<double> j
   pivot_ = rig.jaw.joint_r;
   axis_ = (rig.jaw.joint_l - rig.jaw.joint_r).normalized();
   max_rad_ = rig.jaw.max_deg * M_PI / 180;
+}
+
+BlendedDeformer::BlendedDeformer(const Rig& rig, const std::vector<Vec3>& rest, const RigWeights& weights)
+    : muscled_(muscled(weights.muscle_share)),
+      share_(weights.muscle_share),
+      rig_(rig, pick(rest, muscled_), pick(weights.jaw, muscled_), pick(weights.protrusion, muscled_)),
+      jaw_(jawOnly(rig), rest, weights.jaw, weights.protrusion) {}
+
+std::vector<Vec3> BlendedDeformer::deform(const double* params, double protrusion) const {
+  std::vector<Vec3> out(jaw_.size()), moved(rig_.size());
+  jaw_.deform(params, out.data());
+  rig_.deform(params, moved.data());
+  for (size_t i = 0; i < muscled_.size(); ++i) {
+    const unsigned v = muscled_[i];
+    out[v] += share_[v] * (moved[i] - out[v]);
+  }
+  jaw_.protrude(protrusion, out.data());
+  return out;
 }
 
 }  // namespace phonoscope::face

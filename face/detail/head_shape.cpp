@@ -1,4 +1,4 @@
-#include "face/head_shape.h"
+#include "face/detail/head_shape.h"
 
 #include <Eigen/Geometry>
 
@@ -101,7 +101,6 @@ V HeadShape::place(const V& c) const { return {c.x() * p_.face_width, c.y() * p_
 
 V HeadShape::rayOrigin() const { return place({0, 45, -88}); }
 
-// The skull and face in canonical millimetres (SPEC 10 adult), without the eyes and nose.
 // The skull and face in canonical millimetres (SPEC 10 adult), without the eyes and nose.
 double HeadShape::canonicalDistance(const V& q) const {
   double d = ellipsoid(q, {0, 104, -97}, {74, 78, 96});            // cranium

@@ -1,4 +1,4 @@
-#include "face/teeth.h"
+#include "face/detail/teeth.h"
 
 #include <glm/geometric.hpp>
 
@@ -110,7 +110,7 @@ Teeth buildTeeth(const Rig& rig) {
   const auto& lips = rig.lips;
   const Vec3 line = lips.control[controlIndex(lips, kUpperRight, 3, 0)];  // inner line centre
   const Vec3 l = lips.control[rig.corner_l], r = lips.control[rig.corner_r];
-  const double scale = (l - r).norm() / 50;
+  const double scale = mouthWidth(rig, lips.control.data()) / 50;
   const double midX = 0.5 * (l.x() + r.x());
   Teeth teeth;
   teeth.upper = arch({26, 30, line.z() - 5.5, line.y() - 1.5, midX, scale, 1}, kUpper, true);

@@ -1,0 +1,21 @@
+// Internal to the face library (face/detail/). The teeth (SPEC 2.5, 2.6): an upper and a
+// lower dental arch behind the lips, each tooth a small rounded block on a horseshoe curve
+// (incisors, canine, premolars, molars). The upper incisors' edges sit 1.5 mm below the lip
+// line behind the upper lip, the lower incisors behind the upper ones, so both show when
+// the jaw opens; the upper arch is fixed to the skull, the lower turns with the jaw.
+#pragma once
+
+#include "face/mesh.h"
+#include "face/rig.h"
+
+namespace phonoscope::face {
+
+struct Teeth {
+  TriangleMesh upper, lower;  // material Teeth; each tooth a closed surface
+};
+
+// Arches placed from the rig's rest lips: the inner lip line's centre and the corners
+// (the arch's width scales with the mouth's).
+Teeth buildTeeth(const Rig& rig);
+
+}  // namespace phonoscope::face
