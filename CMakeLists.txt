@@ -34,18 +34,24 @@ endfunction()
 
 # phonoscope_module(NAME LIBS ...): the stage's module (common/module.h), from every .cpp
 # in its module/ folder, as modules/phonoscope-NAME.so: self-contained (the static
-# libraries it uses linked in, their symbols kept private), exporting only its entry.
+# libraries it uses linked in, their symbols kept private), exporting only its entry. The
+# sources are compiled once, into the OBJECT library phonoscope_NAME_module_objects, which
+# tests and benchmarks link to reach the module's internals (its headers are
+# "stage/module/header.h").
 add_custom_target(phonoscope_modules)
 function(phonoscope_module name)
   cmake_parse_arguments(M "" "" "LIBS" ${ARGN})
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/module/*.cpp")
-  add_library(phonoscope_${name}_module MODULE ${_sources})
-  target_include_directories(phonoscope_${name}_module PRIVATE ${CMAKE_SOURCE_DIR})
+  set(_objects phonoscope_${name}_module_objects)
+  add_library(${_objects} OBJECT ${_sources})
+  target_include_directories(${_objects} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${_objects} PUBLIC ${M_LIBS})
+  set_target_properties(${_objects} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  add_library(phonoscope_${name}_module MODULE $<TARGET_OBJECTS:${_objects}>)
   target_link_libraries(phonoscope_${name}_module PRIVATE ${M_LIBS})
   target_link_options(phonoscope_${name}_module PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--no-undefined)
   set_target_properties(phonoscope_${name}_module PROPERTIES PREFIX "" OUTPUT_NAME "phonoscope-${name}"
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-    LIBRARY_OUTPUT_DIRECTORY "${PHONOSCOPE_MODULE_OUTPUT_DIR}")
+    LINKER_LANGUAGE CXX LIBRARY_OUTPUT_DIRECTORY "${PHONOSCOPE_MODULE_OUTPUT_DIR}")
   add_dependencies(phonoscope_modules phonoscope_${name}_module)
 endfunction()
 

@@ -2,7 +2,8 @@
 # 68-point shape predictor, tracking, temporal stabilising, the choice of key frames at the
 # sound's accents, the review contact sheet. Public header: trace/trace.h. Uses: keys,
 # audio (the video's accents), image (video frames, the sheet), common; in the module
-# (trace/module/): dlib, OpenCV's core and imgproc (the tracker's grey frames and crops).
+# (trace/module/): dlib, OpenCV's core and imgproc (the tracker's grey frames and crops),
+# and the landmark model's cache (trace/module/landmark_model.h).
 find_package(dlib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 phonoscope_library(trace)

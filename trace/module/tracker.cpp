@@ -1,13 +1,13 @@
 // The tracker's module (common/module.h): dlib's face detector and 68-point shape
-// predictor following one face through a video, frame by frame.
+// predictor following one face through a video, frame by frame. The models load from their
+// cache in milliseconds (trace/module/landmark_model.h).
 #include "trace/detail/tracker_module.h"
 
 #include "common/module.h"
 
 #include "image/video.h"
+#include "trace/module/landmark_model.h"
 
-#include <dlib/image_processing.h>
-#include <dlib/image_processing/frontal_face_detector.h>
 #include <dlib/opencv.h>
 #include <opencv2/imgproc.hpp>
 
@@ -16,40 +16,59 @@
 #include <filesystem>
 #include <future>
 #include <limits>
-#include <sstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 namespace phonoscope::trace::detail {
 
+// The detector and the predictor, shared by every load of the same model (sharedModel).
 struct Landmarks {
-  dlib::frontal_face_detector detector;
-  dlib::shape_predictor predictor;
+  std::shared_ptr<const LoadedLandmarkModel> model;
 };
 
 namespace {
 
+// The model of `path` through its cache (cacheDir()). One copy per file and cache folder
+// while any Landmarks holds it: loading it again (tests, benchmarks) costs a stat, and a
+// model without a cache is not parsed and held twice. Thread-safe.
+std::shared_ptr<const LoadedLandmarkModel> sharedModel(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::weak_ptr<const LoadedLandmarkModel>> loaded;
+  const std::string cache_dir = cacheDir();
+  const FileStamp stamp = statFile(path);
+  const std::string key =
+      path + '\n' + cache_dir + '\n' + std::to_string(stamp.size) + ' ' + std::to_string(stamp.mtime_ns);
+  std::lock_guard<std::mutex> lock(mutex);
+  std::shared_ptr<const LoadedLandmarkModel> model = loaded[key].lock();
+  if (!model) {
+    model = std::make_shared<const LoadedLandmarkModel>(loadLandmarkModel(path, cache_dir));
+    loaded[key] = model;
+  }
+  return model;
+}
+
 Landmarks* loadLandmarks(const std::string& path) {
-  auto impl_ = std::make_unique<Landmarks>();
   namespace fs = std::filesystem;
   if (!fs::exists(path))
     throw std::runtime_error(path + ": landmark model not found (Debian's libdlib-data provides " +
                              std::string(kDefaultLandmarkModel) + ")");
   if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": landmark model is not a file");
-  // The detector's model is decoded (a fifth of a second) while the predictor's is read.
-  std::future<dlib::frontal_face_detector> detector =
-      std::async(std::launch::async, [] { return dlib::get_frontal_face_detector(); });
+  std::shared_ptr<const LoadedLandmarkModel> model;
   try {
-    dlib::deserialize(path) >> impl_->predictor;
+    model = sharedModel(path);
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": not a dlib shape predictor model (" +
-                             std::string(e.what()).substr(0, 120) + ")");
+    std::string problem = e.what();  // "path: problem"
+    if (problem.rfind(path + ": ", 0) == 0) problem.erase(0, path.size() + 2);
+    throw std::runtime_error(path + ": not a dlib shape predictor model (" + problem.substr(0, 120) + ")");
   }
-  if (impl_->predictor.num_parts() != 68)
-    throw std::runtime_error(path + ": the model has " + std::to_string(impl_->predictor.num_parts()) +
+  if (model->predictor.num_parts() != 68)
+    throw std::runtime_error(path + ": the model has " + std::to_string(model->predictor.num_parts()) +
                              " points, tracing needs dlib's 68-point layout");
-  impl_->detector = detector.get();
-  return impl_.release();
+  return new Landmarks{std::move(model)};
 }
 
 void freeLandmarks(Landmarks* landmarks) { delete landmarks; }
@@ -109,7 +128,7 @@ Box boxOf(const dlib::rectangle& r, double scale) {
 class FaceTracker {
  public:
   FaceTracker(const Landmarks& model, const TraceOptions& options)
-      : predictor_(model.predictor), detector_(model.detector), options_(options) {}
+      : predictor_(model.model->predictor), detector_(model.model->detector), options_(options) {}
 
   TracedFrame track(const cv::Mat& grey, int frame) {
     TracedFrame out;
@@ -228,7 +247,7 @@ class FaceTracker {
     return sum;
   }
 
-  const dlib::shape_predictor& predictor_;
+  const MappedShapePredictor& predictor_;
   dlib::frontal_face_detector detector_;  // a copy: detection uses scratch memory
   TraceOptions options_;
   std::optional<Anchor> anchor_;          // the last frame's, while tracking
