@@ -97,7 +97,7 @@ int run(const CompareArgs& a) {
   std::optional<audio::Audio> sound;
   if (!a.audio.empty()) sound = audio::readSoundTrack(a.audio);
   const compare::Comparison comparison = compare::compareSyncs(
-      reference, compare::bilabialFrames(phonesOf(a, sound), reference.fps), candidates(a), model);
+      reference, speechmap::bilabialFrames(phonesOf(a, sound), reference.fps), candidates(a), model);
   std::fputs(compare::scoreTable(comparison).c_str(), stdout);
   if (plot) {
     std::vector<int> accents;

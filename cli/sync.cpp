@@ -21,7 +21,11 @@ struct SyncArgs {
   std::optional<double> fps;                     // default 25, or the fit's frame rate
   std::string visemes, tier, sheet, phases;
   std::string av_offset = "report";              // report | auto | a whole number of frames
-  sm::PhoneticOptions phonetic;
+  std::string recognizer = "phones";             // no source: phones | words | none
+  // Overrides of the table's timing (speechmap::VisemeTiming), when given.
+  std::optional<double> lead_frames, articulation;
+  std::optional<int> min_closed_frames;
+  bool coarticulation = false;
   std::optional<double> raw_rate_hz;
 };
 
@@ -38,13 +42,14 @@ void checkAvOffset(const std::string& text) {
 }
 
 void checkArgs(const SyncArgs& args) {
-  const int sources = !args.fit.empty() + !args.keys.empty() + !args.transcript.empty() + !args.phonemes.empty();
-  if (sources > 1) throw UsageError("give one of --fit, --keys, --transcript, --phonemes");
+  if (!args.fit.empty() && !args.keys.empty()) throw UsageError("give --fit or --keys, not both");
+  if (!args.transcript.empty() && !args.phonemes.empty()) throw UsageError("give --transcript or --phonemes, not both");
   if (args.fps && !(*args.fps > 0 && *args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
-  const sm::PhoneticOptions& p = args.phonetic;
-  if (!(p.articulation >= 0 && p.articulation <= 2)) throw UsageError("--articulation must be in 0..2");
-  if (!(std::fabs(p.lead_frames) <= 10)) throw UsageError("--lead must be within -10..10 frames");
-  if (p.min_closed_frames < 1 || p.min_closed_frames > 25) throw UsageError("--min-closed must be 1..25 frames");
+  if (args.articulation && !(*args.articulation >= 0 && *args.articulation <= 2))
+    throw UsageError("--articulation must be in 0..2");
+  if (args.lead_frames && !(std::fabs(*args.lead_frames) <= 10)) throw UsageError("--lead must be within -10..10 frames");
+  if (args.min_closed_frames && (*args.min_closed_frames < 1 || *args.min_closed_frames > 25))
+    throw UsageError("--min-closed must be 1..25 frames");
   checkAvOffset(args.av_offset);
   const std::vector<std::string> outputs{args.output, args.sheet, args.phases};
   for (std::size_t i = 0; i < outputs.size(); ++i)
@@ -55,7 +60,14 @@ void checkArgs(const SyncArgs& args) {
 pipeline::SyncOptions syncOptions(const SyncArgs& args, const sm::VisemeTable& table) {
   pipeline::SyncOptions o;
   o.fps = args.fps;
-  o.phonetic = args.phonetic;
+  if (args.lead_frames || args.articulation || args.min_closed_frames || args.coarticulation) {
+    sm::PhoneticOptions p = sm::timedOptions(table.timing, args.fps.value_or(25.0));
+    if (args.lead_frames) p.lead_frames = *args.lead_frames;
+    if (args.articulation) p.articulation = *args.articulation;
+    if (args.min_closed_frames) p.min_closed_frames = *args.min_closed_frames;
+    if (args.coarticulation) p.coarticulation = true;
+    o.phonetic = p;
+  }
   o.visemes = &table;
   o.av_offset = args.av_offset == "report" ? pipeline::SyncOptions::AvOffset::Report
                 : args.av_offset == "auto" ? pipeline::SyncOptions::AvOffset::Correct
@@ -66,13 +78,28 @@ pipeline::SyncOptions syncOptions(const SyncArgs& args, const sm::VisemeTable& t
   return o;
 }
 
-pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, const pipeline::SyncOptions& options) {
+// The phones of the transcript or the timing file, when one is given.
+std::vector<sm::PhoneInterval> givenPhones(const SyncArgs& args, const audio::Audio& sound,
+                                           const pipeline::SyncOptions& options) {
+  if (!args.transcript.empty())
+    return pipeline::alignTranscript(sound, common::textOrFile(args.transcript), options.notes).phones;
+  if (!args.phonemes.empty()) return sm::readPhoneFile(args.phonemes, args.tier);
+  return {};
+}
+
+pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, pipeline::SyncOptions options) {
+  const bool fitted = !args.keys.empty() || !args.fit.empty();
+  if (fitted) {
+    options.confirming_phones = givenPhones(args, sound, options);  // they confirm the closures
+    return args.keys.empty() ? pipeline::syncFromFit(sound, sm::readFittedKeys(args.fit), options, args.fit)
+                             : pipeline::syncFromKeys(sound, keys::readKeysFile(args.keys), options, args.keys);
+  }
   if (!args.transcript.empty()) return pipeline::syncFromTranscript(sound, common::textOrFile(args.transcript), options);
   if (!args.phonemes.empty())
     return pipeline::syncFromPhones(sound, sm::readPhoneFile(args.phonemes, args.tier), options, args.phonemes);
-  if (!args.keys.empty()) return pipeline::syncFromKeys(sound, keys::readKeysFile(args.keys), options, args.keys);
-  if (!args.fit.empty()) return pipeline::syncFromFit(sound, sm::readFittedKeys(args.fit), options, args.fit);
-  return pipeline::syncFromAudio(sound, options);
+  if (args.recognizer == "none") return pipeline::syncFromAudio(sound, options);
+  return pipeline::syncFromRecognition(
+      sound, args.recognizer == "words" ? pipeline::Recognizer::Words : pipeline::Recognizer::Phones, options);
 }
 
 int run(const SyncArgs& args) {
@@ -116,22 +143,27 @@ Runner setup(CLI::App& app) {
   auto* fit = app.add_option("--fit", args->fit, "Muscle-fitted keys (the fit's JSON)");
   auto* keys = app.add_option("--keys", args->keys, "Traced mouth keys, fitted here to the muscle model");
   auto* transcript = app.add_option("--transcript", args->transcript,
-                                    "What is said: a text file, or the text itself (aligned with PocketSphinx)");
+                                    "What is said: a text file, or the text itself (aligned with PocketSphinx); "
+                                    "with --keys or --fit, its /m b p/ confirm the closures");
   auto* phonemes = app.add_option("--phonemes", args->phonemes,
-                                  "Phone timings: TSV (start end phone), Praat TextGrid or Rhubarb JSON");
-  for (auto* a : {fit, keys, transcript, phonemes})
-    for (auto* b : {fit, keys, transcript, phonemes})
-      if (a != b) a->excludes(b);
+                                  "Phone timings: TSV (start end phone), Praat TextGrid or Rhubarb JSON; "
+                                  "with --keys or --fit, its /m b p/ confirm the closures");
+  fit->excludes(keys);
+  transcript->excludes(phonemes);
+  app.add_option("--recognizer", args->recognizer,
+                 "With no keys, transcript or phones: what PocketSphinx recognises, 'phones' or 'words'; "
+                 "'none' for the jaw following the sound alone")
+      ->check(CLI::IsMember({"phones", "words", "none"}))
+      ->capture_default_str();
   app.add_option("--fps", args->fps, "Frame rate of the tracks (default 25, or the fit's)");
   app.add_option("--visemes", args->visemes, "Phone -> viseme -> tension table replacing the built-in one");
   app.add_option("--tier", args->tier, "TextGrid tier holding the phones (default: phones/phone/...)");
-  app.add_option("--lead", args->phonetic.lead_frames, "Frames by which mouth shapes lead the sound")
-      ->capture_default_str();
-  app.add_option("--min-closed", args->phonetic.min_closed_frames, "Frames a closed mouth (m b p) is held at least")
-      ->capture_default_str();
-  app.add_option("--articulation", args->phonetic.articulation, "Scale of every shape toward rest (0..2)")
-      ->capture_default_str();
-  app.add_flag("--coarticulation", args->phonetic.coarticulation,
+  app.add_option("--lead", args->lead_frames, "Frames by which mouth shapes lead the sound (default: the table's)");
+  app.add_option("--min-closed", args->min_closed_frames,
+                 "Frames a closed mouth (m b p) is held at least (default: the table's)");
+  app.add_option("--articulation", args->articulation,
+                 "Scale of every shape toward rest, 0..2 (default: the table's; off the sound's emphasis)");
+  app.add_flag("--coarticulation", args->coarticulation,
                "Blend shapes with Cohen & Massaro dominance functions instead of plain keys");
   app.add_option("--av-offset", args->av_offset,
                  "Fitted keys: 'report' the audio-visual offset, 'auto' correct it, or move keys N frames")

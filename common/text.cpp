@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -36,10 +37,23 @@ void requireReadableFile(const std::string& path, const std::string& what) {
   if (!f) throw std::runtime_error(path + ": " + what + " cannot be read");
 }
 
+bool looksLikeFileName(const std::string& text) {
+  if (text.empty() || text.find_first_of(" \t\r\n") != std::string::npos) return false;
+  if (text.find('/') != std::string::npos) return true;
+  std::string lower = text;
+  for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* ext : {".txt", ".text", ".lab", ".trn"})
+    if (lower.size() > std::strlen(ext) && lower.compare(lower.size() - std::strlen(ext), std::string::npos, ext) == 0)
+      return true;
+  return false;
+}
+
 std::string textOrFile(const std::string& argument) {
   std::error_code error;
-  if (!std::filesystem::is_regular_file(argument, error)) return argument;
-  return readTextFile(argument, "text file");
+  if (std::filesystem::is_regular_file(argument, error)) return readTextFile(argument, "text file");
+  if (looksLikeFileName(argument))
+    throw std::runtime_error(argument + ": file not found (give the text itself, in quotes, or a file that exists)");
+  return argument;
 }
 
 double parseNumber(const std::string& token, const std::string& where) {

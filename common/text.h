@@ -22,7 +22,10 @@ std::string readTextFile(const std::string& path, const std::string& what = "tex
 void requireReadableFile(const std::string& path, const std::string& what);
 
 // An argument that names a text file (its contents), or is the text itself (--transcript).
+// A value that looks like a file name (one word holding a '/' or ending in .txt, .text,
+// .lab or .trn) but names no file is an error, not a one-word text: "path: file not found".
 std::string textOrFile(const std::string& argument);
+bool looksLikeFileName(const std::string& text);
 
 // A number parsed whole from `token` (finite); throws "where: bad number 'token'".
 double parseNumber(const std::string& token, const std::string& where);

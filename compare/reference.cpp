@@ -1,6 +1,5 @@
 #include "compare/reference.h"
 
-#include "common/frames.h"
 #include "fitting/model_space.h"
 
 #include <algorithm>
@@ -34,14 +33,6 @@ MouthSeries referenceSeries(const keys::KeySet& keys, const face::MouthModel& mo
   for (double v : s.width_mm)
     if (std::isnan(v)) throw std::runtime_error(origin + ": the first frame has no mouth key");
   return s;
-}
-
-std::vector<int> bilabialFrames(const std::vector<speechmap::PhoneInterval>& phones, double fps) {
-  std::vector<int> frames;
-  for (const auto& p : phones)
-    if (p.phone == "M" || p.phone == "B" || p.phone == "P")
-      frames.push_back(common::frameAt(0.5 * (p.start_s + p.end_s), fps));
-  return frames;
 }
 
 std::optional<PixelBox> mouthCrop(const keys::KeySet& keys) {

@@ -20,9 +20,6 @@ namespace phonoscope::compare {
 // when the first frame has no mouth key, and as fitting::toModelSpace does.
 MouthSeries referenceSeries(const keys::KeySet& keys, const face::MouthModel& model, const std::string& origin);
 
-// The frame at the middle of every /m b p/ phone.
-std::vector<int> bilabialFrames(const std::vector<speechmap::PhoneInterval>& phones, double fps);
-
 // The actor's mouth in the source frame, for the mouth view: a box 1.8 mouth widths wide
 // (as the mouth view frames the model's) at 5:4, about the median mouth centre of the
 // traced keys (pixels: x, y of the top left corner, width, height). None for keys in mm or

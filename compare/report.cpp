@@ -36,6 +36,9 @@ nlohmann::json scoreJson(const Candidate& c, const SyncScore& s, const MouthSeri
           {"best_lag_r", s.best_lag_r},
           {"over_articulation", s.over_articulation},
           {"frames", s.frames},
+          {"between_keys", {{"frames", s.between_keys.frames}, {"opening_r", s.between_keys.opening_r},
+                            {"opening_error_pct", s.between_keys.opening_error_pct},
+                            {"width_error_pct", s.between_keys.width_error_pct}}},
           {"series", seriesJson(series)}};
 }
 
@@ -51,7 +54,7 @@ Comparison compareSyncs(const MouthSeries& reference, const std::vector<int>& bi
       throw std::runtime_error(c.file + ": " + std::to_string(c.tracks.fps) + " fps, the reference has " +
                                std::to_string(reference.fps));
     out.series.push_back(speechmap::measureTracks(c.tracks, model));
-    out.scores.push_back(compareSync(out.series.back(), reference, bilabial_frames, options));
+    out.scores.push_back(compareSync(out.series.back(), reference, bilabial_frames, options, c.tracks.key_frames));
   }
   return out;
 }
@@ -59,13 +62,13 @@ Comparison compareSyncs(const MouthSeries& reference, const std::vector<int>& bi
 std::string scoreTable(const Comparison& c) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-12s %8s %8s %7s %6s %5s %7s\n", "sync", "width%", "open%", "r", "closed", "lag",
-                "overart");
+  std::snprintf(line, sizeof line, "%-12s %8s %8s %7s %7s %6s %5s %7s\n", "sync", "width%", "open%", "r", "r-keys",
+                "sealed", "lag", "overart");
   out += line;
   for (std::size_t k = 0; k < c.candidates.size(); ++k) {
     const SyncScore& s = c.scores[k];
-    std::snprintf(line, sizeof line, "%-12s %8.2f %8.2f %7.3f %6s %5d %7.2f\n", c.candidates[k].name.c_str(),
-                  s.width_error_pct, s.opening_error_pct, s.opening_r,
+    std::snprintf(line, sizeof line, "%-12s %8.2f %8.2f %7.3f %7.3f %6s %5d %7.2f\n", c.candidates[k].name.c_str(),
+                  s.width_error_pct, s.opening_error_pct, s.opening_r, s.between_keys.opening_r,
                   s.closures ? std::to_string(s.closure_hit_rate).substr(0, 4).c_str() : "n/a", s.best_lag_frames,
                   s.over_articulation);
     out += line;

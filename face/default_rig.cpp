@@ -104,6 +104,12 @@ void buildMuscles(Rig& rig) {
   LinearMuscle mentalis = linear("mentalis", {0, -18, -8}, {0, -38, -2}, 35, 2, 6, 5);
   mentalis.parameter = "mentalis";
   rig.linear.push_back(mentalis);
+  // /f v/: the lower lip drawn up and back until its inner edge meets the upper incisors
+  // (the inferior marginal fibres of orbicularis oris, with mentalis' lift), as one pull
+  // toward a point behind the upper teeth.
+  LinearMuscle tuck = linear("lower_lip_tuck", {0, 2, -14}, {0, -5, 1}, 45, 2, 6, 8);
+  tuck.parameter = "lower_lip_tuck";
+  rig.linear.push_back(tuck);
 
   SphincterMuscle orbicularis;
   orbicularis.name = orbicularis.parameter = "orbicularis_oris";

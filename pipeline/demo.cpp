@@ -138,7 +138,7 @@ void compareWithActor(const fs::path& dir, const audio::Audio& sound, const std:
   const keys::KeySet actor = keys::readKeysFile((dir / "actor.keys.json").string());
   const compare::MouthSeries reference = compare::referenceSeries(actor, model, "actor.keys.json");
   const compare::Comparison comparison =
-      compare::compareSyncs(reference, compare::bilabialFrames(phones, reference.fps),
+      compare::compareSyncs(reference, speechmap::bilabialFrames(phones, reference.fps),
                             {{"fitted", "fitted.json", fitted.tracks}, {"phonetic", "phonetic.json", phonetic.tracks}},
                             model);
   common::writeOutputFile((dir / "comparison.json").string(),
@@ -157,9 +157,11 @@ void writeDialogue(const fs::path& dir, const PartProgress& progress, const Note
   const audio::Audio sound = audio::readSoundTrack(at("dialogue.wav"));
   SyncOptions actorOptions;
   actorOptions.notes = notes;
-  actorOptions.phonetic.coarticulation = true;
-  actorOptions.phonetic.articulation = 0.85;
-  actorOptions.phonetic.lead_frames = 0;
+  speechmap::PhoneticOptions habits;  // the built-in defaults, then the actor's habits
+  habits.coarticulation = true;
+  habits.articulation = 0.85;
+  habits.lead_frames = 0;
+  actorOptions.phonetic = habits;
   const Sync actor = syncFromTranscript(sound, kDemoDialogue, actorOptions);
   writeActorKeys(actor.tracks, sound, at("actor.keys.json"), at("accents.keys.json"));
   SyncOptions options;

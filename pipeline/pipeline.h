@@ -5,7 +5,8 @@
 //   video --traceKeys--> keys --fitKeys (fitting/)--> fit --syncFromFit--> tracks
 //   sound + transcript --syncFromTranscript--> tracks        (aligned with recognition/)
 //   sound + phone timings --syncFromPhones--> tracks
-//   sound alone --syncFromAudio--> tracks
+//   sound alone --syncFromRecognition--> tracks              (phones PocketSphinx hears)
+//   sound alone --syncFromAudio--> tracks                    (the jaw follows the sound)
 //   tracks --renderTracks--> clip (render/)
 //
 // Uses every stage library: audio, keys, trace, fitting, recognition, speechmap, face,
@@ -18,6 +19,7 @@
 #include "keys/keys.h"
 #include "recognition/align.h"
 #include "render/render.h"
+#include "speechmap/learn.h"
 #include "speechmap/speechmap.h"
 #include "trace/trace.h"
 
@@ -61,11 +63,14 @@ TracedKeys traceKeys(const TraceRequest& request);
 
 struct SyncOptions {
   std::optional<double> fps;              // default 25 (fitted keys: their own rate)
-  speechmap::PhoneticOptions phonetic;    // lead, closed holds, articulation, coarticulation
+  // Lead, closed holds, articulation, coarticulation; empty: as the table's timing says, with
+  // each vowel's emphasis from the sound (speechmap::emphasisOf).
+  std::optional<speechmap::PhoneticOptions> phonetic;
   const speechmap::VisemeTable* visemes = nullptr;  // default: the built-in table
   enum class AvOffset { Report, Correct, Shift } av_offset = AvOffset::Report;  // fitted keys
   int av_shift_frames = 0;                // AvOffset::Shift
   bool exposure_sheet = false;            // also fill Sync::sheet's accents (analyses the sound)
+  std::vector<speechmap::PhoneInterval> confirming_phones;  // fitted keys: a closure at each /m b p/
   Notes notes;
   Progress progress;
 };
@@ -90,12 +95,20 @@ Sync syncFromTranscript(const audio::Audio& sound, const std::string& transcript
 // Throws "origin: problem" for phones past the end of the sound or unknown to the table.
 Sync syncFromPhones(const audio::Audio& sound, const std::vector<speechmap::PhoneInterval>& phones,
                     const SyncOptions& options, const std::string& origin);
-// Keys past the sound's last frame throw "origin: keys[i] at frame F is past ...".
+// Keys traced at another frame rate than options.fps are retimed (their times kept); the
+// closures of the keys (the speaker's closed level, speechmap::closuresOf) are sealed, and
+// so is every /m b p/ of options.confirming_phones. Keys past the sound's last frame throw
+// "origin: keys[i] at frame F is past ...".
 Sync syncFromFit(const audio::Audio& sound, const std::vector<speechmap::FittedKey>& keys,
                  const SyncOptions& options, const std::string& origin);
 // Traced keys fitted to the default rig (as `phonoscope fit` does), then syncFromFit.
 Sync syncFromKeys(const audio::Audio& sound, const keys::KeySet& keys, const SyncOptions& options,
                   const std::string& origin);
+// No transcript: the phones PocketSphinx hears (its phone loop), or the words it hears
+// aligned, synced as a transcript's would be.
+enum class Recognizer { Phones, Words };
+Sync syncFromRecognition(const audio::Audio& sound, Recognizer recognizer, const SyncOptions& options);
+// The sound alone: the jaw follows the sound's opening (no lips, no closures).
 Sync syncFromAudio(const audio::Audio& sound, const SyncOptions& options);
 
 // The fit's keys as the speech map keys them.
@@ -146,5 +159,19 @@ struct RunResult {
 // trace, fit, sync, render (from video) or align, sync, render (from a transcript); the
 // face and GL are brought up on another core while the first stage runs.
 RunResult runPipeline(const RunRequest& request, const std::string& path);
+
+// ---- Learn: footage -> a viseme table (speechmap/learn.h) -----------------------------
+
+// One clip to learn from: a video of the actor (traced on every frame) or keys traced
+// before, and what is said: a transcript (aligned to the sound) or phone timings. The
+// sound is the video's, or `audio`.
+struct LearningSource {
+  std::string name;  // for messages and the table's "about"
+  std::string video, audio, keys, transcript, phonemes;
+};
+
+// The clip's mouth on every frame (traced, fitted), its phones and its sound's opening.
+// Throws "name: problem" for a source with neither video nor keys, or with no phones.
+speechmap::LearningClip learningClip(const LearningSource& source, const Notes& notes = {});
 
 }  // namespace phonoscope::pipeline

@@ -52,6 +52,9 @@ void addToken(const std::string& token, std::vector<std::string>& out) {
     if (std::isalnum(c) || innerApostrophe) word += char(std::tolower(c));
   }
   if (word.empty()) return;
+  if (word.size() > kMaxWordLetters)
+    throw std::invalid_argument("transcript: a word of " + std::to_string(word.size()) + " letters, more than " +
+                                std::to_string(kMaxWordLetters) + ", the limit of a word");
   const bool number = std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isdigit(c); });
   if (number && word.size() <= 12) spellNumber(std::stol(word), out);
   else if (number) for (char d : word) out.push_back(kOnes[d - '0']);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdio>
 #include <stdexcept>
 
@@ -16,15 +17,17 @@ const char* const kRest = "rest";
 struct Segment {
   double start_s, end_s;
   std::string cls;
+  double emphasis = 1;  // the phone's shape scale (PhoneticOptions::emphasis)
   double centre_s() const { return (start_s + end_s) / 2; }
 };
 
 std::vector<Segment> segmentsOf(const std::vector<PhoneInterval>& phones,
                                 const VisemeTable& table, double duration_s,
-                                double min_pause_s) {
+                                double min_pause_s, const std::vector<double>& emphasis) {
   std::vector<Segment> out;
   double previousEnd = 0.0;
-  for (const PhoneInterval& p : phones) {
+  for (std::size_t i = 0; i < phones.size(); ++i) {
+    const PhoneInterval& p = phones[i];
     std::string cls = table.classOf(p.phone);
     if (cls.empty()) {
       char at[32];
@@ -34,7 +37,7 @@ std::vector<Segment> segmentsOf(const std::vector<PhoneInterval>& phones,
     }
     if (out.empty() ? p.start_s > 0 : p.start_s - previousEnd >= min_pause_s)
       out.push_back({previousEnd, p.start_s, kRest});
-    out.push_back({p.start_s, p.end_s, cls});
+    out.push_back({p.start_s, p.end_s, cls, i < emphasis.size() ? emphasis[i] : 1.0});
     previousEnd = p.end_s;
   }
   if (out.empty() || duration_s > previousEnd)
@@ -73,6 +76,7 @@ struct Candidate {
   int priority;  // closed 3, phone 2, rest 1
   double duration_s;
   double centre_s;
+  double emphasis;
 };
 
 bool better(const Candidate& a, const Candidate& b) {
@@ -90,18 +94,18 @@ std::vector<Candidate> candidatesOf(const std::vector<Segment>& segments, double
     if (s.cls == kClosed) {
       Hold h = closedHold(s, fps, frame_count, o);
       holds.push_back(h);
-      out.push_back({h.first, s.cls, 3, duration, s.centre_s()});
-      out.push_back({h.last, s.cls, 3, duration, s.centre_s()});
+      out.push_back({h.first, s.cls, 3, duration, s.centre_s(), 1.0});
+      out.push_back({h.last, s.cls, 3, duration, s.centre_s(), 1.0});
     } else if (s.cls == kRest) {
       // Rest from just after the sound stops to just before it starts again.
       int first = i == 0 ? 0 : clampFrame(led(s.start_s) + 1, frame_count);
       int last = i + 1 == segments.size() ? frame_count - 1
                                           : clampFrame(led(s.end_s) - 1, frame_count);
       if (last < first) first = last = clampFrame(led(s.centre_s()), frame_count);
-      out.push_back({first, s.cls, 1, duration, s.centre_s()});
-      out.push_back({last, s.cls, 1, duration, s.centre_s()});
+      out.push_back({first, s.cls, 1, duration, s.centre_s(), 1.0});
+      out.push_back({last, s.cls, 1, duration, s.centre_s(), 1.0});
     } else {
-      out.push_back({clampFrame(led(s.centre_s()), frame_count), s.cls, 2, duration, s.centre_s()});
+      out.push_back({clampFrame(led(s.centre_s()), frame_count), s.cls, 2, duration, s.centre_s(), s.emphasis});
     }
   }
   return out;
@@ -134,7 +138,7 @@ TrackSet keyedTracks(const std::vector<Segment>& segments, const VisemeTable& ta
   }
   TrackSet tracks;
   for (const auto& [frame, c] : chosen)
-    for (const auto& [p, v] : scaledPreset(table, c.cls, o.articulation))
+    for (const auto& [p, v] : scaledPreset(table, c.cls, o.articulation * c.emphasis))
       tracks[p].add({frame, v, o.ease});
   return tracks;
 }
@@ -151,7 +155,7 @@ TrackSet blendedTracks(const std::vector<Segment>& segments, const VisemeTable& 
   std::vector<std::map<std::string, double>> targets;
   std::vector<double> alphas;
   for (const Segment& s : segments) {
-    targets.push_back(scaledPreset(table, s.cls, o.articulation));
+    targets.push_back(scaledPreset(table, s.cls, o.articulation * s.emphasis));
     alphas.push_back(table.classes.at(s.cls).dominance);
   }
   std::vector<Hold> holds;
@@ -190,9 +194,62 @@ TrackSet phoneticTracks(const std::vector<PhoneInterval>& phones, const VisemeTa
   if (!table.classes.count(kClosed))
     throw std::runtime_error("the viseme table has no 'closed' class");
   const std::vector<Segment> segments =
-      segmentsOf(phones, table, frame_count / fps, options.min_pause_s);
+      segmentsOf(phones, table, frame_count / fps, options.min_pause_s, options.emphasis);
   return options.coarticulation ? blendedTracks(segments, table, fps, frame_count, options)
                                 : keyedTracks(segments, table, fps, frame_count, options);
+}
+
+PhoneticOptions timedOptions(const VisemeTiming& t, double fps) {
+  PhoneticOptions o;
+  o.lead_frames = t.lead_s * fps;
+  o.min_closed_frames = t.min_closed_frames;
+  o.articulation = t.articulation;
+  o.coarticulation = t.coarticulation;
+  o.anticipation_per_s = t.anticipation_per_s;
+  o.carryover_per_s = t.carryover_per_s;
+  return o;
+}
+
+bool isVowelPhone(const std::string& phone) {
+  std::string p;
+  for (char c : phone)
+    if (!std::isdigit(static_cast<unsigned char>(c))) p += char(std::toupper(static_cast<unsigned char>(c)));
+  static const std::vector<std::string> vowels{"AA", "AE", "AH", "AO", "AW", "AY", "EH", "ER",
+                                               "EY", "IH", "IY", "OW", "OY", "UH", "UW"};
+  return std::find(vowels.begin(), vowels.end(), p) != vowels.end();
+}
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// The sound's opening at a phone's loudest frame.
+double loudestOpening(const PhoneInterval& p, const std::vector<double>& opening, double fps) {
+  double top = 0;
+  const int first = int(std::floor(p.start_s * fps)), last = int(std::ceil(p.end_s * fps));
+  for (int f = std::max(0, first); f <= last && f < int(opening.size()); ++f) top = std::max(top, opening[f]);
+  return top;
+}
+
+}  // namespace
+
+std::vector<double> emphasisOf(const std::vector<PhoneInterval>& phones, const VisemeTable& table,
+                               const std::vector<double>& opening, double fps) {
+  std::vector<double> loud, length;
+  for (const PhoneInterval& p : phones)
+    if (isVowelPhone(p.phone)) loud.push_back(loudestOpening(p, opening, fps)), length.push_back(p.end_s - p.start_s);
+  const double o0 = median(loud), d0 = median(length);
+  std::vector<double> out;
+  for (const PhoneInterval& p : phones) {
+    const double e = 1 + table.timing.loudness_gain * (loudestOpening(p, opening, fps) - o0) +
+                     table.timing.duration_gain * (p.end_s - p.start_s - d0);
+    out.push_back(isVowelPhone(p.phone) ? std::clamp(e, 0.5, 1.5) : 1.0);
+  }
+  return out;
 }
 
 std::vector<std::string> frameVisemes(const std::vector<PhoneInterval>& phones, const VisemeTable& table,

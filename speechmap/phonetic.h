@@ -22,7 +22,22 @@ struct PhoneticOptions {
   bool coarticulation = false;  // dominance blend on every frame instead of plain keys
   double anticipation_per_s = 12.0;  // dominance decay rate before a segment's centre (theta)
   double carryover_per_s = 18.0;     // ... and after it
+  std::vector<double> emphasis;      // per phone, its shape's scale on top of articulation (1: the
+                                     // preset; emphasisOf); empty: every phone 1
 };
+
+// The options a table's timing asks for at `fps` (lead in frames, holds, articulation,
+// coarticulation and its rates).
+PhoneticOptions timedOptions(const VisemeTiming& timing, double fps);
+
+// Each phone's emphasis from the sound (VisemeTiming's loudness and duration gains): vowels
+// by their loudest frame of `opening` (the sound's opening estimate, one value a frame at
+// `fps`) and their duration against the dialogue's medians; other phones 1.
+std::vector<double> emphasisOf(const std::vector<PhoneInterval>& phones, const VisemeTable& table,
+                               const std::vector<double>& opening, double fps);
+
+// Whether an ARPAbet phone (stress digits allowed) is a vowel.
+bool isVowelPhone(const std::string& phone);
 
 // Tension tracks for the table's parameters over frames 0..frame_count-1 at `fps`.
 // Plain keys: one key per phone at its centre (a closed phone: from its start, held at

@@ -89,6 +89,17 @@ class Reader {
       for (const json& frame : frames) out.visemes.push_back(frame.contains("viseme") ? label(frame["viseme"]) : "");
   }
 
+  void keyFrames(const json& doc, FrameTracks& out) const {
+    if (!doc.contains("key_frames")) return;
+    const json& k = doc["key_frames"];
+    if (!k.is_array()) fail("'key_frames' must be an array of frame numbers");
+    for (const json& f : k) {
+      if (!f.is_number_integer() || f.get<long long>() < 0 || f.get<long long>() >= out.frame_count)
+        fail("'key_frames' holds a value that is not a frame of the tracks");
+      out.key_frames.push_back(f.get<int>());
+    }
+  }
+
   void visemes(const json& doc, FrameTracks& out) const {
     if (!doc.contains("visemes")) return;
     const json& v = doc["visemes"];
@@ -104,7 +115,8 @@ class Reader {
 }  // namespace
 
 FrameTracks sampleTracks(const TrackSet& tracks, double fps, int frame_count, const std::string& method) {
-  FrameTracks out{fps, frame_count, method, {}, {}};
+  FrameTracks out;
+  out.fps = fps, out.frame_count = frame_count, out.method = method;
   for (const auto& [name, track] : tracks) {
     std::vector<double>& values = out.tracks[name];
     values.resize(frame_count > 0 ? frame_count : 0);
@@ -137,6 +149,11 @@ FrameTracks resample(const FrameTracks& input, double fps) {
   out.fps = fps;
   out.frame_count = std::max(1, common::frameCount(input.duration_s(), fps));
   out.visemes.clear();
+  out.key_frames.clear();
+  for (int k : input.key_frames) {
+    const int f = std::min(out.frame_count - 1, int(std::lround(k / input.fps * fps)));
+    if (out.key_frames.empty() || out.key_frames.back() != f) out.key_frames.push_back(f);
+  }
   for (auto& [name, values] : out.tracks) values.assign(out.frame_count, 0.0);
   for (int f = 0; f < out.frame_count; ++f)
     for (const auto& [name, tension] : poseAt(input, f / fps)) out.tracks[name][f] = tension;
@@ -158,6 +175,7 @@ std::string formatFrameTracks(const FrameTracks& tracks) {
               {"method", tracks.method},
               {"tracks", std::move(tracksJson)}};
   if (!tracks.visemes.empty()) doc["visemes"] = tracks.visemes;
+  if (!tracks.key_frames.empty()) doc["key_frames"] = tracks.key_frames;
   return doc.dump() + "\n";
 }
 
@@ -181,6 +199,7 @@ FrameTracks parseFrameTracks(const std::string& text, const std::string& name) {
   else
     reader.fail("neither 'tracks' nor 'frames' found (not a tracks file)");
   if (out.visemes.empty()) reader.visemes(doc, out);
+  reader.keyFrames(doc, out);
   return out;
 }
 

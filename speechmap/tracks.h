@@ -3,12 +3,15 @@
 //
 // File (JSON), either shape:
 //   {"fps":25,"frame_count":75,"method":"phonetic",
-//    "tracks":{"jaw":[v0,v1,...],"orbicularis_oris":[...],...}[,"visemes":["rest",...]]}
+//    "tracks":{"jaw":[v0,v1,...],"orbicularis_oris":[...],...}[,"visemes":["rest",...]]
+//    [,"key_frames":[0,4,...]]}
 //   {"fps":25,"frames":[{"jaw":0.3,"orbicularis_oris":0.1[,"viseme":"open"]},...]}
 // Frame i is at time i / fps (frames from 0, common/frames.h). Tensions are in 0..1 and
 // written rounded to 1e-6; a parameter absent from a frame object is at rest (0) there.
 // method is "fitted", "phonetic", "audio" or absent. Phonetic syncs also name each
-// frame's viseme class (exporters read it for shape hints). Unknown fields are ignored.
+// frame's viseme class (exporters read it for shape hints); fitted syncs list the frames
+// their keys came from (the comparison scores the frames between them too). Unknown
+// fields are ignored.
 #pragma once
 
 #include "face/pose.h"
@@ -26,6 +29,7 @@ struct FrameTracks {
   std::string method;
   std::map<std::string, std::vector<double>> tracks;  // frame_count values each
   std::vector<std::string> visemes;                   // empty, or frame_count labels
+  std::vector<int> key_frames;                        // a fitted sync's keys (its traced frames)
 
   double duration_s() const { return fps > 0 ? frame_count / fps : 0.0; }
 };

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <stdexcept>
 
 namespace phonoscope::speechmap {
@@ -58,7 +59,60 @@ VisemeClass readClass(const json& value, const std::string& where,
   return cls;
 }
 
+double number(const json& value, const char* field, double low, double high, double fallback, const std::string& where) {
+  if (!value.contains(field)) return fallback;
+  const json& v = value[field];
+  if (!v.is_number() || !(v.get<double>() >= low && v.get<double>() <= high))
+    throw std::runtime_error(where + ": '" + field + "' must be a number in " + json(low).dump() + ".." +
+                             json(high).dump());
+  return v.get<double>();
+}
+
+VisemeTiming readTiming(const json& value, const std::string& where) {
+  if (!value.is_object()) throw std::runtime_error(where + ": expected an object");
+  const VisemeTiming d;
+  VisemeTiming t;
+  t.lead_s = number(value, "lead_s", -0.5, 0.5, d.lead_s, where);
+  t.min_closed_frames = int(number(value, "min_closed_frames", 1, 25, d.min_closed_frames, where));
+  t.articulation = number(value, "articulation", 0, 2, d.articulation, where);
+  if (value.contains("coarticulation")) {
+    if (!value["coarticulation"].is_boolean()) throw std::runtime_error(where + ": 'coarticulation' must be true or false");
+    t.coarticulation = value["coarticulation"].get<bool>();
+  }
+  t.anticipation_per_s = number(value, "anticipation_per_s", 0.1, 1000, d.anticipation_per_s, where);
+  t.carryover_per_s = number(value, "carryover_per_s", 0.1, 1000, d.carryover_per_s, where);
+  t.loudness_gain = number(value, "loudness_gain", -10, 10, d.loudness_gain, where);
+  t.duration_gain = number(value, "duration_gain", -100, 100, d.duration_gain, where);
+  return t;
+}
+
+double rounded(double v) { return std::round(v * 1000) / 1000; }
+
 }  // namespace
+
+std::string formatVisemeTable(const VisemeTable& table) {
+  nlohmann::ordered_json doc;
+  doc["about"] = table.about;
+  const VisemeTiming& t = table.timing;
+  doc["timing"] = {{"lead_s", rounded(t.lead_s)},
+                   {"min_closed_frames", t.min_closed_frames},
+                   {"articulation", rounded(t.articulation)},
+                   {"coarticulation", t.coarticulation},
+                   {"anticipation_per_s", rounded(t.anticipation_per_s)},
+                   {"carryover_per_s", rounded(t.carryover_per_s)},
+                   {"loudness_gain", rounded(t.loudness_gain)},
+                   {"duration_gain", rounded(t.duration_gain)}};
+  doc["parameters"] = table.parameters;
+  for (const auto& [name, cls] : table.classes) {
+    nlohmann::ordered_json tensions = nlohmann::ordered_json::object();
+    for (const auto& [p, v] : cls.tensions)
+      if (rounded(v) != 0) tensions[p] = rounded(v);
+    doc["classes"][name] = {{"dominance", rounded(cls.dominance)}, {"tensions", tensions}};
+  }
+  doc["phones"] = table.phones;
+  doc["rhubarb"] = table.rhubarb;
+  return doc.dump(2) + "\n";
+}
 
 std::string VisemeTable::classOf(const std::string& phone) const {
   if (phone.rfind("rhubarb:", 0) == 0) {
@@ -94,6 +148,8 @@ VisemeTable parseVisemeTable(const std::string& json_text, const std::string& na
     throw std::runtime_error(name + ": 'classes' must map class names to presets");
   for (const auto& [cls, value] : doc["classes"].items())
     table.classes[cls] = readClass(value, name + ": class '" + cls + "'", table.parameters);
+  if (doc.contains("about") && doc["about"].is_string()) table.about = doc["about"].get<std::string>();
+  if (doc.contains("timing")) table.timing = readTiming(doc["timing"], name + ": timing");
   if (!table.classes.count("rest")) throw std::runtime_error(name + ": no 'rest' class");
   table.phones = classMap(doc, "phones", table, name, true);
   table.rhubarb = classMap(doc, "rhubarb", table, name, false);

@@ -15,7 +15,24 @@ struct VisemeClass {
   std::map<std::string, double> tensions; // parameter -> 0..1; absent parameters are 0
 };
 
+// How a table's shapes are timed and scaled: the animator's rules, as the table was made
+// (a learned table learns them: speechmap/learn.h). Shown in JSON as "timing".
+struct VisemeTiming {
+  double lead_s = 0.04;         // shapes lead the sound by this (a frame at 25 fps)
+  int min_closed_frames = 2;    // a closed mouth (/m b p/) is held this many frames at least
+  double articulation = 1.0;    // every shape scaled toward rest by this
+  bool coarticulation = false;  // Cohen & Massaro dominance blending instead of plain keys
+  double anticipation_per_s = 12.0, carryover_per_s = 18.0;  // the dominance rates
+  // Emphasis from the sound: a vowel's shape is scaled (toward rest or past its preset) by
+  // 1 + loudness_gain (o - median o) + duration_gain (d - median d) / 1 s, clamped to
+  // 0.5..1.5, o being the sound's opening estimate (audio/) at the vowel's loudest frame and d
+  // its duration, medians over the dialogue's vowels. 0, 0: every vowel as its preset.
+  double loudness_gain = 0, duration_gain = 0;
+};
+
 struct VisemeTable {
+  std::string about;                            // where the table comes from
+  VisemeTiming timing;
   std::vector<std::string> parameters;          // the mouth parameters the presets drive
   std::map<std::string, VisemeClass> classes;   // by class name; "rest" is always present
   std::map<std::string, std::string> phones;    // ARPAbet phone (no stress digit) -> class
@@ -34,6 +51,8 @@ struct VisemeTable {
 VisemeTable parseVisemeTable(const std::string& json_text, const std::string& name);
 VisemeTable readVisemeTable(const std::string& path);
 const VisemeTable& defaultVisemeTable();  // the embedded corpora/visemes.json
+// The table as JSON (the form parseVisemeTable reads; tensions rounded to 1e-3).
+std::string formatVisemeTable(const VisemeTable& table);
 
 // The distinct labels among `phones` that the table cannot map, in first-seen order.
 std::vector<std::string> unknownPhones(const std::vector<std::string>& phones,

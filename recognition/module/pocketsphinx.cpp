@@ -49,7 +49,6 @@ struct Token {
 struct Decoder {
   cmd_ln_t* config = nullptr;
   ps_decoder_t* ps = nullptr;
-  std::vector<std::string> phoneSet;
   double frame_rate = 100.0;
   double frame_shift_s = 0;  // from a frame's first sample to the boundary between frames
 
@@ -85,31 +84,49 @@ struct Decoder {
 
 namespace {
 
-Decoder* openDecoder(const AlignOptions& options) {
-  auto decoder_ = std::make_unique<Decoder>();
-  namespace fs = std::filesystem;
-  if (!fs::is_directory(options.model_dir))
-    throw std::runtime_error(options.model_dir +
-                             ": PocketSphinx acoustic model not found (install pocketsphinx-en-us)");
-  if (!fs::is_regular_file(options.dictionary))
-    throw std::runtime_error(options.dictionary +
-                             ": pronunciation dictionary not found (install pocketsphinx-en-us)");
+void requireFile(const std::string& path, const char* what) {
+  if (!std::filesystem::exists(path))
+    throw std::runtime_error(path + ": PocketSphinx " + what + " not found (install pocketsphinx-en-us)");
+}
+
+// The decoder's configuration. Wide beams for the grammar: one sentence, so the search
+// stays small and always ends. No silence removal: it drops frames, and the phone times
+// would shift. Cepstral mean normalisation over each utterance (batch), so that what was
+// decoded before does not change the result: the same sound, the same phones. The phone
+// loop with context-independent phones: ten times faster than triphones, and no worse.
+cmd_ln_t* configure(const AlignOptions& o, Search search) {
+  const std::string frate = std::to_string(search == Search::Grammar ? o.frames_per_second : 100);
+  std::vector<std::string> args{"-hmm", o.model_dir, "-dict", o.dictionary, "-logfn", "/dev/null",
+                                "-frate", frate, "-remove_silence", "no", "-cmn", "batch"};
+  if (search == Search::Grammar)
+    args.insert(args.end(), {"-bestpath", "no", "-beam", "1e-80", "-pbeam", "1e-80", "-wbeam", "1e-60"});
+  if (search == Search::PhoneLoop)
+    args.insert(args.end(), {"-allphone", o.phone_model, "-allphone_ci", "yes", "-backtrace", "yes", "-beam", "1e-20", "-pbeam", "1e-20",
+                             "-lw", "2.0"});
+  if (search == Search::WordModel) args.insert(args.end(), {"-lm", o.word_model});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  return cmd_ln_parse_r(nullptr, ps_args(), int32(argv.size()), argv.data(), TRUE);
+}
+
+Decoder* openDecoder(const AlignOptions& options, Search search) {
+  if (!std::filesystem::is_directory(options.model_dir))
+    throw std::runtime_error(options.model_dir + ": PocketSphinx acoustic model not found (install pocketsphinx-en-us)");
+  requireFile(options.dictionary, "pronunciation dictionary");
+  if (search == Search::PhoneLoop) requireFile(options.phone_model, "phone language model");
+  if (search == Search::WordModel) requireFile(options.word_model, "word language model");
   err_set_logfp(nullptr);
-  // Wide beams: the grammar is one sentence, so the search stays small and always ends.
-  // No silence removal: it drops frames, and the phone times would shift.
-  decoder_->config = cmd_ln_init(nullptr, ps_args(), TRUE, "-hmm", options.model_dir.c_str(),
-                                 "-dict", options.dictionary.c_str(), "-logfn", "/dev/null",
-                                 "-remove_silence", "no", "-bestpath", "no", "-beam", "1e-80",
-                                 "-pbeam", "1e-80", "-wbeam", "1e-60", nullptr);
-  if (decoder_->config) decoder_->ps = ps_init(decoder_->config);
-  if (!decoder_->ps) throw std::runtime_error(options.model_dir + ": PocketSphinx cannot load the model");
-  decoder_->frame_rate = cmd_ln_int32_r(decoder_->config, "-frate");
+  auto decoder = std::make_unique<Decoder>();
+  decoder->config = configure(options, search);
+  if (decoder->config) decoder->ps = ps_init(decoder->config);
+  if (!decoder->ps) throw std::runtime_error(options.model_dir + ": PocketSphinx cannot load the model");
+  decoder->frame_rate = cmd_ln_int32_r(decoder->config, "-frate");
   // Frame k analyses the window [k / frate, k / frate + wlen]; the boundary between frames
   // k - 1 and k lies midway between their window centres, wlen / 2 - 1 / (2 frate) after
-  // k / frate (7.8 ms for the en-us model), not at k / frate.
-  const double window_s = cmd_ln_float32_r(decoder_->config, "-wlen");
-  decoder_->frame_shift_s = std::max(0.0, window_s / 2 - 0.5 / decoder_->frame_rate);
-  return decoder_.release();
+  // k / frate (7.8 ms for the en-us model at 100 frames a second), not at k / frate.
+  const double window_s = cmd_ln_float32_r(decoder->config, "-wlen");
+  decoder->frame_shift_s = std::max(0.0, window_s / 2 - 0.5 / decoder->frame_rate);
+  return decoder.release();
 }
 
 void closeDecoder(Decoder* decoder) { delete decoder; }
@@ -178,67 +195,104 @@ std::vector<int> chosenVariants(const std::vector<WordPlan>& plan, const std::ve
   return chosen;
 }
 
-Alignment align(Decoder* decoder, const std::vector<float>& samples, double rate_hz, const std::string& transcript) {
-  if (std::fabs(rate_hz - 16000.0) > 0.5)
-    throw std::invalid_argument("the aligner needs 16 kHz audio (got " +
-                                std::to_string(int(rate_hz)) + " Hz): resample first");
-  Decoder& d = *decoder;
-  Alignment result;
-  std::vector<WordPlan> plan;
-  for (const std::string& word : transcriptWords(transcript)) {
-    WordPlan w{word, false, d.pronunciations(word)};
-    if (w.variants.empty()) {
-      w.guessed = true;
-      w.variants.push_back(splitPhones(guessPronunciation(word)));
-      if (std::find(result.guessed_words.begin(), result.guessed_words.end(), word) ==
-          result.guessed_words.end())
-        result.guessed_words.push_back(word);
-    }
-    for (const auto& v : w.variants)
-      for (const std::string& phone : v) d.addPhoneWord(phone);
-    plan.push_back(std::move(w));
-  }
-  if (plan.empty()) throw std::invalid_argument("the transcript has no words");
+std::vector<std::vector<std::string>> pronounce(Decoder* decoder, const std::string& word, bool& guessed) {
+  std::vector<std::vector<std::string>> variants = decoder->pronunciations(word);
+  guessed = variants.empty();
+  if (guessed) variants.push_back(splitPhones(guessPronunciation(word)));
+  return variants;
+}
 
-  fsg_model_t* fsg = sentenceGrammar(plan, ps_get_logmath(d.ps));
-  const bool set = ps_set_fsg(d.ps, "phonoscope_align", fsg) == 0 &&
-                   ps_set_search(d.ps, "phonoscope_align") == 0;
-  fsg_model_free(fsg);  // the search holds its own reference
-  if (!set) throw std::runtime_error("pocketsphinx: cannot build the alignment grammar");
-
+std::vector<int16> pcmOf(const std::vector<float>& samples) {
   std::vector<int16> pcm(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i)
     pcm[i] = int16(std::lround(std::clamp(samples[i], -1.0f, 1.0f) * 32767.0f));
+  return pcm;
+}
+
+// Decodes the samples with the decoder's current search; false when it reaches no end.
+bool decode(Decoder& d, const std::vector<float>& samples) {
+  const std::vector<int16> pcm = pcmOf(samples);
   ps_start_utt(d.ps);
   ps_process_raw(d.ps, pcm.data(), pcm.size(), FALSE, TRUE);
   ps_end_utt(d.ps);
   int32 score = 0;
-  if (!ps_get_hyp(d.ps, &score))
-    throw std::runtime_error(
-        "pocketsphinx: the transcript could not be aligned to the audio (does it match the speech?)");
+  return ps_get_hyp(d.ps, &score) != nullptr;
+}
 
+// The decoded segments named `prefix`NAME as tokens NAME (upper case) with their times.
+std::vector<Token> segments(Decoder& d, const std::string& prefix) {
   std::vector<Token> tokens;
   for (ps_seg_t* seg = ps_seg_iter(d.ps); seg; seg = ps_seg_next(seg)) {
     const std::string w = ps_seg_word(seg);
-    if (w.rfind("ph_", 0) != 0) continue;  // silence and fillers
+    if (w.rfind(prefix, 0) != 0 || w.empty() || w[0] == '<' || w[0] == '[' || w == "SIL" || w == "+NSN+" ||
+        w == "+SPN+")
+      continue;  // silence and fillers
     int sf = 0, ef = 0;
     ps_seg_frames(seg, &sf, &ef);
-    std::string phone = w.substr(3);
-    for (char& c : phone) c = char(std::toupper(static_cast<unsigned char>(c)));
-    tokens.push_back({phone, sf / d.frame_rate + d.frame_shift_s, (ef + 1) / d.frame_rate + d.frame_shift_s});
+    std::string name = w.substr(prefix.size());
+    for (char& c : name) c = char(std::toupper(static_cast<unsigned char>(c)));
+    tokens.push_back({name, sf / d.frame_rate + d.frame_shift_s, (ef + 1) / d.frame_rate + d.frame_shift_s});
   }
+  return tokens;
+}
+
+std::vector<WordPlan> planOf(Decoder& d, const std::vector<std::string>& words, Alignment& result) {
+  std::vector<WordPlan> plan;
+  for (const std::string& word : words) {
+    WordPlan w{word, false, pronounce(&d, word, w.guessed)};
+    if (w.guessed && std::find(result.guessed_words.begin(), result.guessed_words.end(), word) ==
+                         result.guessed_words.end())
+      result.guessed_words.push_back(word);
+    for (const auto& v : w.variants)
+      for (const std::string& phone : v) d.addPhoneWord(phone);
+    plan.push_back(std::move(w));
+  }
+  return plan;
+}
+
+bool align(Decoder* decoder, const std::vector<float>& samples, const std::vector<std::string>& words, Alignment& out) {
+  Decoder& d = *decoder;
+  Alignment result;
+  const std::vector<WordPlan> plan = planOf(d, words, result);
+  fsg_model_t* fsg = sentenceGrammar(plan, ps_get_logmath(d.ps));
+  const bool set = ps_set_fsg(d.ps, "phonoscope_align", fsg) == 0 && ps_set_search(d.ps, "phonoscope_align") == 0;
+  fsg_model_free(fsg);  // the search holds its own reference
+  if (!set) throw std::runtime_error("pocketsphinx: cannot build the alignment grammar");
+  if (!decode(d, samples)) return false;
+  const std::vector<Token> tokens = segments(d, "ph_");
   const std::vector<int> chosen = chosenVariants(plan, tokens);
+  const Placement placement = d.frame_rate > 100 ? Placement::AlignedFine : Placement::Aligned;
   std::size_t t = 0;
   for (std::size_t w = 0; w < plan.size(); ++w) {
     const std::size_t n = plan[w].variants[chosen[w]].size();
-    result.words.push_back({tokens[t].start_s, tokens[t + n - 1].end_s, plan[w].word, plan[w].guessed});
+    result.words.push_back({tokens[t].start_s, tokens[t + n - 1].end_s, plan[w].word, plan[w].guessed, placement});
     for (std::size_t i = 0; i < n; ++i, ++t)
       result.phones.push_back({tokens[t].start_s, tokens[t].end_s, tokens[t].phone, plan[w].word});
   }
-  return result;
+  out = std::move(result);
+  return true;
 }
 
-const AlignerModule kModule{openDecoder, closeDecoder, align};
+std::vector<speechmap::PhoneInterval> phones(Decoder* decoder, const std::vector<float>& samples) {
+  std::vector<speechmap::PhoneInterval> out;
+  if (!decode(*decoder, samples)) return out;
+  for (const Token& t : segments(*decoder, "")) out.push_back({t.start_s, t.end_s, t.phone, ""});
+  return out;
+}
+
+std::vector<std::string> words(Decoder* decoder, const std::vector<float>& samples) {
+  std::vector<std::string> out;
+  if (!decode(*decoder, samples)) return out;
+  for (const Token& t : segments(*decoder, "")) {
+    std::string w = t.phone;
+    for (char& c : w) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::size_t variant = w.find('(');  // "word(2)": the second pronunciation
+    out.push_back(w.substr(0, variant));
+  }
+  return out;
+}
+
+const AlignerModule kModule{openDecoder, closeDecoder, pronounce, align, phones, words};
 
 }  // namespace
 }  // namespace phonoscope::recognition::detail

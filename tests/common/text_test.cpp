@@ -51,3 +51,15 @@ TEST(Text, FilesAreReadUnderALimit) {
   EXPECT_EQ(message([&] { readTextFile(path); }), path + ": no such file");
   EXPECT_EQ(message([] { readTextFile("/"); }), "/: is not a file");
 }
+
+TEST(Text, AValueThatLooksLikeAMissingFileIsAnError) {
+  EXPECT_EQ(textOrFile("bin blue at f two now"), "bin blue at f two now");
+  EXPECT_EQ(textOrFile("hello"), "hello");  // one word of text
+  EXPECT_EQ(message([] { textOrFile("tt.txt"); }),
+            "tt.txt: file not found (give the text itself, in quotes, or a file that exists)");
+  EXPECT_THROW(textOrFile("/nonexistent/line"), std::runtime_error);
+  const auto path = (std::filesystem::temp_directory_path() / ("phonoscope_line_" + std::to_string(::getpid()) + ".txt")).string();
+  std::ofstream(path) << "say it";
+  EXPECT_EQ(textOrFile(path), "say it");
+  std::filesystem::remove(path);
+}

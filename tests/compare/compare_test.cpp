@@ -71,14 +71,19 @@ TEST(CompareSync, RejectsMismatchedRatesAndTooFewFrames) {
   EXPECT_THROW(compareSync(syllables(2), syllables(2), {}), std::invalid_argument);
 }
 
-TEST(CompareSync, AClosureIsMeasuredAgainstTheActorsOwnClosure) {
-  // The traced actor's lips stop 2 mm apart at the bilabial (frame 9): a candidate that
-  // closes to 3 mm there closes about as far; one that stays at 5 mm does not.
+TEST(CompareSync, AClosureIsHitWhenTheLipsAreSealedWhateverTheActorsTrace) {
+  // The traced actor's lips stop 2 mm apart at the bilabial (frame 12: traced lips never
+  // quite meet). A candidate sealed there (0.4 mm, within sealed_mm) hits; one that only
+  // comes as near as the actor's trace (1 mm and 2 mm) does not, and a looser rule takes it.
   MouthSeries actor = syllables(24);
   for (auto& o : actor.opening_mm) o += 2;
-  MouthSeries near = actor, far = actor;
+  MouthSeries sealed = syllables(24), near = syllables(24), traced = actor;
+  for (auto& o : sealed.opening_mm) o += 0.4;
   for (auto& o : near.opening_mm) o += 1;
-  for (auto& o : far.opening_mm) o += 3;
-  EXPECT_EQ(compareSync(near, actor, {9}).closure_hit_rate, 1);
-  EXPECT_EQ(compareSync(far, actor, {9}).closure_hit_rate, 0);
+  EXPECT_EQ(compareSync(sealed, actor, {12}).closure_hit_rate, 1);
+  EXPECT_EQ(compareSync(near, actor, {12}).closure_hit_rate, 0);
+  EXPECT_EQ(compareSync(traced, actor, {12}).closure_hit_rate, 0);
+  CompareOptions loose;
+  loose.sealed_mm = 1.5;
+  EXPECT_EQ(compareSync(near, actor, {12}, loose).closure_hit_rate, 1);
 }

@@ -100,7 +100,7 @@ class ExportCli : public ::testing::Test {
 };
 
 speechmap::FrameTracks wavyTracks(double fps, int frames) {
-  speechmap::FrameTracks t{fps, frames, "phonetic", {}, {}};
+  speechmap::FrameTracks t{fps, frames, "phonetic", {}, {}, {}};
   for (const char* name : {"risorius_l", "jaw", "orbicularis_oris"})
     for (int f = 0; f < frames; ++f)
       t.tracks[name].push_back(0.5 + 0.5 * std::sin(0.37 * f + std::string(name).size()));
@@ -271,7 +271,7 @@ TEST_F(ExportCli, GltfPassesTheKhronosValidatorAndItsMorphBlendFollowsTheFaceMod
   ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
   ASSERT_EQ(std::string(PHONOSCOPE_NODE).find("NOTFOUND"), std::string::npos) << "node not found";
 
-  speechmap::FrameTracks tracks{24, 8, "fitted", {}, {}};
+  speechmap::FrameTracks tracks{24, 8, "fitted", {}, {}, {}};
   const std::vector<face::Pose> poses = {
       {},
       {{"jaw", 1.0}},

@@ -224,6 +224,20 @@ TEST_F(Folder, RunFromTheActorsVideoIsTheFittedSync) {
   EXPECT_EQ(readJson(dir / "tracks.json")["frame_count"], p.frames) << "the sync and the clip count frames alike";
 }
 
+TEST_F(Folder, RunFromTheActorsVideoAtAnotherFrameRate) {
+  const fs::path video = kGrid / "sbwe5n.mpg";
+  if (!fs::exists(video)) GTEST_SKIP() << "GRID clips absent: " << kGrid;
+  const std::string v = "'" + video.string() + "'";
+  ASSERT_EQ(phonoscope("run " + v + " --video " + v + " --fps 30 -o " + at("clip30.mp4") + " --tracks-out " +
+                       at("tracks30.json")),
+            0);
+  const auto tracks = readJson(dir / "tracks30.json");
+  EXPECT_EQ(tracks["fps"], 30);
+  EXPECT_EQ(tracks["frame_count"], 90) << "3 s at 30 fps";
+  EXPECT_EQ(probe(dir / "clip30.mp4").frames, 90);
+  for (int key : tracks["key_frames"]) EXPECT_LT(key, 90);
+}
+
 // demo: the dialogue it speaks, synced both ways, compared and rendered.
 TEST_F(Folder, DemoComparesItsDialoguesSyncs) {
   ASSERT_EQ(phonoscope("demo -o " + at("demo/")), 0);

@@ -1,8 +1,8 @@
 # Speech map tests: timelines, phoneme files, visemes, phonetic keys, alignment, sync CLI.
 phonoscope_test(test_speechmap
   SOURCES test_timeline.cpp test_phonemes.cpp test_visemes.cpp test_phonetic.cpp test_tracks.cpp
-    test_fitted.cpp
-  LIBS phonoscope_speechmap phonoscope_audio)
+    test_fitted.cpp test_seal.cpp test_learn.cpp
+  LIBS phonoscope_speechmap phonoscope_audio phonoscope_face)
 
 # The sync subcommand, run as a program (needs the phonoscope binary built).
 phonoscope_test(test_sync_cli

@@ -134,7 +134,7 @@ TEST(SyncCli, OptionsChangeTheTracks) {
 
 TEST(SyncCli, AudioOnlyAndFittedPaths) {
   const std::string audioOut = out("a.json");
-  ASSERT_EQ(sync(wav2s() + " -o " + audioOut).status, 0);
+  ASSERT_EQ(sync(wav2s() + " --recognizer none -o " + audioOut).status, 0);
   sm::FrameTracks a = sm::readFrameTracks(audioOut);
   EXPECT_EQ(a.method, "audio");
   ASSERT_EQ(a.tracks.size(), 1u);
@@ -158,6 +158,15 @@ TEST(SyncCli, AudioOnlyAndFittedPaths) {
   const std::string moved = out("m.json");
   ASSERT_EQ(sync(wav2s() + " --fit " + fit + " --av-offset -2 -o " + moved).status, 0);
   EXPECT_NEAR(sm::readFrameTracks(moved).tracks["jaw"][8], 0.3, 1e-6);
+  // Keys traced at 25 fps give tracks at 30: each key at its time (0.4 s: frame 12).
+  const std::string at30 = out("f30.json");
+  r = sync(wav2s() + " --fit " + fit + " --fps 30 -o " + at30);
+  ASSERT_EQ(r.status, 0) << r.err;
+  sm::FrameTracks g = sm::readFrameTracks(at30);
+  EXPECT_EQ(g.frame_count, 60);
+  EXPECT_NEAR(g.tracks["jaw"][12], 0.3, 1e-6);
+  EXPECT_NEAR(g.tracks["jaw"][36], 0.3, 1e-6);
+  EXPECT_EQ(g.key_frames, (std::vector<int>{6, 12, 24, 36, 48}));
 }
 
 TEST(SyncCli, BadInputFailsClearlyAndWritesNothing) {
@@ -178,9 +187,6 @@ TEST(SyncCli, BadInputFailsClearlyAndWritesNothing) {
   const std::string fitLate = write("late_fit.json", R"({"keys":[{"frame":80,"time_s":3.2,"tensions":{"jaw":0.2}}]})");
   r = sync(wav2s() + " --fit " + fitLate + " -o " + target);
   EXPECT_NE(r.err.find("keys[0] at frame 80 is past the audio's last frame (49)"), std::string::npos) << r.err;
-  const std::string fit25 = write("fit25.json", R"({"keys":[{"frame":10,"time_s":0.4,"tensions":{"jaw":0.2}}]})");
-  r = sync(wav2s() + " --fit " + fit25 + " --fps 30 -o " + target);
-  EXPECT_NE(r.err.find("keys were traced at 25 fps (frame / time_s) but --fps is 30"), std::string::npos) << r.err;
   r = sync(wav2s() + " --phonemes " + write("ok.tsv", kPhones) + " --transcript hello -o " + target);
   EXPECT_EQ(r.status, 2) << "two sources is bad usage";
   r = sync("/nonexistent.wav -o " + target);

@@ -43,7 +43,7 @@ TEST(Visemes, LookupIgnoresStressAndCaseAndKnowsShapesAndClasses) {
 
 TEST(Visemes, PresetsAreTensionsWithTheShapesOfSpec6) {
   const sm::VisemeTable& t = sm::defaultVisemeTable();
-  ASSERT_EQ(t.parameters.size(), 8u);
+  ASSERT_EQ(t.parameters.size(), 9u);  // the jaw, seven muscles, the lower lip's tuck
   for (const auto& [name, cls] : t.classes) {
     auto preset = t.preset(name);
     EXPECT_EQ(preset.size(), t.parameters.size());
@@ -62,6 +62,8 @@ TEST(Visemes, PresetsAreTensionsWithTheShapesOfSpec6) {
   EXPECT_GT(oo("rounded"), oo("open"));         // rounding is the sphincter
   EXPECT_GT(t.preset("spread")["risorius_l"], t.preset("rounded")["risorius_l"]);
   EXPECT_GT(t.classes.at("closed").dominance, t.classes.at("open").dominance);
+  EXPECT_GT(t.preset("fv")["lower_lip_tuck"], 0.5);  // /f v/: the lower lip to the upper teeth
+  EXPECT_EQ(t.preset("open")["lower_lip_tuck"], 0.0);
 }
 
 TEST(Visemes, BadTablesAreRejected) {
