@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <stdexcept>
 
 namespace phonoscope::pipeline {
@@ -256,6 +257,11 @@ Sync syncFromAudio(const audio::Audio& sound, const SyncOptions& options) {
   Sync sync;
   sync.tracks.fps = fps, sync.tracks.frame_count = frames, sync.tracks.method = "audio";
   sync.tracks.tracks["jaw"] = sm::audioJaw(analysis.opening, jaw);
+  // The sound's closures (its quiet dips between syllables, as a trace's) sealed.
+  std::vector<int> all(frames);
+  std::iota(all.begin(), all.end(), 0);
+  sm::sealLips(sync.tracks, sm::closuresOf(all, sm::measureTracks(sync.tracks, mouthModel()).opening_mm),
+               mouthModel(), 0);
   for (int f = 0; f < frames; ++f) sync.keys["jaw"].add({f, sync.tracks.tracks["jaw"][f], sm::Ease::Linear});
   sync.sheet = sm::blankExposureSheet(fps, frames);
   markAccents(sync.sheet, analysis);
