@@ -2,6 +2,8 @@
 // metadata last.
 #include "batch/batch.h"
 
+#include "batch/detail/labels.h"
+
 #include "common/atomic_output.h"
 #include "common/text.h"
 #include "pipeline/pipeline.h"
@@ -39,20 +41,17 @@ pipeline::RenderRequest renderRequest(const ClipRequest& clip) {
   return r;
 }
 
-void addAlignment(const recognition::Alignment& alignment, nlohmann::json& meta) {
-  meta["words"] = nlohmann::json::array();
-  for (const recognition::WordInterval& w : alignment.words)
-    meta["words"].push_back({{"word", w.word}, {"start_s", w.start_s}, {"end_s", w.end_s}, {"guessed", w.guessed}});
-  meta["phones"] = nlohmann::json::array();
-  for (const sm::PhoneInterval& p : alignment.phones)
-    meta["phones"].push_back({{"phone", p.phone}, {"start_s", p.start_s}, {"end_s", p.end_s}, {"word", p.word}});
+void addAlignment(const recognition::Alignment& alignment, double fps, nlohmann::json& meta) {
+  const nlohmann::json labels = detail::timeLabels(alignment, fps);
+  meta["words"] = labels["words"];
+  meta["phones"] = labels["phones"];
 }
 
 // A transcript row: phonoscope sync's phonetic path with its defaults, then the render.
 sm::FrameTracks phoneticClip(const ClipRequest& clip, const audio::Audio& sound, const fs::path& path,
                              nlohmann::json& meta) {
   const recognition::Alignment alignment = pipeline::alignTranscript(sound, clip.transcript);
-  addAlignment(alignment, meta);
+  addAlignment(alignment, clip.fps, meta);
   pipeline::SyncOptions options;
   options.fps = clip.fps;
   const pipeline::Sync sync = pipeline::syncFromPhones(sound, alignment.phones, options, clip.audio);
@@ -71,7 +70,7 @@ sm::FrameTracks videoClip(const ClipRequest& clip, const audio::Audio& sound, co
   run.sync.fps = clip.fps;
   run.render = renderRequest(clip);
   const pipeline::RunResult result = pipeline::runPipeline(run, path.string());
-  if (!clip.transcript.empty()) addAlignment(pipeline::alignTranscript(sound, clip.transcript), meta);
+  if (!clip.transcript.empty()) addAlignment(pipeline::alignTranscript(sound, clip.transcript), clip.fps, meta);
   return result.sync.tracks;
 }
 
@@ -103,13 +102,17 @@ void makeClip(const ClipRequest& clip, const fs::path& folder) {
                          {"row", clip.row},
                          {"clip", clipPath(folder, clip.id).filename().string()},
                          {"request", requestJson(clip)},
-                         {"duration_s", sound.duration_s()}};
+                         {"duration_s", detail::microseconds(sound.duration_s())}};
   // The clip and its metadata are committed together: the clip first, the metadata (the
   // sign that the row is done) right after it.
   common::AtomicOutput video(clipPath(folder, clip.id), true);
   const sm::FrameTracks tracks =
       clip.video.empty() ? phoneticClip(clip, sound, video.temporary(), meta) : videoClip(clip, sound, video.temporary(), meta);
   meta["tracks"] = nlohmann::json::parse(sm::formatFrameTracks(tracks));
+  pipeline::RenderRequest render = renderRequest(clip);
+  render.clip.frame_count = tracks.frame_count;
+  meta["frames"] = detail::mouthLabels(tracks, render.clip);
+  meta["program"] = std::string("phonoscope ") + PHONOSCOPE_VERSION;
   const std::string metadata = meta.dump() + "\n";
   common::AtomicOutput out(metadataPath(folder, clip.id), true);
   out.write(metadata);

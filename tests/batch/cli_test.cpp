@@ -157,6 +157,40 @@ VideoStream probe(const fs::path& clip) {
   return v;
 }
 
+// Whether a time is written to the microsecond.
+bool toTheMicrosecond(double t) { return std::abs(t * 1e6 - std::round(t * 1e6)) < 1e-3; }
+
+// The labels of a row: times to the microsecond with the frames they hold; per clip frame
+// 20 mouth points inside the image and their box, the inner opening (points 14 and 18: the
+// 68-point model's 62 and 66) following the jaw of the tracks.
+void expectGoodLabels(const json& meta, const VideoStream& v) {
+  EXPECT_EQ(meta["program"].get<std::string>().rfind("phonoscope ", 0), 0u);
+  for (const char* kind : {"words", "phones"})
+    for (const json& w : meta[kind]) {
+      const double start = w["start_s"], end = w["end_s"];
+      EXPECT_TRUE(toTheMicrosecond(start) && toTheMicrosecond(end)) << w.dump();
+      EXPECT_EQ(w["frames"][0], int(std::floor(start * 25 + 1e-6))) << w.dump();
+      EXPECT_EQ(w["frames"][1], std::max(int(w["frames"][0]), int(std::ceil(end * 25 - 1e-6)) - 1)) << w.dump();
+    }
+  ASSERT_EQ(meta["frames"].size(), std::size_t(v.frames));
+  std::vector<double> opening, jaw = meta["tracks"]["tracks"]["jaw"];
+  for (const json& f : meta["frames"]) {
+    ASSERT_EQ(f["mouth"].size(), 20u);
+    const double x0 = f["box"][0], y0 = f["box"][1], x1 = f["box"][2], y1 = f["box"][3];
+    EXPECT_TRUE(0 < x0 && x0 < x1 && x1 < v.width && 0 < y0 && y0 < y1 && y1 < v.height) << f["box"].dump();
+    for (const json& p : f["mouth"]) {
+      EXPECT_GE(double(p[0]), x0 - 0.01);
+      EXPECT_LE(double(p[1]), y1 + 0.01);
+    }
+    opening.push_back(double(f["mouth"][18][1]) - double(f["mouth"][14][1]));
+  }
+  double ma = 0, mb = 0, sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < jaw.size(); ++i) ma += opening[i] / jaw.size(), mb += jaw[i] / jaw.size();
+  for (std::size_t i = 0; i < jaw.size(); ++i)
+    sab += (opening[i] - ma) * (jaw[i] - mb), saa += (opening[i] - ma) * (opening[i] - ma), sbb += (jaw[i] - mb) * (jaw[i] - mb);
+  EXPECT_GT(sab / std::sqrt(saa * sbb), 0.8) << "the labelled opening follows the jaw";
+}
+
 // The metadata of a row, checked against its sentence and its clip.
 void expectGoodRow(const fs::path& out, int row) {
   SCOPED_TRACE("row " + std::to_string(row));
@@ -193,6 +227,7 @@ void expectGoodRow(const fs::path& out, int row) {
   EXPECT_EQ(v.height, 120);
   EXPECT_EQ(v.frames, frames);
   EXPECT_TRUE(v.audio);
+  expectGoodLabels(meta, v);
 }
 
 struct FileStamp {

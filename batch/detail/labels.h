@@ -1,0 +1,29 @@
+// The labels of a batch clip, for training lip-readers: the words and phones in seconds
+// (rounded to the microsecond) with the frames they span, and per output frame the 20
+// mouth points of the rendered face in pixels (the 68-point model's 48-67, in its order:
+// outer lip from the left corner, then inner lip), projected from the face model through
+// the renderer's own camera (render::projectToImage), not detected, and their box.
+#pragma once
+
+#include "recognition/align.h"
+#include "render/render.h"
+#include "speechmap/tracks.h"
+
+#include <nlohmann/json.hpp>
+
+namespace phonoscope::batch::detail {
+
+// A time in seconds rounded to the microsecond.
+double microseconds(double time_s);
+
+// {"words":[{"word","start_s","end_s","frames":[first,last],"guessed"}...],
+//  "phones":[{"phone","start_s","end_s","frames":[first,last],"word"}...]}; frames at `fps`
+// (common::frameAt), the last the final frame the interval reaches into (at least the first).
+nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps);
+
+// [{"frame":j,"mouth":[[x,y] x 20],"box":[x0,y0,x1,y1]}...] for every output frame of `clip`
+// (source frame floor(j * speed)), as the front camera of its view sees it (the split
+// view's left panel), pixels with a top-left origin, rounded to 0.01.
+nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::ClipOptions& clip);
+
+}  // namespace phonoscope::batch::detail

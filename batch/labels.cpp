@@ -1,0 +1,72 @@
+// The labels of a batch clip (batch/detail/labels.h).
+#include "batch/detail/labels.h"
+
+#include "common/frames.h"
+#include "face/measurements.h"
+#include "face/mouth_model.h"
+#include "face/rig.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace phonoscope::batch::detail {
+namespace {
+
+double hundredths(double v) { return std::round(v * 100.0) / 100.0; }
+
+nlohmann::json frameSpan(double start_s, double end_s, double fps) {
+  const int first = common::frameAt(start_s, fps);
+  return {first, std::max(first, common::frameCount(end_s, fps) - 1)};
+}
+
+// The model's named mouth points in the 68-point model's order: outer_0..11, inner_0..7.
+std::vector<std::string> mouthPointNames() {
+  std::vector<std::string> names;
+  for (int i = 0; i < 12; ++i) names.push_back("outer_" + std::to_string(i));
+  for (int i = 0; i < 8; ++i) names.push_back("inner_" + std::to_string(i));
+  return names;
+}
+
+nlohmann::json frameLabel(int frame, const face::MouthMeasures& mouth, const render::ViewCamera& camera) {
+  static const std::vector<std::string> names = mouthPointNames();
+  nlohmann::json points = nlohmann::json::array();
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const std::string& name : names) {
+    const face::Vec3& p = mouth.points.at(name);
+    const glm::vec2 q = render::projectToImage(camera, glm::vec3(float(p.x()), float(p.y()), float(p.z())));
+    points.push_back({hundredths(q.x), hundredths(q.y)});
+    x0 = std::min(x0, double(q.x)), y0 = std::min(y0, double(q.y));
+    x1 = std::max(x1, double(q.x)), y1 = std::max(y1, double(q.y));
+  }
+  return {{"frame", frame}, {"mouth", points}, {"box", {hundredths(x0), hundredths(y0), hundredths(x1), hundredths(y1)}}};
+}
+
+}  // namespace
+
+double microseconds(double time_s) { return std::round(time_s * 1e6) / 1e6; }
+
+nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps) {
+  nlohmann::json words = nlohmann::json::array(), phones = nlohmann::json::array();
+  for (const recognition::WordInterval& w : alignment.words)
+    words.push_back({{"word", w.word}, {"start_s", microseconds(w.start_s)}, {"end_s", microseconds(w.end_s)},
+                     {"frames", frameSpan(w.start_s, w.end_s, fps)}, {"guessed", w.guessed}});
+  for (const speechmap::PhoneInterval& p : alignment.phones)
+    phones.push_back({{"phone", p.phone}, {"start_s", microseconds(p.start_s)}, {"end_s", microseconds(p.end_s)},
+                      {"frames", frameSpan(p.start_s, p.end_s, fps)}, {"word", p.word}});
+  return {{"words", words}, {"phones", phones}};
+}
+
+nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::ClipOptions& clip) {
+  static const face::MouthModel model(face::defaultRig());
+  const render::ViewCamera camera = render::viewCameras(clip.render).front();
+  const render::ClipFrames frames = render::clipFrames(clip);
+  nlohmann::json labels = nlohmann::json::array();
+  for (int j = 0; j < frames.output; ++j) {
+    const int source = std::min(frames.source - 1, int(std::floor(j * clip.speed + 1e-9)));
+    labels.push_back(frameLabel(j, face::measureMouth(model, speechmap::snapshot(tracks, source)), camera));
+  }
+  return labels;
+}
+
+}  // namespace phonoscope::batch::detail
