@@ -23,6 +23,7 @@ struct ManifestOptions {
   std::string view = "front";    // render view name
   std::string size = "640x480";  // WIDTHxHEIGHT, even numbers (H.264)
   double fps = 25;               // frames per second, (0, 1000]
+  std::string mouth_crop;        // WIDTHxHEIGHT of a mouth-centred crop clip; empty: none
 };
 
 // One clip as its row asks for it: checked, with the defaults filled in.
@@ -37,6 +38,7 @@ struct ClipRequest {
   bool silent = false;      // clip without the sound
   std::string caption;      // burned-in text; empty: none
   double speed = 1;         // playback speed, < 1 slow motion
+  std::string mouth_crop;   // WIDTHxHEIGHT of the mouth clip <id>.mouth.mp4; empty: none
   std::filesystem::path audio_path, video_path;  // absolute
 };
 
@@ -72,6 +74,7 @@ bool inShard(int row_number, const Shard& shard);
 
 std::filesystem::path clipPath(const std::filesystem::path& folder, const std::string& id);      // <id>.mp4
 std::filesystem::path metadataPath(const std::filesystem::path& folder, const std::string& id);  // <id>.json
+std::filesystem::path mouthClipPath(const std::filesystem::path& folder, const std::string& id);  // <id>.mouth.mp4
 
 // The fields of a request that make its clip (what the metadata keeps as "request").
 nlohmann::json requestJson(const ClipRequest& clip);

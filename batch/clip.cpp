@@ -78,6 +78,7 @@ sm::FrameTracks videoClip(const ClipRequest& clip, const audio::Audio& sound, co
 
 fs::path clipPath(const fs::path& folder, const std::string& id) { return folder / (id + ".mp4"); }
 fs::path metadataPath(const fs::path& folder, const std::string& id) { return folder / (id + ".json"); }
+fs::path mouthClipPath(const fs::path& folder, const std::string& id) { return folder / (id + ".mouth.mp4"); }
 
 RowState rowState(const fs::path& folder, const ClipRequest& clip) {
   const fs::path metadata = metadataPath(folder, clip.id);
@@ -92,6 +93,7 @@ RowState rowState(const fs::path& folder, const ClipRequest& clip) {
 void clearRow(const fs::path& folder, const std::string& id) {
   fs::remove(metadataPath(folder, id));  // first: the row stays undone if this stops midway
   fs::remove(clipPath(folder, id));
+  fs::remove(mouthClipPath(folder, id));
   for (const auto& entry : fs::directory_iterator(folder))
     if (isTemporaryOf(entry.path().filename().string(), id)) fs::remove_all(entry.path());
 }
@@ -113,10 +115,21 @@ void makeClip(const ClipRequest& clip, const fs::path& folder) {
   render.clip.frame_count = tracks.frame_count;
   meta["frames"] = detail::mouthLabels(tracks, render.clip);
   meta["program"] = std::string("phonoscope ") + PHONOSCOPE_VERSION;
+  std::optional<common::AtomicOutput> mouth;
+  if (!clip.mouth_crop.empty()) {
+    mouth.emplace(mouthClipPath(folder, clip.id), true);
+    const render::ClipFrames frames = render::clipFrames(render.clip);
+    const glm::ivec2 size = render::parseSize(clip.size), crop_size = render::parseSize(clip.mouth_crop);
+    const image::Crop crop = detail::mouthCrop(meta["frames"], size, crop_size);
+    detail::writeMouthClip(video.temporary(), crop, crop_size, frames.output, mouth->temporary());
+    meta["mouth_clip"] = mouthClipPath(folder, clip.id).filename().string();
+    meta["mouth_crop"] = {{"x", crop.x}, {"y", crop.y}, {"width", crop.width}, {"height", crop.height}};
+  }
   const std::string metadata = meta.dump() + "\n";
   common::AtomicOutput out(metadataPath(folder, clip.id), true);
   out.write(metadata);
   video.commit();
+  if (mouth) mouth->commit();
   out.commit();
 }
 

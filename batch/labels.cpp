@@ -2,6 +2,7 @@
 #include "batch/detail/labels.h"
 
 #include "common/frames.h"
+#include "common/subprocess.h"
 #include "face/measurements.h"
 #include "face/mouth_model.h"
 #include "face/rig.h"
@@ -67,6 +68,42 @@ nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::C
     labels.push_back(frameLabel(j, face::measureMouth(model, speechmap::snapshot(tracks, source)), camera));
   }
   return labels;
+}
+
+image::Crop mouthCrop(const nlohmann::json& frames, const glm::ivec2& frame_size, const glm::ivec2& crop_size) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, widest = 0;
+  for (const nlohmann::json& f : frames) {
+    const auto& b = f["box"];
+    x0 = std::min(x0, b[0].get<double>()), y0 = std::min(y0, b[1].get<double>());
+    x1 = std::max(x1, b[2].get<double>()), y1 = std::max(y1, b[3].get<double>());
+    widest = std::max(widest, b[2].get<double>() - b[0].get<double>());
+  }
+  const double aspect = double(crop_size.y) / crop_size.x;
+  int width = std::max(crop_size.x, int(std::lround(1.8 * widest)));
+  width = std::min({width, frame_size.x, int(frame_size.y / aspect)});
+  const int height = std::min(frame_size.y, int(std::lround(width * aspect)));
+  const auto place = [](double centre, int size, int frame) {
+    return std::clamp(int(std::lround(centre - size / 2.0)), 0, frame - size);
+  };
+  return {place(0.5 * (x0 + x1), width, frame_size.x), place(0.5 * (y0 + y1), height, frame_size.y), width, height};
+}
+
+void writeMouthClip(const std::string& clip, const image::Crop& crop, const glm::ivec2& crop_size,
+                    int frame_count, const std::string& path) {
+  const std::string filter = "crop=" + std::to_string(crop.width) + ":" + std::to_string(crop.height) + ":" +
+                             std::to_string(crop.x) + ":" + std::to_string(crop.y) + ",scale=" +
+                             std::to_string(crop_size.x) + ":" + std::to_string(crop_size.y) + ":flags=area";
+  // The render's encoder settings: the same frames give the same bytes on any machine.
+  const common::ProgramResult r = common::runProgram(
+      {"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-i", clip, "-map", "0:v:0", "-map", "0:a?",
+       "-vf", filter, "-frames:v", std::to_string(frame_count), "-c:v", "libx264", "-preset", "veryfast", "-crf", "18",
+       "-pix_fmt", "yuv420p", "-threads", "2", "-fflags", "+bitexact", "-flags:v", "+bitexact", "-c:a", "copy",
+       "-movflags", "+faststart", "-f", "mp4", path},
+      "Debian's ffmpeg");
+  if (r.status != 0) {
+    const std::string line = r.err.substr(0, r.err.find('\n'));  // its last part: no temporary name
+    throw std::runtime_error("the mouth clip could not be made: ffmpeg: " + line.substr(line.rfind(": ") + 1));
+  }
 }
 
 }  // namespace phonoscope::batch::detail

@@ -21,8 +21,8 @@ namespace phonoscope::batch {
 namespace {
 
 const std::vector<std::string>& columnNames() {
-  static const std::vector<std::string> names{"id",   "audio", "transcript", "video",   "view",
-                                              "size", "fps",   "silent",     "caption", "speed"};
+  static const std::vector<std::string> names{"id",  "audio",  "transcript", "video",   "view",      "size",
+                                              "fps", "silent", "caption",    "speed",   "mouth_crop"};
   return names;
 }
 
@@ -192,6 +192,17 @@ void checkRenderOptions(const ClipRequest& clip) {
   }
   if (size.x % 2 || size.y % 2)
     throw std::runtime_error("size " + clip.size + ": video needs an even width and height");
+  if (clip.mouth_crop.empty()) return;
+  glm::ivec2 crop;
+  try {
+    crop = render::parseSize(clip.mouth_crop);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("mouth_crop: " + std::string(e.what()));
+  }
+  if (crop.x % 2 || crop.y % 2)
+    throw std::runtime_error("mouth_crop " + clip.mouth_crop + ": video needs an even width and height");
+  if (crop.x > size.x || crop.y > size.y)
+    throw std::runtime_error("mouth_crop " + clip.mouth_crop + " is larger than the frame (" + clip.size + ")");
 }
 
 ClipRequest clipRequest(int number, const Fields& fields, const fs::path& folder, const ManifestOptions& options) {
@@ -223,6 +234,7 @@ ClipRequest clipRequest(int number, const Fields& fields, const fs::path& folder
   }
   clip.view = fieldOf(fields, "view").empty() ? options.view : fieldOf(fields, "view");
   clip.size = fieldOf(fields, "size").empty() ? options.size : fieldOf(fields, "size");
+  clip.mouth_crop = fieldOf(fields, "mouth_crop").empty() ? options.mouth_crop : fieldOf(fields, "mouth_crop");
   checkRenderOptions(clip);
   const std::string fps = fieldOf(fields, "fps"), speed = fieldOf(fields, "speed");
   clip.fps = fps.empty() ? options.fps : numberIn("fps", fps, 0, 1000, true, "(0, 1000]");
@@ -266,9 +278,11 @@ std::vector<ManifestRow> readManifest(const std::string& path, const ManifestOpt
 }
 
 nlohmann::json requestJson(const ClipRequest& clip) {
-  return {{"audio", clip.audio}, {"transcript", clip.transcript}, {"video", clip.video},
-          {"view", clip.view},   {"size", clip.size},             {"fps", clip.fps},
-          {"silent", clip.silent}, {"caption", clip.caption},     {"speed", clip.speed}};
+  nlohmann::json request = {{"audio", clip.audio}, {"transcript", clip.transcript}, {"video", clip.video},
+                            {"view", clip.view},   {"size", clip.size},             {"fps", clip.fps},
+                            {"silent", clip.silent}, {"caption", clip.caption},     {"speed", clip.speed}};
+  if (!clip.mouth_crop.empty()) request["mouth_crop"] = clip.mouth_crop;  // rows made without one stay done
+  return request;
 }
 
 std::string rowLabel(const ManifestRow& row) {

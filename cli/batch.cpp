@@ -62,7 +62,7 @@ Runner setup(CLI::App& app) {
   auto args = std::make_shared<BatchArgs>();
   app.add_option("manifest", args->manifest,
                  "Clips to make: CSV with a header, or JSON lines (columns id, audio, transcript, video, view, "
-                 "size, fps, silent, caption, speed; paths relative to the manifest)")
+                 "size, fps, silent, caption, speed, mouth_crop; paths relative to the manifest)")
       ->required();
   app.add_option("-o,--output", args->output, "Output folder: <id>.mp4 and <id>.json per row (made if missing)")
       ->required();
@@ -72,6 +72,8 @@ Runner setup(CLI::App& app) {
   app.add_option("--view", args->defaults.view, "View for rows that give none")->capture_default_str();
   app.add_option("--size", args->defaults.size, "Size for rows that give none")->capture_default_str();
   app.add_option("--fps", args->defaults.fps, "Frame rate for rows that give none")->capture_default_str();
+  app.add_option("--mouth-crop", args->defaults.mouth_crop,
+                 "Also a mouth-centred clip <id>.mouth.mp4 of this WIDTHxHEIGHT (e.g. 96x96), for rows that give none");
   return [args] { return run(*args); };
 }
 

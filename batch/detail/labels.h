@@ -5,6 +5,7 @@
 // the renderer's own camera (render::projectToImage), not detected, and their box.
 #pragma once
 
+#include "image/video.h"
 #include "recognition/align.h"
 #include "render/render.h"
 #include "speechmap/tracks.h"
@@ -25,5 +26,16 @@ nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps);
 // (source frame floor(j * speed)), as the front camera of its view sees it (the split
 // view's left panel), pixels with a top-left origin, rounded to 0.01.
 nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::ClipOptions& clip);
+
+// The crop of a mouth clip: one window for the whole clip (so it is steady), centred on
+// the mouth boxes' union, 1.8 times their widest box wide (the compare video's mouth view),
+// of the aspect of `crop_size`, inside the frame of `frame_size`. `frames` as mouthLabels.
+image::Crop mouthCrop(const nlohmann::json& frames, const glm::ivec2& frame_size, const glm::ivec2& crop_size);
+
+// Writes `clip`'s `frame_count` frames cropped to `crop` and scaled to `crop_size` (ffmpeg,
+// H.264, the sound copied) to `path`. Throws when ffmpeg fails (naming neither file: the
+// paths are temporaries).
+void writeMouthClip(const std::string& clip, const image::Crop& crop, const glm::ivec2& crop_size,
+                    int frame_count, const std::string& path);
 
 }  // namespace phonoscope::batch::detail

@@ -17,6 +17,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
+#include <tuple>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -409,6 +410,41 @@ TEST_F(BatchCommand, BadRowsAreReportedByNumberAndSkipped) {
   CliRun forced = batch("bad", "--row 2 --force", changed);
   EXPECT_EQ(forced.status, 0) << forced.err;
   EXPECT_EQ(json::parse(readFile(root_ / "bad" / "fine.json"))["request"]["view"], "side");
+}
+
+TEST_F(BatchCommand, MouthCropClipsShowTheLabelledMouthAtAFixedSize) {
+  const std::string manifest = write("crop.csv",
+                                     "id,audio,transcript,mouth_crop\n"
+                                     "own,speech/s1.wav,bin blue at f two now,48x32\n"
+                                     "given,speech/s2.wav,lay red by g nine soon,\n"
+                                     "huge,speech/s2.wav,lay red by g nine soon,200x100\n"
+                                     "odd,speech/s2.wav,lay red by g nine soon,47x32\n");
+  CliRun r = batch("crop", "--mouth-crop 32x32 --jobs 1", manifest);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("crop.csv: row 3 (line 4): mouth_crop 200x100 is larger than the frame (160x120)"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("crop.csv: row 4 (line 5): mouth_crop 47x32: video needs an even width and height"),
+            std::string::npos) << r.err;
+  EXPECT_EQ(files(root_ / "crop"), (std::set<std::string>{"own.mp4", "own.json", "own.mouth.mp4", "given.mp4",
+                                                         "given.json", "given.mouth.mp4"}));
+  for (const auto& [id, w, h] : {std::tuple{"own", 48, 32}, std::tuple{"given", 32, 32}}) {
+    const json meta = json::parse(readFile(root_ / "crop" / (std::string(id) + ".json")));
+    const VideoStream mouth = probe(root_ / "crop" / (std::string(id) + ".mouth.mp4"));
+    EXPECT_EQ(mouth.width, w) << id;
+    EXPECT_EQ(mouth.height, h) << id;
+    EXPECT_EQ(mouth.frames, probe(root_ / "crop" / (std::string(id) + ".mp4")).frames) << id;
+    EXPECT_EQ(meta["mouth_clip"], std::string(id) + ".mouth.mp4");
+    // One window for the clip, of the crop's aspect, holding every frame's mouth box.
+    const double x = meta["mouth_crop"]["x"], y = meta["mouth_crop"]["y"];
+    const double cw = meta["mouth_crop"]["width"], ch = meta["mouth_crop"]["height"];
+    EXPECT_NEAR(ch / cw, double(h) / w, 0.05) << id;
+    for (const json& f : meta["frames"]) {
+      EXPECT_GE(double(f["box"][0]), x) << id;
+      EXPECT_GE(double(f["box"][1]), y) << id;
+      EXPECT_LE(double(f["box"][2]), x + cw) << id;
+      EXPECT_LE(double(f["box"][3]), y + ch) << id;
+    }
+  }
 }
 
 TEST_F(BatchCommand, BadUsage) {
