@@ -27,9 +27,11 @@ struct CompareArgs {
   std::vector<std::string> tracks, names;
 };
 
-// The phones for the closure hits: the timing file's, or the transcript aligned to the sound.
-std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::optional<audio::Audio>& sound) {
-  if (!a.phonemes.empty()) return speechmap::readPhoneFile(a.phonemes);
+// The phones for the closure hits: the timing file's (Moho switches at `fps`), or the
+// transcript aligned to the sound.
+std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::optional<audio::Audio>& sound,
+                                               double fps) {
+  if (!a.phonemes.empty()) return speechmap::readPhoneFile(a.phonemes, "", fps);
   if (a.transcript.empty()) return {};
   return pipeline::alignTranscript(*sound, common::textOrFile(a.transcript)).phones;
 }
@@ -42,11 +44,37 @@ std::string reportName(const CompareArgs& a, const std::string& file) {
   return fs::absolute(file).lexically_proximate(folder).string();
 }
 
-std::vector<compare::Candidate> candidates(const CompareArgs& a) {
+// A candidate's tracks: a tracks file as it is; a file of mouth cues or phone timings
+// (Rhubarb TSV/JSON/XML, Moho, Papagayo, TSV, TextGrid) synced into phonetic tracks over
+// the reference's frames, as `sync --phonemes` does by default (shapes to tensions through
+// the viseme table). `cues` tells which it was.
+speechmap::FrameTracks candidateTracks(const std::string& path, const compare::MouthSeries& reference, bool& cues) {
+  namespace sm = speechmap;
+  const std::string text = common::readTextFile(path, "tracks file");
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  cues = first == std::string::npos || text[first] != '{' || text.find("\"mouthCues\"") != std::string::npos;
+  if (!cues) return sm::parseFrameTracks(text, path);
+  const double fps = reference.fps;
+  const int frames = int(reference.opening_mm.size());
+  const std::vector<sm::PhoneInterval> phones = sm::readPhoneFile(path, "", fps);
+  sm::FrameTracks tracks;
+  try {
+    tracks = sm::sampleTracks(sm::phoneticTracks(phones, sm::defaultVisemeTable(), fps, frames), fps, frames,
+                              "phonetic");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  tracks.visemes = sm::frameVisemes(phones, sm::defaultVisemeTable(), fps, frames);
+  return tracks;
+}
+
+std::vector<compare::Candidate> candidates(const CompareArgs& a, const compare::MouthSeries& reference) {
   std::vector<compare::Candidate> out;
   for (std::size_t k = 0; k < a.tracks.size(); ++k) {
-    speechmap::FrameTracks tracks = speechmap::readFrameTracks(a.tracks[k]);
-    const std::string name = a.names.empty() ? (tracks.method.empty() ? a.tracks[k] : tracks.method) : a.names[k];
+    bool cues = false;
+    speechmap::FrameTracks tracks = candidateTracks(a.tracks[k], reference, cues);
+    const std::string name = !a.names.empty() ? a.names[k]
+                             : cues || tracks.method.empty() ? a.tracks[k] : tracks.method;
     out.push_back({name, reportName(a, a.tracks[k]), std::move(tracks)});
   }
   return out;
@@ -97,7 +125,7 @@ int run(const CompareArgs& a) {
   std::optional<audio::Audio> sound;
   if (!a.audio.empty()) sound = audio::readSoundTrack(a.audio);
   const compare::Comparison comparison = compare::compareSyncs(
-      reference, compare::bilabialFrames(phonesOf(a, sound), reference.fps), candidates(a), model);
+      reference, compare::bilabialFrames(phonesOf(a, sound, reference.fps), reference.fps), candidates(a, reference), model);
   std::fputs(compare::scoreTable(comparison).c_str(), stdout);
   if (plot) {
     std::vector<int> accents;
@@ -117,9 +145,13 @@ int run(const CompareArgs& a) {
 Runner setup(CLI::App& app) {
   auto a = std::make_shared<CompareArgs>();
   app.add_option("--reference", a->reference, "Traced keys of every frame (the actor's mouth)")->required();
-  app.add_option("tracks", a->tracks, "Tracks files (phonoscope sync) to score")->required();
+  app.add_option("tracks", a->tracks,
+                 "Syncs to score: tracks files (phonoscope sync), or mouth cues (Rhubarb TSV/JSON/XML, Moho .dat, "
+                 "Papagayo .pgo) synced here at the reference's frame rate")
+      ->required();
   app.add_option("--names", a->names, "Names of the tracks files, in order")->delimiter(',');
-  app.add_option("--phonemes", a->phonemes, "Phone timings (TSV, TextGrid, Rhubarb JSON) for closure hits");
+  app.add_option("--phonemes", a->phonemes,
+                 "Phone timings (TSV, TextGrid, Rhubarb, Papagayo) for closure hits");
   app.add_option("--transcript", a->transcript, "Transcript aligned to --audio for closure hits");
   app.add_option("--audio", a->audio, "The sound track (accents on the plot; alignment of --transcript)");
   app.add_option("-o,--output", a->report, "JSON report ('-': standard output)");

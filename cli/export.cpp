@@ -1,6 +1,6 @@
 // phonoscope export: tension tracks to the tools animators use (exporters/): the
-// tensions as JSON, TSV or CSV; mouth cues for 2D rigs as Rhubarb Lip Sync TSV or JSON
-// and Moho switch data; the animated face for 3D tools as binary glTF.
+// tensions as JSON, TSV or CSV; mouth cues for 2D rigs as Rhubarb Lip Sync TSV, JSON or
+// XML and Moho switch data; the animated face for 3D tools as binary glTF.
 #include "cli/command.h"
 #include "cli/output.h"
 #include "cli/progress.h"
@@ -17,23 +17,33 @@ struct ExportArgs {
   std::string tracks, format, output;
   std::optional<double> fps;  // set: resample to this frame rate first
   std::string sound_file;
-  int in_betweens = 1;
+  exporters::ExportOptions options;
+  std::string shape_names = "rhubarb";
 };
+
+void checkOptions(const ExportArgs& args, const std::string& format) {
+  if (args.fps && !(*args.fps > 0 && *args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
+  const int k = args.options.in_betweens;
+  if (k < 1 || k > 8) throw UsageError("--in-betweens must be 1..8");
+  if (k > 1 && format != "gltf") throw UsageError("--in-betweens applies to --format gltf only");
+  if (args.options.extended_shapes.find_first_not_of("GHX") != std::string::npos)
+    throw UsageError("--shapes '" + args.options.extended_shapes + "': give the extended shapes the rig has, of G, H, X");
+  if (args.shape_names != "rhubarb" && format != "moho") throw UsageError("--shape-names applies to --format moho only");
+}
 
 int run(const ExportArgs& args) {
   const exporters::Exporter& exporter = exporters::findExporter(args.format);
-  if (args.fps && !(*args.fps > 0 && *args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
-  if (args.in_betweens < 1 || args.in_betweens > 8) throw UsageError("--in-betweens must be 1..8");
-  if (args.in_betweens > 1 && args.format != "gltf") throw UsageError("--in-betweens applies to --format gltf only");
+  checkOptions(args, exporter.name());
   common::requireReadableFile(args.tracks, "tracks file");
   Output output(args.output);
 
   speechmap::FrameTracks tracks = speechmap::readFrameTracks(args.tracks);
   if (args.fps && tracks.frame_count > 0) tracks = speechmap::resample(tracks, *args.fps);
-  exporters::ExportOptions options;
+  exporters::ExportOptions options = args.options;
   options.source = args.tracks;
-  options.sound_file = args.sound_file;
-  options.in_betweens = args.in_betweens;
+  options.sound_file = args.sound_file.empty() ? tracks.sound_file : args.sound_file;
+  options.shape_names =
+      args.shape_names == "preston-blair" ? exporters::ShapeNames::PrestonBlair : exporters::ShapeNames::Rhubarb;
   Progress progress("export " + exporter.name());
   options.progress = [&progress](double f) { progress.update(f); };
   std::ostringstream bytes;
@@ -56,8 +66,16 @@ Runner setup(CLI::App& app) {
   app.add_option("-o,--output", args->output, "Output file ('-': standard output)")->required();
   app.add_option("--fps", args->fps,
                  "Resample to this frame rate first (e.g. the Moho document's); default: the tracks'");
-  app.add_option("--sound-file", args->sound_file, "Sound file named in Rhubarb JSON metadata");
-  app.add_option("--in-betweens", args->in_betweens,
+  app.add_option("--sound-file", args->sound_file,
+                 "Sound file named in Rhubarb JSON/XML metadata (default: the one the tracks were synced to)");
+  app.add_option("--shapes", args->options.extended_shapes,
+                 "Mouth cues: the extended shapes the rig has, of G, H, X (Rhubarb's --extendedShapes; \"\": A-F only)")
+      ->capture_default_str();
+  app.add_option("--shape-names", args->shape_names,
+                 "Moho: rhubarb (A-H, X) or preston-blair (MBP etc E AI O U FV L rest, for Moho/Papagayo mouth sets)")
+      ->check(CLI::IsMember({"rhubarb", "preston-blair"}))
+      ->capture_default_str();
+  app.add_option("--in-betweens", args->options.in_betweens,
                  "glTF: K morph targets (in-betweens at tension 1/K, 2/K, .., 1) for each parameter "
                  "the face does not follow linearly (jaw, blink, brows); 1: one target per parameter")
       ->capture_default_str();
@@ -66,6 +84,7 @@ Runner setup(CLI::App& app) {
 
 }  // namespace
 
-PHONOSCOPE_COMMAND("export", "Export tension tracks to animation tools (tracks, Rhubarb, Moho, glTF)", setup);
+PHONOSCOPE_COMMAND("export", "Export tension tracks to animation tools (tracks, Rhubarb, Moho, glTF)",
+                   setup);
 
 }  // namespace phonoscope::cli

@@ -8,6 +8,7 @@
 #include "pipeline/pipeline.h"
 
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
 namespace phonoscope::cli {
@@ -69,7 +70,8 @@ pipeline::SyncOptions syncOptions(const SyncArgs& args, const sm::VisemeTable& t
 pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, const pipeline::SyncOptions& options) {
   if (!args.transcript.empty()) return pipeline::syncFromTranscript(sound, common::textOrFile(args.transcript), options);
   if (!args.phonemes.empty())
-    return pipeline::syncFromPhones(sound, sm::readPhoneFile(args.phonemes, args.tier), options, args.phonemes);
+    return pipeline::syncFromPhones(sound, sm::readPhoneFile(args.phonemes, args.tier, options.fps.value_or(25)), options,
+                                    args.phonemes);
   if (!args.keys.empty()) return pipeline::syncFromKeys(sound, keys::readKeysFile(args.keys), options, args.keys);
   if (!args.fit.empty()) return pipeline::syncFromFit(sound, sm::readFittedKeys(args.fit), options, args.fit);
   return pipeline::syncFromAudio(sound, options);
@@ -77,6 +79,7 @@ pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, const p
 
 int run(const SyncArgs& args) {
   checkArgs(args);
+  const std::string soundFile = std::filesystem::absolute(args.audio).lexically_normal().string();
   common::requireReadableFile(args.audio, "audio");
   if (!args.phonemes.empty()) common::requireReadableFile(args.phonemes, "phoneme file");
   if (!args.fit.empty()) common::requireReadableFile(args.fit, "fit");
@@ -93,7 +96,8 @@ int run(const SyncArgs& args) {
   const audio::Audio sound = args.raw_rate_hz ? audio::readAudio(args.audio, read) : audio::readSoundTrack(args.audio);
   pipeline::SyncOptions options = syncOptions(args, table);
   options.progress = [&progress](double f) { progress.update(0.1 + 0.85 * f); };
-  const pipeline::Sync sync = makeSync(args, sound, options);
+  pipeline::Sync sync = makeSync(args, sound, options);
+  sync.tracks.sound_file = soundFile;
 
   output.write(sm::formatFrameTracks(sync.tracks));
   if (sheet) sheet->write(sm::exposureSheetTsv(sync.sheet));
@@ -118,13 +122,15 @@ Runner setup(CLI::App& app) {
   auto* transcript = app.add_option("--transcript", args->transcript,
                                     "What is said: a text file, or the text itself (aligned with PocketSphinx)");
   auto* phonemes = app.add_option("--phonemes", args->phonemes,
-                                  "Phone timings: TSV (start end phone), Praat TextGrid or Rhubarb JSON");
+                                  "Phone timings: TSV (start end phone), Praat TextGrid, or mouth cues: Rhubarb "
+                                  "TSV/JSON/XML, Moho switch data (at --fps), Papagayo .pgo");
   for (auto* a : {fit, keys, transcript, phonemes})
     for (auto* b : {fit, keys, transcript, phonemes})
       if (a != b) a->excludes(b);
   app.add_option("--fps", args->fps, "Frame rate of the tracks (default 25, or the fit's)");
   app.add_option("--visemes", args->visemes, "Phone -> viseme -> tension table replacing the built-in one");
-  app.add_option("--tier", args->tier, "TextGrid tier holding the phones (default: phones/phone/...)");
+  app.add_option("--tier", args->tier,
+                 "TextGrid tier holding the phones (default: phones/phone/...), or the Papagayo voice (default: the first)");
   app.add_option("--lead", args->phonetic.lead_frames, "Frames by which mouth shapes lead the sound")
       ->capture_default_str();
   app.add_option("--min-closed", args->phonetic.min_closed_frames, "Frames a closed mouth (m b p) is held at least")

@@ -21,7 +21,8 @@ const std::vector<std::unique_ptr<Exporter>>& exporters() {
   static const std::vector<std::unique_ptr<Exporter>> all = [] {
     std::vector<std::unique_ptr<Exporter>> v;
     for (auto make : {detail::csvExporter, detail::gltfExporter, detail::jsonExporter, detail::mohoExporter,
-                      detail::rhubarbJsonExporter, detail::rhubarbTsvExporter, detail::tsvExporter})
+                      detail::rhubarbJsonExporter, detail::rhubarbTsvExporter, detail::rhubarbXmlExporter,
+                      detail::tsvExporter})
       v.push_back(make());
     return v;
   }();

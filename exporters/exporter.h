@@ -14,9 +14,19 @@
 
 namespace phonoscope::exporters {
 
+// How mouth shapes are named in Moho switch data.
+enum class ShapeNames {
+  Rhubarb,       // A-H, X
+  PrestonBlair,  // MBP, etc, E, AI, O, U, FV, L, rest (Rhubarb's --datUsePrestonBlair)
+};
+
 struct ExportOptions {
   std::string source;                    // the tracks' file, for messages
-  std::string sound_file;                // named in Rhubarb JSON metadata; may be empty
+  std::string sound_file;                // named in Rhubarb JSON and XML metadata; may be empty
+  std::string extended_shapes = "GHX";   // Rhubarb's shapes beyond A-F the rig has (its
+                                         // --extendedShapes): without G or H a frame keeps its
+                                         // measured shape, without X rest is A
+  ShapeNames shape_names = ShapeNames::Rhubarb;
   int in_betweens = 1;                   // glTF: morph targets per parameter that is not linear
                                          // in its tension (1: one target per parameter)
   std::function<void(double)> progress;  // 0..1 during long exports; may be empty

@@ -1,6 +1,7 @@
 // Moho switch data (.dat, SPEC 9): a first line `MohoSwitch1`, then `FRAME SHAPE` at each
 // change of mouth shape, frames counted from 1 at the export's frame rate (choose it with
-// --fps to match the Moho document), the last switch to X (rest) as in Rhubarb's TSV.
+// --fps to match the Moho document), and a last switch to rest after the end, as Rhubarb
+// writes it; shapes by letter or by Preston Blair's names (Moho's and Papagayo's sets).
 #include "exporters/detail/formats.h"
 #include "exporters/mouth_shapes.h"
 
@@ -18,8 +19,8 @@ class MohoExporter : public Exporter {
                    std::ostream& out) const override {
     const std::vector<MouthCue> cues = mouthCues(tracks, options);
     out << "MohoSwitch1\n";
-    for (const MouthCue& cue : cues) out << cue.start + 1 << " " << cue.shape << "\n";
-    if (cues.back().shape != 'X') out << tracks.frame_count + 1 << " X\n";
+    for (const MouthCue& cue : cues) out << cue.start + 1 << " " << shapeName(cue.shape, options.shape_names) << "\n";
+    out << tracks.frame_count + 1 << " " << shapeName(restShape(options), options.shape_names) << "\n";
   }
 };
 

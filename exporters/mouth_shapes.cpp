@@ -42,17 +42,31 @@ std::vector<char> frameShapes(const speechmap::FrameTracks& tracks, const Export
                               const MouthShapeOptions& options) {
   static const face::MouthModel model(face::defaultRig());
   detail::requireRigParameters(tracks, export_options);
+  const std::string& extended = export_options.extended_shapes;
   std::vector<char> shapes(tracks.frame_count);
   for (int f = 0; f < tracks.frame_count; ++f) {
     shapes[f] = classifyMouth(face::measureMouth(model, speechmap::snapshot(tracks, f)), model.restWidth(), options);
+    if (shapes[f] == 'X') shapes[f] = restShape(export_options);
     if (tracks.visemes.empty() || shapes[f] == 'X') continue;
     try {
-      if (char hinted = hintedShape(tracks.visemes[f])) shapes[f] = hinted;
+      const char hinted = hintedShape(tracks.visemes[f]);
+      if (hinted && extended.find(hinted) != std::string::npos) shapes[f] = hinted;
     } catch (const std::exception& e) {
       throw std::runtime_error(export_options.source + ": frame " + std::to_string(f) + ": " + e.what());
     }
   }
   return shapes;
+}
+
+char restShape(const ExportOptions& options) {
+  return options.extended_shapes.find('X') == std::string::npos ? 'A' : 'X';
+}
+
+std::string shapeName(char shape, ShapeNames names) {
+  if (names == ShapeNames::Rhubarb) return std::string(1, shape);
+  static const std::string letters = "ABCDEFGHX";
+  static const char* const blair[] = {"MBP", "etc", "E", "AI", "O", "U", "FV", "L", "rest"};
+  return blair[letters.find(shape)];
 }
 
 namespace {

@@ -39,10 +39,18 @@ char classifyMouth(const face::MouthMeasures& mouth, double rest_width_mm,
 // Throws for a label the viseme table does not know.
 char hintedShape(const std::string& label);
 
-// One shape per frame of the tracks. Throws "source: problem" for a track that is not a
+// One shape per frame of the tracks, within the rig's extended shapes
+// (export_options.extended_shapes). Throws "source: problem" for a track that is not a
 // parameter of the default rig.
 std::vector<char> frameShapes(const speechmap::FrameTracks& tracks, const ExportOptions& export_options,
                               const MouthShapeOptions& options = {});
+
+// The mouth at rest in the rig's shapes: X, or A (closed) for a rig without X, as Rhubarb.
+char restShape(const ExportOptions& options);
+
+// A shape as Moho switch data names it: its letter, or its Preston Blair name (MBP, etc, E,
+// AI, O, U, FV, L, rest for A-H, X).
+std::string shapeName(char shape, ShapeNames names);
 
 // A cue: `shape` from frame start (inclusive) to end (exclusive).
 struct MouthCue {

@@ -1,6 +1,7 @@
 // Mouth cues in Rhubarb Lip Sync's TSV (SPEC 9): `start_seconds<TAB>shape` per cue, times
-// to the centisecond as Rhubarb writes them, the last line X (the mouth at rest after the
-// last cue), so rigs that read Rhubarb output play Phonoscope's sync.
+// to the centisecond as Rhubarb writes them, and always a last line at the end holding
+// the rest shape (X, or A without X), as Rhubarb closes its TSV, so rigs that read Rhubarb
+// output play Phonoscope's sync.
 #include "exporters/detail/formats.h"
 #include "exporters/mouth_shapes.h"
 
@@ -27,7 +28,7 @@ class RhubarbTsvExporter : public Exporter {
                    std::ostream& out) const override {
     const std::vector<MouthCue> cues = mouthCues(tracks, options);
     for (const MouthCue& cue : cues) out << cueLine(cue.start / tracks.fps, cue.shape);
-    if (cues.back().shape != 'X') out << cueLine(tracks.duration_s(), 'X');
+    out << cueLine(tracks.duration_s(), restShape(options));
   }
 };
 

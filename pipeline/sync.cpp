@@ -168,7 +168,7 @@ Sync syncFromAudio(const audio::Audio& sound, const SyncOptions& options) {
   jaw.articulation = options.phonetic.articulation;
   jaw.lead_frames = options.phonetic.lead_frames;
   Sync sync;
-  sync.tracks = sm::FrameTracks{fps, frames, "audio", {{"jaw", sm::audioJaw(analysis.opening, jaw)}}, {}};
+  sync.tracks = sm::FrameTracks{fps, frames, "audio", {{"jaw", sm::audioJaw(analysis.opening, jaw)}}, {}, {}};
   for (int f = 0; f < frames; ++f) sync.keys["jaw"].add({f, sync.tracks.tracks["jaw"][f], sm::Ease::Linear});
   sync.sheet = sm::blankExposureSheet(fps, frames);
   markAccents(sync.sheet, analysis);

@@ -1,6 +1,7 @@
 #include "speechmap/phonemes.h"
 
 #include "common/text.h"
+#include "speechmap/detail/phone_readers.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,8 @@ namespace phonoscope::speechmap {
 
 namespace {
 
+using detail::IntervalChecker;
+
 std::string lower(std::string s) {
   for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -25,27 +28,6 @@ std::string seconds(double s) {
   std::snprintf(text, sizeof text, "%.3f s", s);
   return text;
 }
-
-// Checks each interval's times against itself and the interval before (silences included).
-class IntervalChecker {
- public:
-  void check(const PhoneInterval& phone, const std::string& where) {
-    if (!std::isfinite(phone.start_s) || !std::isfinite(phone.end_s))
-      throw std::runtime_error(where + ": time is not a finite number");
-    if (phone.start_s < 0 || phone.end_s < 0) throw std::runtime_error(where + ": negative time");
-    if (phone.end_s < phone.start_s)
-      throw std::runtime_error(where + ": ends (" + seconds(phone.end_s) +
-                               ") before it starts (" + seconds(phone.start_s) + ")");
-    if (phone.start_s < previous_end_s_ - 1e-6)
-      throw std::runtime_error(where + ": starts at " + seconds(phone.start_s) +
-                               ", before the previous interval ends (" +
-                               seconds(previous_end_s_) + ")");
-    previous_end_s_ = phone.end_s;
-  }
-
- private:
-  double previous_end_s_ = 0.0;
-};
 
 bool isNumber(const std::string& token) {
   char* end = nullptr;
@@ -229,6 +211,19 @@ std::string wordAt(const std::vector<Tier>& tiers, double time_s) {
 
 }  // namespace
 
+void detail::IntervalChecker::check(const PhoneInterval& phone, const std::string& where) {
+  if (!std::isfinite(phone.start_s) || !std::isfinite(phone.end_s))
+    throw std::runtime_error(where + ": time is not a finite number");
+  if (phone.start_s < 0 || phone.end_s < 0) throw std::runtime_error(where + ": negative time");
+  if (phone.end_s < phone.start_s)
+    throw std::runtime_error(where + ": ends (" + seconds(phone.end_s) + ") before it starts (" +
+                             seconds(phone.start_s) + ")");
+  if (phone.start_s < previous_end_s_ - 1e-6)
+    throw std::runtime_error(where + ": starts at " + seconds(phone.start_s) + ", before the previous interval ends (" +
+                             seconds(previous_end_s_) + ")");
+  previous_end_s_ = phone.end_s;
+}
+
 bool isSilenceLabel(const std::string& label) {
   std::string l = lower(label);
   l.erase(std::remove_if(l.begin(), l.end(), [](unsigned char c) { return std::isspace(c); }),
@@ -325,12 +320,17 @@ std::vector<PhoneInterval> parseRhubarbJson(const std::string& text, const std::
   return phones;
 }
 
-std::vector<PhoneInterval> readPhoneFile(const std::string& path, const std::string& tier) {
+std::vector<PhoneInterval> readPhoneFile(const std::string& path, const std::string& tier, double switch_fps) {
   const std::string text = common::readTextFile(path);
   const std::string utf8 = toUtf8(text);
-  std::size_t first = utf8.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && utf8[first] == '{') return parseRhubarbJson(utf8, path);
+  const std::size_t first = utf8.find_first_not_of(" \t\r\n");
+  const std::string start = first == std::string::npos ? "" : utf8.substr(first, 32);
+  if (start.rfind('{', 0) == 0) return parseRhubarbJson(utf8, path);
   if (utf8.find("ooTextFile") != std::string::npos) return parseTextGrid(text, path, tier);
+  if (start.rfind("MohoSwitch1", 0) == 0) return parseMohoSwitch(utf8, path, switch_fps);
+  if (start.rfind("lipsync version 1", 0) == 0) return parsePapagayo(utf8, path, tier);
+  if (start.rfind('<', 0) == 0) return parseRhubarbXml(utf8, path);
+  if (detail::isRhubarbTsv(utf8)) return parseRhubarbTsv(utf8, path);
   return parsePhoneTsv(utf8, path);
 }
 

@@ -104,7 +104,7 @@ class Reader {
 }  // namespace
 
 FrameTracks sampleTracks(const TrackSet& tracks, double fps, int frame_count, const std::string& method) {
-  FrameTracks out{fps, frame_count, method, {}, {}};
+  FrameTracks out{fps, frame_count, method, {}, {}, {}};
   for (const auto& [name, track] : tracks) {
     std::vector<double>& values = out.tracks[name];
     values.resize(frame_count > 0 ? frame_count : 0);
@@ -158,6 +158,7 @@ std::string formatFrameTracks(const FrameTracks& tracks) {
               {"method", tracks.method},
               {"tracks", std::move(tracksJson)}};
   if (!tracks.visemes.empty()) doc["visemes"] = tracks.visemes;
+  if (!tracks.sound_file.empty()) doc["sound_file"] = tracks.sound_file;
   return doc.dump() + "\n";
 }
 
@@ -181,6 +182,10 @@ FrameTracks parseFrameTracks(const std::string& text, const std::string& name) {
   else
     reader.fail("neither 'tracks' nor 'frames' found (not a tracks file)");
   if (out.visemes.empty()) reader.visemes(doc, out);
+  if (doc.contains("sound_file")) {
+    if (!doc["sound_file"].is_string()) reader.fail("'sound_file' must be a string");
+    out.sound_file = doc["sound_file"].get<std::string>();
+  }
   return out;
 }
 

@@ -8,7 +8,9 @@
 // Frame i is at time i / fps (frames from 0, common/frames.h). Tensions are in 0..1 and
 // written rounded to 1e-6; a parameter absent from a frame object is at rest (0) there.
 // method is "fitted", "phonetic", "audio" or absent. Phonetic syncs also name each
-// frame's viseme class (exporters read it for shape hints). Unknown fields are ignored.
+// frame's viseme class (exporters read it for shape hints); "sound_file", when present,
+// is the sound the tracks were synced to (exporters name it as Rhubarb does). Unknown
+// fields are ignored.
 #pragma once
 
 #include "face/pose.h"
@@ -26,6 +28,7 @@ struct FrameTracks {
   std::string method;
   std::map<std::string, std::vector<double>> tracks;  // frame_count values each
   std::vector<std::string> visemes;                   // empty, or frame_count labels
+  std::string sound_file;                             // the sound synced to (absolute), or empty
 
   double duration_s() const { return fps > 0 ? frame_count / fps : 0.0; }
 };

@@ -13,6 +13,7 @@ std::unique_ptr<Exporter> tsvExporter();
 std::unique_ptr<Exporter> csvExporter();
 std::unique_ptr<Exporter> rhubarbTsvExporter();
 std::unique_ptr<Exporter> rhubarbJsonExporter();
+std::unique_ptr<Exporter> rhubarbXmlExporter();
 std::unique_ptr<Exporter> mohoExporter();
 std::unique_ptr<Exporter> gltfExporter();
 

@@ -246,8 +246,11 @@ TEST_F(BatchCommand, TwoJobsMakeTheBytesOfOneJobAndOfSyncAndRender) {
   CliRun sync = cli("sync " + shellQuoted(wav) + " --transcript " + shellQuoted(sentences()[2]) + " --fps 25 -o " +
                  shellQuoted((root_ / "s3.tracks.json").string()));
   ASSERT_EQ(sync.status, 0) << sync.err;
-  EXPECT_EQ(json::parse(readFile(root_ / "s3.tracks.json")),
-            json::parse(readFile(root_ / "one" / "0003.json"))["tracks"]);
+  // sync's tracks also name the sound synced to (the batch's metadata names the row's audio).
+  json synced = json::parse(readFile(root_ / "s3.tracks.json"));
+  EXPECT_EQ(synced["sound_file"], wav);
+  synced.erase("sound_file");
+  EXPECT_EQ(synced, json::parse(readFile(root_ / "one" / "0003.json"))["tracks"]);
   CliRun render = cli("render " + shellQuoted((root_ / "s3.tracks.json").string()) + " --audio " + shellQuoted(wav) +
                    " --size 160x120 -o " + shellQuoted((root_ / "s3.mp4").string()));
   ASSERT_EQ(render.status, 0) << render.err;

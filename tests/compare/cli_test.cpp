@@ -88,3 +88,32 @@ TEST_F(CompareCli, RefusesTracksAtAnotherFrameRateAndMismatchedNames) {
                 " --names a,b") >> 8,
             2);
 }
+
+// A cue file as a candidate: Rhubarb's cues of the reference's openings (D where the jaw
+// is open, X where closed), synced here at the reference's rate, follow the actor (within
+// the frame the sync's keys lead by); the same cues as Moho switch data score the same.
+TEST_F(CompareCli, CueFilesAreSyncedIntoCandidates) {
+  json cues = json::array();
+  std::string moho = "MohoSwitch1\n";
+  char last = 0;
+  for (int f = 0; f < kFrames; ++f) {
+    const char shape = jawAt(f) > 0.1 ? 'D' : 'X';
+    if (shape != last) {
+      cues.push_back({{"start", f / 25.0}, {"end", (f + 1) / 25.0}, {"value", std::string(1, shape)}});
+      moho += std::to_string(f + 1) + " " + shape + "\n";
+    }
+    cues.back()["end"] = (f + 1) / 25.0;
+    last = shape;
+  }
+  std::ofstream(dir / "cues.json") << json{{"mouthCues", cues}}.dump();
+  std::ofstream(dir / "cues.dat") << moho;
+  ASSERT_EQ(run("compare --reference " + (dir / "reference.json").string() + " " + (dir / "cues.json").string() + " " +
+                (dir / "cues.dat").string() + " -o " + (dir / "cues-report.json").string() + " > /dev/null"),
+            0);
+  json report = readJson(dir / "cues-report.json");
+  ASSERT_EQ(report["syncs"].size(), 2u);
+  EXPECT_EQ(report["syncs"][0]["name"], (dir / "cues.json").string());
+  EXPECT_GT(report["syncs"][0]["best_lag_r"].get<double>(), 0.9) << report["syncs"][0].dump();
+  EXPECT_LE(std::abs(report["syncs"][0]["best_lag_frames"].get<int>()), 1) << report["syncs"][0].dump();
+  EXPECT_EQ(report["syncs"][0]["opening_r"], report["syncs"][1]["opening_r"]);
+}

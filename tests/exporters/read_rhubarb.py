@@ -1,21 +1,25 @@
 #!/usr/bin/env python3
-"""Re-imports mouth cues exported as Rhubarb Lip Sync TSV or JSON, or Moho switch data,
-checks the format, and writes the mouth shape of every frame as JSON for the test.
+"""Re-imports mouth cues exported as Rhubarb Lip Sync TSV, JSON or XML, or Moho switch
+data, checks the format, and writes the mouth shape of every frame as JSON for the test.
 
-Usage: read_rhubarb.py FILE FORMAT FPS FRAMES OUT.json   (FORMAT: rhubarb-tsv,
-       rhubarb-json or moho; FPS and FRAMES: the frame grid to sample the cues on)
+Usage: read_rhubarb.py FILE FORMAT FPS FRAMES OUT.json [preston-blair]   (FORMAT:
+       rhubarb-tsv, rhubarb-json, rhubarb-xml or moho; FPS and FRAMES: the frame grid to
+       sample on; preston-blair: Moho shapes named so, read as the shapes Rhubarb gives them)
 
-Format checks (exit 1 with a message on the first failure): shapes are A-H or X;
-TSV lines are `seconds<TAB>shape` with increasing times from 0 and an X last; JSON has
-metadata.soundFile and metadata.duration, and cues that start at 0, follow one another
-without gaps or overlaps, and end at the duration; Moho starts with `MohoSwitch1`, then
-`FRAME SHAPE` lines with increasing frames from 1 and an X last; no cue repeats the shape
-before it. A frame takes the shape of the cue sounding at its start.
+Format checks (exit 1 with a message on the first failure): shapes are A-H or X; TSV lines are
+`seconds<TAB>shape` with increasing times from 0 and a closing X at the end, as Rhubarb
+writes; JSON and XML (read with xml.etree) have metadata soundFile and duration, and cues
+that start at 0, follow one another without gaps or overlaps, and end at the duration;
+Moho starts with `MohoSwitch1`, then `FRAME SHAPE` lines with increasing frames from 1
+and a closing rest; no cue repeats the shape before it. A frame takes the shape of the
+cue sounding at its start.
 """
 import json
 import sys
+import xml.etree.ElementTree as ElementTree
 
 SHAPES = set("ABCDEFGHX")
+PRESTON_BLAIR = {"MBP": "A", "etc": "B", "E": "C", "AI": "D", "O": "E", "U": "F", "FV": "G", "L": "H", "rest": "X"}
 
 
 def fail(message):
@@ -41,17 +45,30 @@ def read_tsv(path):
         if len(parts) != 2:
             fail("line %d is not start<TAB>shape: %r" % (n, line))
         cues.append((float(parts[0]), parts[1]))
-    if cues[0][0] != 0 or cues[-1][1] != "X":
-        fail("TSV must start at 0 and end with X")
-    return cues
+    if cues[0][0] != 0 or cues[-1][1] != "X" or len(cues) < 2:
+        fail("TSV must start at 0 and close with X")
+    return cues[:-1]  # the closing line marks the end
+
+
+def read_xml(path):
+    root = ElementTree.parse(path).getroot()
+    if root.tag != "rhubarbResult":
+        fail("root element is %s, not rhubarbResult" % root.tag)
+    meta = {"soundFile": root.findtext("metadata/soundFile") or "",
+            "duration": float(root.findtext("metadata/duration"))}
+    cues = [{"start": float(c.get("start")), "end": float(c.get("end")), "value": c.text}
+            for c in root.findall("mouthCues/mouthCue")]
+    return check_cue_list(meta, cues)
 
 
 def read_json(path):
     doc = json.load(open(path))
-    meta = doc["metadata"]
+    return check_cue_list(doc["metadata"], doc["mouthCues"])
+
+
+def check_cue_list(meta, cues):
     if not isinstance(meta["soundFile"], str) or not meta["duration"] > 0:
         fail("metadata needs soundFile and a positive duration")
-    cues = doc["mouthCues"]
     if cues[0]["start"] != 0 or abs(cues[-1]["end"] - meta["duration"]) > 1e-9:
         fail("cues must run from 0 to the duration")
     for a, b in zip(cues, cues[1:]):
@@ -63,7 +80,7 @@ def read_json(path):
     return [(c["start"], c["value"]) for c in cues]
 
 
-def read_moho(path, fps):
+def read_moho(path, fps, names):
     lines = open(path).read().splitlines()
     if lines[0] != "MohoSwitch1":
         fail("first line is not MohoSwitch1")
@@ -72,15 +89,19 @@ def read_moho(path, fps):
         parts = line.split(" ")
         if len(parts) != 2 or not parts[0].isdigit():
             fail("line %d is not FRAME SHAPE: %r" % (n, line))
-        cues.append((int(parts[0]), parts[1]))
-    if cues[0][0] != 1 or cues[-1][1] != "X":
-        fail("switches must start at frame 1 and end with X")
-    return [((frame - 1) / fps, s) for frame, s in cues]
+        if names and parts[1] not in names:
+            fail("line %d: %r is not a Preston Blair name" % (n, parts[1]))
+        cues.append((int(parts[0]), names[parts[1]] if names else parts[1]))
+    if cues[0][0] != 1 or cues[-1][1] != "X" or len(cues) < 2:
+        fail("switches must start at frame 1 and close with rest")
+    return [((frame - 1) / fps, s) for frame, s in cues[:-1]]
 
 
 def main():
     path, fmt, fps, frames, out = sys.argv[1], sys.argv[2], float(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
-    cues = {"rhubarb-tsv": read_tsv, "rhubarb-json": read_json}[fmt](path) if fmt != "moho" else read_moho(path, fps)
+    readers = {"rhubarb-tsv": read_tsv, "rhubarb-json": read_json, "rhubarb-xml": read_xml}
+    names = PRESTON_BLAIR if sys.argv[6:] == ["preston-blair"] else None
+    cues = readers[fmt](path) if fmt != "moho" else read_moho(path, fps, names)
     check_changes(cues)
     shapes, k = [], 0
     for f in range(frames):
@@ -91,6 +112,8 @@ def main():
     result = {"shapes": "".join(shapes), "cues": len(cues)}
     if fmt == "rhubarb-json":
         result["metadata"] = json.load(open(path))["metadata"]
+    if fmt == "rhubarb-xml":
+        result["metadata"] = {"soundFile": ElementTree.parse(path).getroot().findtext("metadata/soundFile")}
     json.dump(result, open(out, "w"))
 
 

@@ -87,11 +87,12 @@ class ExportCli : public ::testing::Test {
                " -o " + quote(out) + " " + extra);
   }
 
-  // Per-frame shapes of a Rhubarb TSV/JSON or Moho file, re-imported by read_rhubarb.py.
-  json reimport(const fs::path& file, const std::string& format, double fps, int frames) {
+  // Per-frame shapes of a Rhubarb TSV/JSON/XML or Moho file, re-imported by read_rhubarb.py.
+  json reimport(const fs::path& file, const std::string& format, double fps, int frames,
+                const std::string& names = "") {
     fs::path out = path(file.filename().string() + ".shapes.json");
     Result r = run(script("read_rhubarb.py") + " " + quote(file) + " " + format + " " + std::to_string(fps) +
-                   " " + std::to_string(frames) + " " + quote(out));
+                   " " + std::to_string(frames) + " " + quote(out) + " " + names);
     EXPECT_EQ(r.status, 0) << format << ": " << r.output;
     return r.status == 0 ? json::parse(readFile(out)) : json();
   }
@@ -100,7 +101,7 @@ class ExportCli : public ::testing::Test {
 };
 
 speechmap::FrameTracks wavyTracks(double fps, int frames) {
-  speechmap::FrameTracks t{fps, frames, "phonetic", {}, {}};
+  speechmap::FrameTracks t{fps, frames, "phonetic", {}, {}, {}};
   for (const char* name : {"risorius_l", "jaw", "orbicularis_oris"})
     for (int f = 0; f < frames; ++f)
       t.tracks[name].push_back(0.5 + 0.5 * std::sin(0.37 * f + std::string(name).size()));
@@ -183,7 +184,7 @@ TEST_F(ExportCli, RhubarbCuesSurviveTheRoundTripThroughTheSpeechMap) {
     fs::path input = path(hinted ? "hinted.json" : "plain.json");
     std::string prefix = hinted ? "hinted" : "plain";
     std::map<std::string, std::string> shapes;
-    for (const char* format : {"rhubarb-tsv", "rhubarb-json", "moho"}) {
+    for (const char* format : {"rhubarb-tsv", "rhubarb-json", "rhubarb-xml", "moho"}) {
       fs::path out = path(prefix + "." + format);
       Result r = exportTo(input, format, out, "--sound-file dialogue.wav");
       ASSERT_EQ(r.status, 0) << r.output;
@@ -195,8 +196,12 @@ TEST_F(ExportCli, RhubarbCuesSurviveTheRoundTripThroughTheSpeechMap) {
         EXPECT_EQ(back["metadata"]["soundFile"], "dialogue.wav");
         EXPECT_NEAR(back["metadata"]["duration"].get<double>(), kCues.back().end_s, 0.005);
       }
+      if (std::string(format) == "rhubarb-xml") {
+        EXPECT_EQ(back["metadata"]["soundFile"], "dialogue.wav");
+      }
     }
     EXPECT_EQ(shapes["rhubarb-tsv"], shapes["rhubarb-json"]) << prefix;
+    EXPECT_EQ(shapes["rhubarb-tsv"], shapes["rhubarb-xml"]) << prefix;
     EXPECT_EQ(shapes["rhubarb-tsv"], shapes["moho"]) << prefix;
     int agree = 0;  // for the record: agreement over all frames, transitions included
     for (int f = 0; f < tracks.frame_count; ++f)
@@ -220,6 +225,46 @@ TEST_F(ExportCli, MohoSwitchDataAtAChosenFrameRate) {
     ASSERT_TRUE(back.is_object());
     expectShapesAtCueCentres(back["shapes"], fps, true, "moho at " + std::to_string(fps));
   }
+}
+
+TEST_F(ExportCli, ExtendedShapesAndPrestonBlairNamesAsRhubarbHasThem) {
+  const double fps = 25;
+  std::vector<std::string> visemes;
+  speechmap::FrameTracks tracks = tracksFromCues(fps, visemes);
+  writeFile(path("hinted.json"), tracksText(tracks, visemes));
+  ASSERT_EQ(exportTo(path("hinted.json"), "rhubarb-tsv", path("all.tsv")).status, 0);
+  const std::string all = reimport(path("all.tsv"), "rhubarb-tsv", fps, tracks.frame_count)["shapes"];
+  ASSERT_NE(all.find_first_of("GHX"), std::string::npos) << all;
+
+  // Without the extended shapes: X is A (closed), G and H keep the shape measured.
+  ASSERT_EQ(exportTo(path("hinted.json"), "rhubarb-tsv", path("basic.tsv"), "--shapes ''").status, 0);
+  const std::string basic = readFile(path("basic.tsv"));
+  EXPECT_EQ(basic.substr(basic.size() - 3), "\tA\n") << "the closing line holds A: " << basic;
+  for (char s : std::string("GHX")) EXPECT_EQ(basic.find(std::string("\t") + s), std::string::npos) << basic;
+  ASSERT_EQ(exportTo(path("hinted.json"), "rhubarb-tsv", path("gx.tsv"), "--shapes GX").status, 0);
+  const std::string gx = reimport(path("gx.tsv"), "rhubarb-tsv", fps, tracks.frame_count)["shapes"];
+  EXPECT_NE(gx.find('G'), std::string::npos);
+  EXPECT_EQ(gx.find('H'), std::string::npos) << gx;
+
+  // Preston Blair's names: the same switches under Moho's and Papagayo's names.
+  ASSERT_EQ(exportTo(path("hinted.json"), "moho", path("letters.dat")).status, 0);
+  ASSERT_EQ(exportTo(path("hinted.json"), "moho", path("blair.dat"), "--shape-names preston-blair").status, 0);
+  EXPECT_NE(readFile(path("blair.dat")).find(" MBP\n"), std::string::npos);
+  EXPECT_EQ(reimport(path("blair.dat"), "moho", fps, tracks.frame_count, "preston-blair")["shapes"],
+            reimport(path("letters.dat"), "moho", fps, tracks.frame_count)["shapes"]);
+
+  EXPECT_EQ(exportTo(path("hinted.json"), "rhubarb-tsv", path("q.tsv"), "--shapes GQ").status, 2);
+  EXPECT_EQ(exportTo(path("hinted.json"), "rhubarb-tsv", path("q.tsv"), "--shape-names preston-blair").status, 2);
+}
+
+TEST_F(ExportCli, TheSoundFileIsTheOneTheTracksWereSyncedTo) {
+  json doc = json::parse(tracksText(wavyTracks(25, 10)));
+  doc["sound_file"] = "/takes/scene 3/take.wav";
+  writeFile(path("tracks.json"), doc.dump());
+  ASSERT_EQ(exportTo(path("tracks.json"), "rhubarb-json", path("cues.json")).status, 0);
+  EXPECT_EQ(json::parse(readFile(path("cues.json")))["metadata"]["soundFile"], "/takes/scene 3/take.wav");
+  ASSERT_EQ(exportTo(path("tracks.json"), "rhubarb-xml", path("cues.xml"), "--sound-file 'a&b.wav'").status, 0);
+  EXPECT_EQ(reimport(path("cues.xml"), "rhubarb-xml", 25, 10)["metadata"]["soundFile"], "a&b.wav");
 }
 
 // The validator, installed into the build folder on first use (npm, pinned version).
@@ -271,7 +316,7 @@ TEST_F(ExportCli, GltfPassesTheKhronosValidatorAndItsMorphBlendFollowsTheFaceMod
   ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
   ASSERT_EQ(std::string(PHONOSCOPE_NODE).find("NOTFOUND"), std::string::npos) << "node not found";
 
-  speechmap::FrameTracks tracks{24, 8, "fitted", {}, {}};
+  speechmap::FrameTracks tracks{24, 8, "fitted", {}, {}, {}};
   const std::vector<face::Pose> poses = {
       {},
       {{"jaw", 1.0}},

@@ -1,7 +1,7 @@
-# Speech map tests: timelines, phoneme files, visemes, phonetic keys, alignment, sync CLI.
+# Speech map tests: timelines, phoneme files and mouth cues, visemes, phonetic keys, alignment, sync CLI.
 phonoscope_test(test_speechmap
-  SOURCES test_timeline.cpp test_phonemes.cpp test_visemes.cpp test_phonetic.cpp test_tracks.cpp
-    test_fitted.cpp
+  SOURCES test_timeline.cpp test_phonemes.cpp test_cue_files.cpp test_visemes.cpp test_phonetic.cpp
+    test_tracks.cpp test_fitted.cpp
   LIBS phonoscope_speechmap phonoscope_audio)
 
 # The sync subcommand, run as a program (needs the phonoscope binary built).

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -109,6 +110,40 @@ TEST(SyncCli, PhonemeFileGivesPhoneticTracks) {
   int lines = 0;
   for (std::string line; std::getline(sheet, line);) ++lines;
   EXPECT_EQ(lines, 51);
+}
+
+// What Rhubarb, Moho and Papagayo write, as --phonemes: one sequence of shapes (X A D F X,
+// 0.2 s each, at 25 fps) in each tool's form syncs to the same tracks as its Rhubarb JSON,
+// and the tracks name the sound they were synced to.
+TEST(SyncCli, OtherToolsCuesAreTimingFiles) {
+  const std::map<std::string, std::string> files = {
+      {"cues.json", R"({"mouthCues":[{"start":0,"end":0.2,"value":"X"},{"start":0.2,"end":0.4,"value":"A"},
+                        {"start":0.4,"end":0.6,"value":"D"},{"start":0.6,"end":0.8,"value":"F"},
+                        {"start":0.8,"end":1.0,"value":"X"}]})"},
+      {"cues.tsv", "0.00\tX\n0.20\tA\n0.40\tD\n0.60\tF\n0.80\tX\n1.00\tX\n"},
+      {"cues.xml", "<rhubarbResult><mouthCues><mouthCue start=\"0.20\" end=\"0.40\">A</mouthCue>"
+                   "<mouthCue start=\"0.40\" end=\"0.60\">D</mouthCue><mouthCue start=\"0.60\" end=\"0.80\">F"
+                   "</mouthCue></mouthCues></rhubarbResult>"},
+      {"cues.dat", "MohoSwitch1\n1 rest\n6 MBP\n11 AI\n16 U\n21 rest\n26 rest\n"},
+      {"cues.pgo", "lipsync version 1\nsound.wav\n25\n50\n1\n\tVoice 1\n\tmap you\n\t1\n\t\tmap you\n\t\t5\n"
+                   "\t\t19\n\t\t2\n\t\t\tmap 5 14 2\n\t\t\t\t5 MBP\n\t\t\t\t10 AI\n\t\t\tyou 15 19 1\n"
+                   "\t\t\t\t15 U\n"}};
+  std::map<std::string, sm::FrameTracks> tracks;
+  for (const auto& [name, text] : files) {
+    const std::string o = out(name + ".tracks.json");
+    CliRun r = sync(wav2s() + " --phonemes " + write(name, text) + " -o " + o);
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+    tracks[name] = sm::readFrameTracks(o);
+  }
+  for (const auto& [name, t] : tracks) {
+    EXPECT_EQ(t.tracks, tracks["cues.json"].tracks) << name;
+    EXPECT_EQ(t.visemes, tracks["cues.json"].visemes) << name;
+    EXPECT_EQ(t.sound_file, (scratch() / "two.wav").string()) << name;
+  }
+  EXPECT_EQ(tracks["cues.json"].visemes[9], "closed");
+  CliRun bad = sync(wav2s() + " --phonemes " + write("bad.dat", "MohoSwitch1\n1 X\n4 grin\n") + " -o " + out("bad.json"));
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("bad.dat:3: unknown mouth shape 'grin'"), std::string::npos) << bad.err;
 }
 
 TEST(SyncCli, OptionsChangeTheTracks) {

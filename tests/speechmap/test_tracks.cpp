@@ -29,7 +29,7 @@ TEST(Tracks, ReadsPerParameterArrays) {
 }
 
 TEST(Tracks, RoundTripsThroughItsText) {
-  FrameTracks t{25, 2, "fitted", {{"jaw", {0.1234567, 0.5}}}, {"rest", "open"}};
+  FrameTracks t{25, 2, "fitted", {{"jaw", {0.1234567, 0.5}}}, {"rest", "open"}, {}};
   FrameTracks back = parseFrameTracks(formatFrameTracks(t), "t");
   EXPECT_EQ(back.method, "fitted");
   EXPECT_EQ(back.tracks.at("jaw"), (std::vector<double>{0.123457, 0.5}));  // 1e-6 precision
@@ -45,7 +45,7 @@ TEST(Tracks, InterpolatesLinearlyAndHoldsTheEnds) {
 }
 
 TEST(Tracks, ResamplesKeepingTheDurationAndTheVisemes) {
-  FrameTracks t{25, 5, "phonetic", {{"jaw", {0, 0.25, 0.5, 0.75, 1}}}, {"a", "b", "c", "d", "e"}};
+  FrameTracks t{25, 5, "phonetic", {{"jaw", {0, 0.25, 0.5, 0.75, 1}}}, {"a", "b", "c", "d", "e"}, {}};
   FrameTracks r = resample(t, 50);
   ASSERT_EQ(r.frame_count, 10);
   EXPECT_DOUBLE_EQ(r.tracks.at("jaw")[3], 0.375);  // 1.5 source frames in
