@@ -1,6 +1,8 @@
 // phonoscope export: tension tracks to the tools animators use (exporters/): the
 // tensions as JSON, TSV or CSV; mouth cues for 2D rigs as Rhubarb Lip Sync TSV, JSON or
-// XML and Moho switch data; the animated face for 3D tools as binary glTF.
+// XML and Moho switch data; weights for the blendshape sets rigs already have (ARKit's 52
+// as Live Link Face CSV or JSON, the 15 Oculus visemes); the animated face for 3D tools
+// as binary glTF.
 #include "cli/command.h"
 #include "cli/output.h"
 #include "cli/progress.h"
@@ -18,7 +20,7 @@ struct ExportArgs {
   std::optional<double> fps;  // set: resample to this frame rate first
   std::string sound_file;
   exporters::ExportOptions options;
-  std::string shape_names = "rhubarb";
+  std::string shape_names = "rhubarb", target_names = "parameters";
 };
 
 void checkOptions(const ExportArgs& args, const std::string& format) {
@@ -29,6 +31,8 @@ void checkOptions(const ExportArgs& args, const std::string& format) {
   if (args.options.extended_shapes.find_first_not_of("GHX") != std::string::npos)
     throw UsageError("--shapes '" + args.options.extended_shapes + "': give the extended shapes the rig has, of G, H, X");
   if (args.shape_names != "rhubarb" && format != "moho") throw UsageError("--shape-names applies to --format moho only");
+  if (args.target_names != "parameters" && format != "gltf") throw UsageError("--names applies to --format gltf only");
+  if (args.target_names == "arkit" && k > 1) throw UsageError("--in-betweens applies to --names parameters only");
 }
 
 int run(const ExportArgs& args) {
@@ -44,6 +48,8 @@ int run(const ExportArgs& args) {
   options.sound_file = args.sound_file.empty() ? tracks.sound_file : args.sound_file;
   options.shape_names =
       args.shape_names == "preston-blair" ? exporters::ShapeNames::PrestonBlair : exporters::ShapeNames::Rhubarb;
+  options.morph_targets =
+      args.target_names == "arkit" ? exporters::MorphTargets::Arkit : exporters::MorphTargets::Parameters;
   Progress progress("export " + exporter.name());
   options.progress = [&progress](double f) { progress.update(f); };
   std::ostringstream bytes;
@@ -75,6 +81,11 @@ Runner setup(CLI::App& app) {
                  "Moho: rhubarb (A-H, X) or preston-blair (MBP etc E AI O U FV L rest, for Moho/Papagayo mouth sets)")
       ->check(CLI::IsMember({"rhubarb", "preston-blair"}))
       ->capture_default_str();
+  app.add_option("--names", args->target_names,
+                 "glTF morph targets: parameters (one per tension track) or arkit (ARKit's 52 blendshapes, the "
+                 "weights solved per frame)")
+      ->check(CLI::IsMember({"parameters", "arkit"}))
+      ->capture_default_str();
   app.add_option("--in-betweens", args->options.in_betweens,
                  "glTF: K morph targets (in-betweens at tension 1/K, 2/K, .., 1) for each parameter "
                  "the face does not follow linearly (jaw, blink, brows); 1: one target per parameter")
@@ -84,7 +95,7 @@ Runner setup(CLI::App& app) {
 
 }  // namespace
 
-PHONOSCOPE_COMMAND("export", "Export tension tracks to animation tools (tracks, Rhubarb, Moho, glTF)",
+PHONOSCOPE_COMMAND("export", "Export tension tracks to animation tools (tracks, Rhubarb, Moho, ARKit, visemes, glTF)",
                    setup);
 
 }  // namespace phonoscope::cli

@@ -20,9 +20,10 @@ void Exporter::write(const speechmap::FrameTracks& tracks, const ExportOptions& 
 const std::vector<std::unique_ptr<Exporter>>& exporters() {
   static const std::vector<std::unique_ptr<Exporter>> all = [] {
     std::vector<std::unique_ptr<Exporter>> v;
-    for (auto make : {detail::csvExporter, detail::gltfExporter, detail::jsonExporter, detail::mohoExporter,
-                      detail::rhubarbJsonExporter, detail::rhubarbTsvExporter, detail::rhubarbXmlExporter,
-                      detail::tsvExporter})
+    for (auto make : {detail::arkitCsvExporter, detail::arkitJsonExporter, detail::csvExporter, detail::gltfExporter,
+                      detail::jsonExporter, detail::mohoExporter, detail::rhubarbJsonExporter,
+                      detail::rhubarbTsvExporter, detail::rhubarbXmlExporter, detail::tsvExporter,
+                      detail::visemesExporter})
       v.push_back(make());
     return v;
   }();
@@ -44,6 +45,18 @@ void requireRigParameters(const speechmap::FrameTracks& tracks, const ExportOpti
   for (const auto& [name, values] : tracks.tracks)
     if (std::find(known.begin(), known.end(), name) == known.end())
       throw std::runtime_error(options.source + ": track '" + name + "' is not a parameter of the face rig");
+}
+
+std::vector<ArkitFrame> arkitFrames(const speechmap::FrameTracks& tracks, const ExportOptions& options) {
+  static const face::MouthModel model(face::defaultRig());
+  static const ArkitSolver solver(model);
+  requireRigParameters(tracks, options);
+  std::vector<ArkitFrame> frames;
+  for (int f = 0; f < tracks.frame_count; ++f) {
+    frames.push_back(solver.solve(speechmap::snapshot(tracks, f)));
+    if (options.progress && f % 64 == 63) options.progress(double(f + 1) / tracks.frame_count);
+  }
+  return frames;
 }
 
 std::string formatNumber(double value) {

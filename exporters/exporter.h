@@ -20,6 +20,12 @@ enum class ShapeNames {
   PrestonBlair,  // MBP, etc, E, AI, O, U, FV, L, rest (Rhubarb's --datUsePrestonBlair)
 };
 
+// How glTF's morph targets are made and named.
+enum class MorphTargets {
+  Parameters,  // one per tension track, named after it (with in-betweens)
+  Arkit,       // ARKit's 52, named as ARKit, weights solved per frame (exporters/blendshapes.h)
+};
+
 struct ExportOptions {
   std::string source;                    // the tracks' file, for messages
   std::string sound_file;                // named in Rhubarb JSON and XML metadata; may be empty
@@ -27,6 +33,7 @@ struct ExportOptions {
                                          // --extendedShapes): without G or H a frame keeps its
                                          // measured shape, without X rest is A
   ShapeNames shape_names = ShapeNames::Rhubarb;
+  MorphTargets morph_targets = MorphTargets::Parameters;  // glTF
   int in_betweens = 1;                   // glTF: morph targets per parameter that is not linear
                                          // in its tension (1: one target per parameter)
   std::function<void(double)> progress;  // 0..1 during long exports; may be empty

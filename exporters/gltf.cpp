@@ -3,7 +3,8 @@
 // track named after it (the face at that tension 1 minus the rest face, positions and
 // normals, baked from face::poseMesh), one primitive per material with a PBR base colour,
 // and an animation whose weights channel holds every frame's tensions (LINEAR, at the
-// tracks' frame rate). The morph blend rest + sum(w_p * target_p) linearises the muscle
+// tracks' frame rate). With MorphTargets::Arkit the targets are ARKit's 52 instead
+// (gltf_arkit.cpp) and the weights those solved per frame. The morph blend rest + sum(w_p * target_p) linearises the muscle
 // model, which is not linear in the tensions (the jaw and the lids rotate, the lips
 // protrude with the narrowing, muscles act on the rotated jaw). With in_betweens K > 1 a
 // parameter the face does not follow linearly becomes a chain of K targets "p@k/K" (the
@@ -11,6 +12,7 @@
 // The largest deviation from face::poseMesh over the frames is measured and written to
 // asset.extras.phonoscope, so the file says how far its blend is from the model.
 #include "exporters/detail/formats.h"
+#include "exporters/detail/gltf_bake.h"
 
 #include "face/face_model.h"
 
@@ -121,23 +123,6 @@ class GltfBuilder {
   }
 };
 
-// The rest face and the morph targets, in glTF units (metres).
-struct Target {
-  std::string name;       // the parameter, or "parameter@knot" for an in-between
-  std::string parameter;
-  double from = 0, to = 1;  // tension span the target ramps over
-  std::vector<glm::vec3> positions, normals;  // deltas
-  std::vector<std::uint32_t> moved;           // vertices it moves
-  float weight(double tension) const { return float(std::clamp((tension - from) / (to - from), 0.0, 1.0)); }
-};
-
-struct Bake {
-  std::vector<glm::vec3> positions, normals;
-  std::vector<face::Material> triangle_materials;
-  std::vector<glm::uvec3> triangles;
-  std::vector<Target> targets;
-};
-
 std::vector<glm::vec3> toMetres(const std::vector<glm::vec3>& mm) {
   std::vector<glm::vec3> m(mm.size());
   for (std::size_t i = 0; i < mm.size(); ++i) m[i] = mm[i] * float(kMetresPerMm);
@@ -155,32 +140,6 @@ face::Material triangleMaterial(const face::TriangleMesh& mesh, const glm::uvec3
   return (b == c && a != b) ? b : a;
 }
 
-// The face with one parameter at `tension`, checked to keep the rest topology.
-face::TriangleMesh posed(const face::FaceModel& face, const face::TriangleMesh& rest,
-                         const std::string& parameter, double tension) {
-  face::TriangleMesh m = face::poseMesh(face, {{parameter, tension}});
-  if (m.positions.size() != rest.positions.size() || m.triangles != rest.triangles)
-    throw std::runtime_error("face model: the mesh topology changes with '" + parameter +
-                             "' (cannot be a morph target)");
-  return m;
-}
-
-// Target from the face at `from` (`a`) to the face at `to` (`b`); tiny deltas are zeroed.
-Target target(const std::string& name, const std::string& parameter, double from, double to,
-              const face::TriangleMesh& a, const face::TriangleMesh& b) {
-  Target t{name, parameter, from, to, toMetres(b.positions), unitNormals(b.normals), {}};
-  std::vector<glm::vec3> pa = toMetres(a.positions), na = unitNormals(a.normals);
-  for (std::size_t i = 0; i < pa.size(); ++i) {
-    t.positions[i] -= pa[i];
-    t.normals[i] -= na[i];
-    if (glm::length(t.positions[i]) > kMovedMetres || glm::length(t.normals[i]) > kMovedNormal)
-      t.moved.push_back(std::uint32_t(i));
-    else
-      t.positions[i] = t.normals[i] = glm::vec3(0.f);
-  }
-  return t;
-}
-
 // Largest distance (mm) between the face at tension 0.5 and the midpoint of 0 and 1.
 double midpointBend_mm(const face::TriangleMesh& rest, const face::TriangleMesh& half,
                        const face::TriangleMesh& full) {
@@ -191,53 +150,59 @@ double midpointBend_mm(const face::TriangleMesh& rest, const face::TriangleMesh&
   return worst;
 }
 
-Bake bake(const face::FaceModel& face, const speechmap::FrameTracks& input, const ExportOptions& options) {
+// A parameter's target ramps over the tension span from..to.
+struct Ramp {
+  std::string parameter;
+  double from = 0, to = 1;
+  float weight(double tension) const { return float(std::clamp((tension - from) / (to - from), 0.0, 1.0)); }
+};
+
+// One target per parameter (the face at tension 1 minus rest), or with in-betweens K a
+// chain "p@k/K" of the face at k/K minus at (k-1)/K for a parameter that bends.
+GltfBake parameterBake(const face::FaceModel& face, const speechmap::FrameTracks& input, const ExportOptions& options) {
   const std::vector<std::string> parameters = speechmap::parameterOrder(input);
-  face::TriangleMesh rest = face::poseMesh(face, {});
-  Bake b;
-  b.positions = toMetres(rest.positions);
-  b.normals = unitNormals(rest.normals);
-  b.triangles = rest.triangles;
-  for (const glm::uvec3& t : rest.triangles) b.triangle_materials.push_back(triangleMaterial(rest, t));
+  face::TriangleMesh rest;
+  GltfBake b = restBake(face, rest);
+  std::vector<Ramp> ramps;
   for (std::size_t p = 0; p < parameters.size(); ++p) {
     const std::string& name = parameters[p];
-    face::TriangleMesh full = posed(face, rest, name, 1.0);
+    face::TriangleMesh full = posedMesh(face, rest, {{name, 1.0}});
     int k = 1;
     if (options.in_betweens > 1 &&
-        midpointBend_mm(rest, posed(face, rest, name, 0.5), full) > kLinearBend_mm)
+        midpointBend_mm(rest, posedMesh(face, rest, {{name, 0.5}}), full) > kLinearBend_mm)
       k = options.in_betweens;
     face::TriangleMesh previous = rest;
     for (int j = 1; j <= k; ++j) {
-      double from = double(j - 1) / k, to = double(j) / k;
-      face::TriangleMesh knot = j == k ? full : posed(face, rest, name, to);
-      b.targets.push_back(target(k == 1 ? name : name + "@" + formatNumber(to), name, from, to,
-                                 previous, knot));
+      const double from = double(j - 1) / k, to = double(j) / k;
+      face::TriangleMesh knot = j == k ? full : posedMesh(face, rest, {{name, to}});
+      b.targets.push_back(meshTarget(k == 1 ? name : name + "@" + formatNumber(to), previous, knot));
+      ramps.push_back({name, from, to});
       previous = std::move(knot);
     }
     if (options.progress) options.progress(0.5 * (p + 1) / parameters.size());
   }
+  for (int f = 0; f < input.frame_count; ++f) {
+    std::vector<float> w;
+    for (const Ramp& r : ramps) w.push_back(r.weight(input.tracks.at(r.parameter)[f]));
+    b.weights.push_back(std::move(w));
+  }
+  b.description = options.in_betweens > 1 ? "per parameter, with in-betweens where the face bends"
+                                          : "per parameter: the face at tension 1 minus rest";
   return b;
-}
-
-// Every target's weight on frame f, in target order.
-std::vector<float> frameWeights(const speechmap::FrameTracks& input, const Bake& b, int f) {
-  std::vector<float> w;
-  for (const Target& t : b.targets) w.push_back(t.weight(input.tracks.at(t.parameter)[f]));
-  return w;
 }
 
 // Largest distance (mm) between the morph blend and face::poseMesh over (up to
 // kMaxCheckedFrames evenly spaced) frames; `checked` receives how many frames.
 double linearisationError_mm(const face::FaceModel& face, const speechmap::FrameTracks& input,
                              const ExportOptions& options,
-                             const Bake& b, int& checked) {
+                             const GltfBake& b, int& checked) {
   const int step = std::max(1, (input.frame_count + kMaxCheckedFrames - 1) / kMaxCheckedFrames);
   double worst = 0;
   checked = 0;
   for (int f = 0; f < input.frame_count; f += step, ++checked) {
     face::TriangleMesh exact = face::poseMesh(face, speechmap::snapshot(input, f));
     std::vector<glm::vec3> blend = b.positions;
-    std::vector<float> weights = frameWeights(input, b, f);
+    const std::vector<float>& weights = b.weights[f];
     for (std::size_t t = 0; t < b.targets.size(); ++t)
       if (weights[t] != 0.f)
         for (std::uint32_t i : b.targets[t].moved) blend[i] += weights[t] * b.targets[t].positions[i];
@@ -297,7 +262,8 @@ class GltfExporter : public Exporter {
                    std::ostream& out) const override {
     static const face::FaceModel face = face::defaultFace();
     requireRigParameters(input, options);
-    Bake b = bake(face, input, options);
+    GltfBake b = options.morph_targets == MorphTargets::Arkit ? arkitBake(face, input, options)
+                                                              : parameterBake(face, input, options);
     int checked = 0;
     double error_mm = linearisationError_mm(face, input, options, b, checked);
 
@@ -305,7 +271,7 @@ class GltfExporter : public Exporter {
     ordered_json attributes = {{"POSITION", g.vec3(b.positions, true)},
                                {"NORMAL", g.vec3(b.normals, false)}};
     ordered_json targets = ordered_json::array(), names = ordered_json::array();
-    for (const Target& t : b.targets) {
+    for (const GltfTarget& t : b.targets) {
       int movedView = -1;  // both deltas of a target share the sparse indices
       int dp = g.delta(t.positions, t.moved, movedView, true);
       int dn = g.delta(t.normals, t.moved, movedView, false);
@@ -331,7 +297,7 @@ class GltfExporter : public Exporter {
     std::vector<float> times(input.frame_count), weights;
     for (int f = 0; f < input.frame_count; ++f) {
       times[f] = float(f / input.fps);
-      for (float w : frameWeights(input, b, f)) weights.push_back(w);
+      for (float w : b.weights[f]) weights.push_back(w);
     }
     ordered_json mesh = {{"name", "face"},
                          {"primitives", std::move(primitives)},
@@ -351,9 +317,7 @@ class GltfExporter : public Exporter {
            {{"phonoscope",
              {{"fps", input.fps},
               {"frame_count", input.frame_count},
-              {"morph_targets", options.in_betweens > 1
-                                    ? "per parameter, with in-betweens where the face bends"
-                                    : "per parameter: the face at tension 1 minus rest"},
+              {"morph_targets", b.description},
               {"in_betweens", options.in_betweens},
               {"linearisation_max_mm", std::round(error_mm * 1000) / 1000},
               {"linearisation_frames_checked", checked}}}}}}},
@@ -374,6 +338,40 @@ class GltfExporter : public Exporter {
 };
 
 }  // namespace
+
+GltfBake restBake(const face::FaceModel& face, face::TriangleMesh& rest) {
+  rest = face::poseMesh(face, {});
+  GltfBake b;
+  b.positions = toMetres(rest.positions);
+  b.normals = unitNormals(rest.normals);
+  b.triangles = rest.triangles;
+  for (const glm::uvec3& t : rest.triangles) b.triangle_materials.push_back(triangleMaterial(rest, t));
+  return b;
+}
+
+face::TriangleMesh posedMesh(const face::FaceModel& face, const face::TriangleMesh& rest, const face::Pose& pose) {
+  face::TriangleMesh m = face::poseMesh(face, pose);
+  if (m.positions.size() != rest.positions.size() || m.triangles != rest.triangles) {
+    std::string names;
+    for (const auto& [name, value] : pose) names += (names.empty() ? "" : ", ") + name;
+    throw std::runtime_error("face model: the mesh topology changes with " + names + " (cannot be a morph target)");
+  }
+  return m;
+}
+
+GltfTarget meshTarget(const std::string& name, const face::TriangleMesh& a, const face::TriangleMesh& b) {
+  GltfTarget t{name, toMetres(b.positions), unitNormals(b.normals), {}};
+  const std::vector<glm::vec3> pa = toMetres(a.positions), na = unitNormals(a.normals);
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    t.positions[i] -= pa[i];
+    t.normals[i] -= na[i];
+    if (glm::length(t.positions[i]) > kMovedMetres || glm::length(t.normals[i]) > kMovedNormal)
+      t.moved.push_back(std::uint32_t(i));
+    else
+      t.positions[i] = t.normals[i] = glm::vec3(0.f);
+  }
+  return t;
+}
 
 std::unique_ptr<Exporter> gltfExporter() { return std::make_unique<GltfExporter>(); }
 

@@ -1,8 +1,11 @@
 // Export speed on speech-like tracks at 25 fps: Rhubarb TSV (every frame's mouth measured
-// through the face model) and binary glTF (targets baked, every frame's blend checked
-// against face::poseMesh, up to 250 frames). Reported per second of dialogue: the
+// through the face model), ARKit weights (every frame solved against the blendshape basis;
+// BM_ArkitFrame is one frame's solve) and binary glTF (targets baked, every frame's blend
+// checked against face::poseMesh, up to 250 frames). Reported per second of dialogue: the
 // real-time factor is 1 / (seconds per second of dialogue).
+#include "exporters/blendshapes.h"
 #include "exporters/exporter.h"
+#include "face/rig.h"
 
 #include <benchmark/benchmark.h>
 
@@ -43,9 +46,29 @@ void exportBench(benchmark::State& state, const char* format) {
 }
 
 void BM_RhubarbTsv(benchmark::State& state) { exportBench(state, "rhubarb-tsv"); }
+void BM_Arkit(benchmark::State& state) { exportBench(state, "arkit"); }
+void BM_Visemes(benchmark::State& state) { exportBench(state, "visemes"); }
 void BM_Gltf(benchmark::State& state) { exportBench(state, "gltf"); }
 
+// One frame's ARKit solve (mouth points posed, bounded least squares), over the frames of
+// ten seconds of speech in turn.
+void BM_ArkitFrame(benchmark::State& state) {
+  const speechmap::FrameTracks in = speechTracks(10);
+  const face::MouthModel model(face::defaultRig());
+  const ArkitSolver solver(model);
+  int f = 0;
+  double error = 0;
+  for (auto _ : state) {
+    error += solver.solve(speechmap::snapshot(in, f)).fit_rms_mm;
+    f = (f + 1) % in.frame_count;
+  }
+  benchmark::DoNotOptimize(error);
+}
+
 BENCHMARK(BM_RhubarbTsv)->Arg(10)->Arg(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Arkit)->Arg(10)->Arg(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Visemes)->Arg(10)->Arg(60)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ArkitFrame)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Gltf)->Arg(10)->Arg(60)->Unit(benchmark::kMillisecond);
 
 }  // namespace

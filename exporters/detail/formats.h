@@ -1,6 +1,7 @@
 // Internal to the exporters: each format's exporter, and what the formats share.
 #pragma once
 
+#include "exporters/blendshapes.h"
 #include "exporters/exporter.h"
 
 #include <memory>
@@ -16,10 +17,17 @@ std::unique_ptr<Exporter> rhubarbJsonExporter();
 std::unique_ptr<Exporter> rhubarbXmlExporter();
 std::unique_ptr<Exporter> mohoExporter();
 std::unique_ptr<Exporter> gltfExporter();
+std::unique_ptr<Exporter> arkitCsvExporter();
+std::unique_ptr<Exporter> arkitJsonExporter();
+std::unique_ptr<Exporter> visemesExporter();
 
 // Throws "source: track 'NAME' is not a parameter of the face rig" for a track the
 // default rig lacks.
 void requireRigParameters(const speechmap::FrameTracks& tracks, const ExportOptions& options);
+
+// The ARKit weights of every frame, solved on the default face (progress reported 0..1).
+// Throws "source: ..." for a track the rig lacks.
+std::vector<ArkitFrame> arkitFrames(const speechmap::FrameTracks& tracks, const ExportOptions& options);
 
 // Numbers as text: rounded to 1e-6 (the tracks file's precision), no trailing zeros.
 std::string formatNumber(double value);

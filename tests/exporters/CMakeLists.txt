@@ -10,6 +10,11 @@ phonoscope_test(test_mouth_shapes
   SOURCES test_mouth_shapes.cpp
   LIBS phonoscope_exporters phonoscope_face nlohmann_json::nlohmann_json)
 
+# ARKit weights and Oculus visemes solved from the model, and the solver beneath.
+phonoscope_test(test_blendshapes
+  SOURCES test_blendshapes.cpp
+  LIBS phonoscope_exporters phonoscope_face phonoscope_speechmap)
+
 # `phonoscope export` run as a program, its outputs read back by the readers.
 phonoscope_test(test_export_cli
   SOURCES test_export_cli.cpp

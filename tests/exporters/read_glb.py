@@ -7,7 +7,9 @@ Parses the GLB container (header, JSON and BIN chunks), decodes accessors (dense
 and those without a bufferView, which are zeros), and checks the animation against the
 tracks file: target names (mesh.extras.targetNames) are the tracks' parameters (or
 in-betweens "parameter@knot" up to knot 1), the sampler's times are frame / fps, its
-weights every frame's tensions (an in-between's: the tension's ramp across its span). Writes OUT.json with
+weights every frame's tensions (an in-between's: the tension's ramp across its span).
+TRACKS.json may instead be an ARKit weights file (export --format arkit-json): the target
+names are then its names and the weights its frames' weights. Writes OUT.json with
 the vertex positions (mm) of the morph blend rest + sum(w * target) at each FRAME, for the
 caller to compare with the face model. Exits 1 with a message on the first failed check.
 """
@@ -71,6 +73,30 @@ def accessor_values(doc, binary, index):
     return values
 
 
+def tension_weights(tracks, names):
+    """Each target's weight from the tensions: the ramp of its parameter over its span."""
+    spans, knot = [], {}
+    for name in names:
+        param, _, to = name.partition("@")
+        to = float(to) if to else 1.0
+        spans.append((param, knot.get(param, 0.0), to))
+        knot[param] = to
+    if sorted(knot) != sorted(tracks["tracks"]) or any(to != 1.0 for to in knot.values()):
+        fail("target names %s do not cover the tracks %s up to tension 1" % (names, sorted(tracks["tracks"])))
+
+    def weight(f, k):
+        param, lo, hi = spans[k]
+        return min(1.0, max(0.0, (tracks["tracks"][param][f] - lo) / (hi - lo)))
+    return weight
+
+
+def arkit_weights(weights, names):
+    """Each target's weight from an ARKit weights file."""
+    if names != weights["names"]:
+        fail("target names %s are not the ARKit names %s" % (names, weights["names"]))
+    return lambda f, k: weights["frames"][f]["weights"][k]
+
+
 def main():
     if len(sys.argv) < 4:
         fail("usage: read_glb.py FILE.glb TRACKS.json OUT.json [FRAME ...]")
@@ -78,18 +104,10 @@ def main():
     tracks = json.load(open(sys.argv[2]))
     frames = [int(f) for f in sys.argv[4:]]
     fps, count = tracks["fps"], tracks["frame_count"]
-    params = sorted(tracks["tracks"])
-
     mesh = doc["meshes"][doc["nodes"][0]["mesh"]]
     names = mesh["extras"]["targetNames"]
-    spans, knot = [], {}  # per target: parameter and the tension span its weight ramps over
-    for name in names:
-        param, _, to = name.partition("@")
-        to = float(to) if to else 1.0
-        spans.append((param, knot.get(param, 0.0), to))
-        knot[param] = to
-    if sorted(knot) != params or any(to != 1.0 for to in knot.values()):
-        fail("target names %s do not cover the tracks %s up to tension 1" % (names, params))
+    expected = arkit_weights(tracks, names) if tracks.get("format") == "phonoscope-arkit" else \
+        tension_weights(tracks, names)
     primitive = mesh["primitives"][0]
     if any(p["attributes"] != primitive["attributes"] or p["targets"] != primitive["targets"]
            for p in mesh["primitives"]):
@@ -113,9 +131,8 @@ def main():
             fail("key %d at %.9f s, frame time %.9f s" % (f, t, f / fps))
     worst = 0.0
     for f in range(count):
-        for k, (param, lo, hi) in enumerate(spans):
-            expected = min(1.0, max(0.0, (tracks["tracks"][param][f] - lo) / (hi - lo)))
-            worst = max(worst, abs(weights[f * len(names) + k] - expected))
+        for k in range(len(names)):
+            worst = max(worst, abs(weights[f * len(names) + k] - expected(f, k)))
     if worst > 2e-5:
         fail("weights differ from the tracks by up to %g" % worst)
 

@@ -267,6 +267,51 @@ TEST_F(ExportCli, TheSoundFileIsTheOneTheTracksWereSyncedTo) {
   EXPECT_EQ(reimport(path("cues.xml"), "rhubarb-xml", 25, 10)["metadata"]["soundFile"], "a&b.wav");
 }
 
+// The cues' sync exported as ARKit weights (Live Link Face CSV and JSON) and Oculus
+// visemes, read back by Python (check_blendshapes.py): the formats hold, the two ARKit files
+// agree, and each cue's centre shows its shape: closures close the lips (mouthClose, not
+// jawOpen, carries no weight there; PP leads the visemes), D opens the jaw (aa), F rounds
+// (mouthPucker or mouthFunnel; ou), G is FF, H is nn.
+TEST_F(ExportCli, ArkitWeightsAndOculusVisemesFollowTheCues) {
+  const double fps = 25;
+  std::vector<std::string> visemes;
+  speechmap::FrameTracks tracks = tracksFromCues(fps, visemes);
+  writeFile(path("hinted.json"), tracksText(tracks, visemes));
+  for (const char* format : {"arkit", "arkit-json", "visemes"})
+    ASSERT_EQ(exportTo(path("hinted.json"), format, path(std::string("out.") + format)).status, 0) << format;
+  Result check = run(script("check_blendshapes.py") + " " + quote(path("out.arkit")) + " " +
+                     quote(path("out.arkit-json")) + " " + quote(path("out.visemes")) + " 25 " + quote(path("bs.json")));
+  ASSERT_EQ(check.status, 0) << check.output;
+  const json back = json::parse(readFile(path("bs.json")));
+  auto top = [](const json& weights) {
+    std::string best;
+    for (const auto& [name, w] : weights.items())
+      if (best.empty() || w.get<double>() > weights[best].get<double>()) best = name;
+    return best;
+  };
+  const std::map<char, std::string> leading = {{'A', "PP"}, {'D', "aa"}, {'F', "ou"}, {'G', "FF"}, {'H', "nn"}, {'X', "sil"}};
+  for (const Cue& c : kCues) {
+    const int centre = int(std::lround(0.5 * (c.start_s + c.end_s) * fps));
+    const json& arkit = back["arkit"][centre];
+    if (leading.count(c.shape)) {
+      EXPECT_EQ(top(back["visemes"][centre]), leading.at(c.shape)) << c.shape;
+    }
+    if (c.shape == 'D') {
+      EXPECT_GT(arkit["jawOpen"].get<double>(), 0.3) << arkit.dump();
+    }
+    if (c.shape == 'A' || c.shape == 'X') {
+      EXPECT_LT(arkit["jawOpen"].get<double>(), 0.02) << arkit.dump();
+    }
+    if (c.shape == 'F') {
+      EXPECT_GT(arkit["mouthPucker"].get<double>() + arkit["mouthFunnel"].get<double>(), 0.5) << arkit.dump();
+    }
+  }
+  const double worst = back["fit"]["rms_mm_max"];
+  std::printf("ARKit fit over %zu frames: median %.3f mm, worst %.3f mm RMS over the mouth points\n",
+              back["fit_rms_mm"].size(), back["fit"]["rms_mm_median"].get<double>(), worst);
+  EXPECT_LT(worst, 1.25) << "the stated error";
+}
+
 // The validator, installed into the build folder on first use (npm, pinned version).
 std::string validatorDir(std::string& problem) {
   fs::path dir = PHONOSCOPE_EXPORT_TOOLS;
@@ -369,6 +414,47 @@ TEST_F(ExportCli, GltfPassesTheKhronosValidatorAndItsMorphBlendFollowsTheFaceMod
     }
     EXPECT_NEAR(reported, worstOther, 0.002) << "the file's linearisation figure is the measured one";
   }
+}
+
+// ARKit-named morph targets: the file validates, its 52 targets are ARKit's names, its
+// weights those the ARKit JSON export solves, and its blend follows the face model within
+// the figure the file reports.
+TEST_F(ExportCli, GltfWithArkitNamedTargetsValidatesAndFollowsTheFaceModel) {
+  std::string problem;
+  std::string validator = validatorDir(problem);
+  ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
+  const std::vector<face::Pose> poses = {{},
+                                         {{"jaw", 1.0}},
+                                         {{"jaw", 0.3}, {"orbicularis_oris", 0.6}},
+                                         {{"zygomatic_major_l", 0.8}, {"jaw", 0.1}},
+                                         {{"blink", 1.0}, {"corrugator_l", 0.5}},
+                                         {{"jaw", 0.5}}};
+  speechmap::FrameTracks tracks{25, int(poses.size()), "fitted", {}, {}, {}};
+  for (const char* name : {"jaw", "orbicularis_oris", "zygomatic_major_l", "blink", "corrugator_l"})
+    for (const face::Pose& p : poses) tracks.tracks[name].push_back(p.count(name) ? p.at(name) : 0.0);
+  writeFile(path("tracks.json"), tracksText(tracks));
+  ASSERT_EQ(exportTo(path("tracks.json"), "gltf", path("arkit.glb"), "--names arkit").status, 0);
+  ASSERT_EQ(exportTo(path("tracks.json"), "arkit-json", path("weights.json")).status, 0);
+  expectValid(path("arkit.glb"), validator);
+  Result g = run(script("read_glb.py") + " " + quote(path("arkit.glb")) + " " + quote(path("weights.json")) + " " +
+                 quote(path("glb.json")) + " 0 1 2 3 4 5");
+  ASSERT_EQ(g.status, 0) << g.output;
+  const json back = json::parse(readFile(path("glb.json")));
+  EXPECT_EQ(back["targets"].size(), 52u);
+  const double reported = back["extras"]["phonoscope"]["linearisation_max_mm"].get<double>();
+  const face::FaceModel face = face::defaultFace();
+  double worst = 0;
+  for (int f = 0; f < tracks.frame_count; ++f) {
+    const double d = maxDistance_mm(back["blend_mm"][std::to_string(f)], face::poseMesh(face, poses[f]));
+    std::printf("  frame %d: ARKit blend within %.3f mm of the face model\n", f, d);
+    worst = std::max(worst, d);
+    if (f < 2) {
+      EXPECT_LT(d, 0.005) << "rest and jawOpen are targets themselves";
+    }
+  }
+  EXPECT_NEAR(reported, worst, 0.002) << "the file's figure is the measured one";
+  EXPECT_EQ(exportTo(path("tracks.json"), "gltf", path("x.glb"), "--names arkit --in-betweens 2").status, 2);
+  EXPECT_EQ(exportTo(path("tracks.json"), "csv", path("x.csv"), "--names arkit").status, 2);
 }
 
 TEST_F(ExportCli, BadInputGetsAOneLineErrorAndWritesNothing) {

@@ -1,0 +1,42 @@
+// Internal to the glTF exporter: the rest face and its morph targets as baked for the file
+// (metres, glTF's axes), and each frame's target weights. gltf.cpp bakes one target per
+// parameter (with in-betweens) and writes the file; gltf_arkit.cpp bakes ARKit's 52.
+#pragma once
+
+#include "exporters/exporter.h"
+#include "face/face_model.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace phonoscope::exporters::detail {
+
+struct GltfTarget {
+  std::string name;
+  std::vector<glm::vec3> positions, normals;  // deltas, metres
+  std::vector<std::uint32_t> moved;           // vertices it moves
+};
+
+struct GltfBake {
+  std::vector<glm::vec3> positions, normals;  // the rest face, metres
+  std::vector<face::Material> triangle_materials;
+  std::vector<glm::uvec3> triangles;
+  std::vector<GltfTarget> targets;
+  std::vector<std::vector<float>> weights;  // per frame, per target
+  std::string description;                  // what the targets are, for the file's extras
+};
+
+// The rest face of `face` (no targets yet).
+GltfBake restBake(const face::FaceModel& face, face::TriangleMesh& rest);
+// The face at `pose`, checked to keep the rest topology.
+face::TriangleMesh posedMesh(const face::FaceModel& face, const face::TriangleMesh& rest, const face::Pose& pose);
+// The target from the face `a` to the face `b`; tiny deltas are zeroed.
+GltfTarget meshTarget(const std::string& name, const face::TriangleMesh& a, const face::TriangleMesh& b);
+
+// ARKit's 52 as targets (exporters/blendshapes.h), the weights solved per frame.
+GltfBake arkitBake(const face::FaceModel& face, const speechmap::FrameTracks& input, const ExportOptions& options);
+
+}  // namespace phonoscope::exporters::detail
