@@ -18,18 +18,19 @@ namespace phonoscope::batch {
 
 // ---- The manifest ------------------------------------------------------------------------
 
-// What a row gets for a column it leaves empty.
+// What a row gets for a column it leaves empty, and where its relative paths start.
 struct ManifestOptions {
   std::string view = "front";    // render view name
   std::string size = "640x480";  // WIDTHxHEIGHT, even numbers (H.264)
   double fps = 25;               // frames per second, (0, 1000]
+  std::filesystem::path folder;  // relative paths start here; empty: the manifest's folder
 };
 
 // One clip as its row asks for it: checked, with the defaults filled in.
 struct ClipRequest {
   int row = 0;              // 1-based data row of the manifest (the header is not a row)
   std::string id;           // names the outputs OUT/<id>.mp4, OUT/<id>.json; default: the row, 0001
-  std::string audio;        // as written in the manifest (relative to the manifest's folder)
+  std::string audio;        // as written in the manifest (relative to its folder, or options.folder)
   std::string transcript;   // the words said (read from the file when the column names one)
   std::string video;        // as written; empty for transcript rows
   std::string view, size;   // render view and WIDTHxHEIGHT

@@ -240,7 +240,7 @@ std::vector<ManifestRow> readManifest(const std::string& path, const ManifestOpt
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   const std::vector<RawRow> raw = isJsonLines(path, text) ? jsonLinesRows(text) : csvRows(text, path);
 
-  const fs::path folder = fs::absolute(path).parent_path();
+  const fs::path folder = fs::absolute(options.folder.empty() ? fs::path(path).parent_path() : options.folder);
   std::vector<ManifestRow> rows;
   std::map<std::string, int> rowOfId;
   for (std::size_t i = 0; i < raw.size(); ++i) {

@@ -29,6 +29,7 @@ std::vector<std::string> workerArguments(const BatchRequest& request, int row) {
   a.insert(a.end(), {"batch", fs::absolute(request.manifest).string(), "--output=" + request.output.string(),
                      "--row=" + std::to_string(row), "--view=" + request.defaults.view,
                      "--size=" + request.defaults.size, "--fps=" + std::to_string(request.defaults.fps)});
+  if (!request.defaults.folder.empty()) a.push_back("--paths-from=" + fs::absolute(request.defaults.folder).string());
   return a;
 }
 

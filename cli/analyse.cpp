@@ -2,6 +2,7 @@
 // 5.3.1), as JSON or TSV, and optionally the audio exposure sheet (one row per frame).
 #include "audio/audio.h"
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 
@@ -25,14 +26,17 @@ std::string chosenFormat(const AnalyseArgs& args) {
   return o.size() > 4 && o.compare(o.size() - 4, 4, ".tsv") == 0 ? "tsv" : "json";
 }
 
-int run(const AnalyseArgs& args) {
+int run(AnalyseArgs args) {
   if (!(args.fps > 0 && args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
+  const std::string format = chosenFormat(args);
+  args.output = outputTarget(args.output, defaultStem(args.audio) + "." + format);
   if (args.raw_rate_hz && !(*args.raw_rate_hz >= 1000 && *args.raw_rate_hz <= 1e6))
     throw UsageError("--raw-rate must be in 1000..1000000 Hz");
   if (!args.sheet.empty() && args.sheet == args.output) throw UsageError("--sheet and -o name the same file");
   Output output(args.output);
   std::optional<Output> sheet;
   if (!args.sheet.empty()) sheet.emplace(args.sheet);
+  args.audio = inputPath(args.audio);
 
   Progress progress("analyse");
   audio::ReadOptions read;
@@ -41,7 +45,7 @@ int run(const AnalyseArgs& args) {
   progress.update(0.3);
   const audio::Analysis analysis = audio::analyse(sound, args.fps);
   progress.update(0.9);
-  output.write(chosenFormat(args) == "tsv" ? audio::analysisTsv(analysis) : audio::analysisJson(analysis));
+  output.write(format == "tsv" ? audio::analysisTsv(analysis) : audio::analysisJson(analysis));
   if (sheet) sheet->write(audio::exposureSheet(analysis));
   output.commit();
   if (sheet) sheet->commit();
@@ -50,9 +54,11 @@ int run(const AnalyseArgs& args) {
 
 Runner setup(CLI::App& app) {
   auto args = std::make_shared<AnalyseArgs>();
-  app.add_option("audio", args->audio, "Sound file (WAV, FLAC, OGG, AIFF, ... or raw PCM)")->required();
+  app.add_option("audio", args->audio, "Sound file (WAV, FLAC, OGG, AIFF, ... or raw PCM; '-': standard input)")
+      ->required();
   app.add_option("--fps", args->fps, "Project frame rate (24 film, 25 video, 30)")->capture_default_str();
-  app.add_option("-o,--output", args->output, "Analysis file ('-': standard output)")->capture_default_str();
+  app.add_option("-o,--output", args->output,
+                 "Analysis file ('-': standard output; DIR/: DIR/AUDIO's name.json or .tsv)")->capture_default_str();
   app.add_option("--format", args->format, "json or tsv (default: from -o's extension, else json)")
       ->check(CLI::IsMember({"json", "tsv"}));
   app.add_option("--sheet", args->sheet, "Also write the exposure sheet (TSV, one row per frame)");

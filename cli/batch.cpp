@@ -4,10 +4,13 @@
 // for job arrays (Slurm, GNU parallel) spread over machines.
 #include "batch/batch.h"
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/progress.h"
+#include "common/atomic_output.h"
 #include "render/render.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <thread>
 
 namespace phonoscope::cli {
@@ -33,8 +36,10 @@ batch::BatchRequest request(const BatchArgs& args) {
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
-  r.manifest = args.manifest;
+  if (args.output == "-") throw UsageError("-o -: a batch writes a folder; name one");
+  r.manifest = inputPath(args.manifest);
   r.defaults = args.defaults;
+  if (args.manifest == "-" && r.defaults.folder.empty()) r.defaults.folder = std::filesystem::current_path();
   r.jobs = args.jobs ? args.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
   r.force = commonOptions().force;
   r.output = args.output;
@@ -50,7 +55,7 @@ int run(const BatchArgs& args) {
   Progress progress("batch");
   r.progress = [&](double f) { progress.update(f); };
   const batch::BatchTally tally = batch::runBatch(r);
-  for (const auto& [number, message] : tally.failures) std::cerr << "phonoscope: batch: " << args.manifest << ": " << message << "\n";
+  for (const auto& [number, message] : tally.failures) std::cerr << "phonoscope: batch: " << args.manifest << ": " << common::shownMessage(message) << "\n";
   if (!tally.failures.empty() || !commonOptions().quiet)
     std::cerr << "phonoscope: batch: " << tally.made << " made, " << tally.done << " already done, "
               << tally.failures.size() << " failed, of " << tally.selected << " rows"
@@ -62,7 +67,7 @@ Runner setup(CLI::App& app) {
   auto args = std::make_shared<BatchArgs>();
   app.add_option("manifest", args->manifest,
                  "Clips to make: CSV with a header, or JSON lines (columns id, audio, transcript, video, view, "
-                 "size, fps, silent, caption, speed; paths relative to the manifest)")
+                 "size, fps, silent, caption, speed; paths relative to the manifest; '-': standard input)")
       ->required();
   app.add_option("-o,--output", args->output, "Output folder: <id>.mp4 and <id>.json per row (made if missing)")
       ->required();
@@ -72,6 +77,9 @@ Runner setup(CLI::App& app) {
   app.add_option("--view", args->defaults.view, "View for rows that give none")->capture_default_str();
   app.add_option("--size", args->defaults.size, "Size for rows that give none")->capture_default_str();
   app.add_option("--fps", args->defaults.fps, "Frame rate for rows that give none")->capture_default_str();
+  app.add_option("--paths-from", args->defaults.folder,
+                 "Folder the manifest's relative paths start from (default: the manifest's; for standard input, "
+                 "the current folder)");
   return [args] { return run(*args); };
 }
 

@@ -36,8 +36,9 @@ bool registerCommand(Command command);
 
 // Options every subcommand shares.
 struct CommonOptions {
-  bool quiet = false;  // no progress output
-  bool force = false;  // overwrite existing outputs
+  bool quiet = false;          // no progress bar, no notes
+  bool force = false;          // overwrite existing outputs
+  bool json_progress = false;  // progress as JSON lines on standard error (even with quiet)
 };
 const CommonOptions& commonOptions();
 

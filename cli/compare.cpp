@@ -4,6 +4,7 @@
 // over-articulation, as a table, a JSON report, a plot of the openings and a video of the
 // actor beside each sync.
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "common/text.h"
@@ -72,12 +73,21 @@ std::vector<compare::Candidate> candidates(const CompareArgs& a, const compare::
   std::vector<compare::Candidate> out;
   for (std::size_t k = 0; k < a.tracks.size(); ++k) {
     bool cues = false;
-    speechmap::FrameTracks tracks = candidateTracks(a.tracks[k], reference, cues);
+    speechmap::FrameTracks tracks = candidateTracks(inputPath(a.tracks[k]), reference, cues);
     const std::string name = !a.names.empty() ? a.names[k]
                              : cues || tracks.method.empty() ? a.tracks[k] : tracks.method;
-    out.push_back({name, reportName(a, a.tracks[k]), std::move(tracks)});
+    out.push_back({name, isStandardStream(a.tracks[k]) ? "-" : reportName(a, a.tracks[k]), std::move(tracks)});
   }
   return out;
+}
+
+// The outputs' targets (DIR/ gets the default names), none named twice.
+void checkOutputs(CompareArgs& a) {
+  a.report = a.report.empty() ? a.report : outputTarget(a.report, "comparison.json");
+  a.plot = a.plot.empty() ? a.plot : outputTarget(a.plot, "comparison.png");
+  a.video = a.video.empty() ? a.video : outputTarget(a.video, "comparison.mp4");
+  if ((!a.report.empty() && (a.report == a.plot || a.report == a.video)) || (!a.plot.empty() && a.plot == a.video))
+    throw UsageError("-o, --plot and --video must name different files");
 }
 
 render::View checkArgs(const CompareArgs& a) {
@@ -111,13 +121,29 @@ void writeVideo(const CompareArgs& a, const compare::Comparison& c, const keys::
   compare::writeSideBySide(syncs, names, options, path);
 }
 
-int run(const CompareArgs& a) {
+// Every input argument that is "-" made the path of standard input's copy (the tracks are
+// read in candidates()).
+void readInputs(CompareArgs& a) {
+  const bool ownSound = a.source == a.audio;  // --audio clip.mpg --source clip.mpg
+  std::vector<std::string> inputs = a.tracks;
+  inputs.insert(inputs.end(), {a.reference, a.phonemes, a.audio, ownSound ? "" : a.source, a.transcript});
+  requireOneStandardInput(inputs);
+  for (std::string* input : {&a.reference, &a.phonemes, &a.audio, &a.source})
+    if (!input->empty() && !(input == &a.source && ownSound)) *input = inputPath(*input);
+  if (ownSound) a.source = a.audio;
+  if (a.transcript == "-") a.transcript = inputPath(a.transcript);
+}
+
+int run(CompareArgs a) {
   const render::View view = checkArgs(a);
+  checkOutputs(a);
   // Existing outputs are refused before the work; all are written, then committed.
   std::optional<Output> report, plot, video;
   if (!a.report.empty()) report.emplace(a.report);
-  if (!a.plot.empty()) plot.emplace(a.plot);
-  if (!a.video.empty()) video.emplace(a.video);
+  if (!a.plot.empty()) plot.emplace(a.plot, "comparison.png");
+  if (!a.video.empty()) video.emplace(a.video, "comparison.mp4");
+  const std::string referenceName = isStandardStream(a.reference) ? "-" : reportName(a, a.reference);
+  readInputs(a);
   if (!a.source.empty()) common::requireReadableFile(a.source, "video");
   const face::MouthModel model(face::defaultRig());
   const keys::KeySet referenceKeys = keys::readKeysFile(a.reference);
@@ -126,7 +152,9 @@ int run(const CompareArgs& a) {
   if (!a.audio.empty()) sound = audio::readSoundTrack(a.audio);
   const compare::Comparison comparison = compare::compareSyncs(
       reference, compare::bilabialFrames(phonesOf(a, sound, reference.fps), reference.fps), candidates(a, reference), model);
-  std::fputs(compare::scoreTable(comparison).c_str(), stdout);
+  // The table goes to standard output, unless an output does (then to standard error).
+  const bool toStandardOutput = a.report == "-" || a.plot == "-" || a.video == "-";
+  std::fputs(compare::scoreTable(comparison).c_str(), toStandardOutput ? stderr : stdout);
   if (plot) {
     std::vector<int> accents;
     if (sound)
@@ -136,7 +164,7 @@ int run(const CompareArgs& a) {
     compare::writeOpeningPlot(plot->path(), reference, comparison.series, names, accents);
   }
   if (video) writeVideo(a, comparison, referenceKeys, view, video->path());
-  if (report) report->write(compare::reportJson(comparison, reportName(a, a.reference)).dump(1) + "\n");
+  if (report) report->write(compare::reportJson(comparison, referenceName).dump(1) + "\n");
   for (auto* out : {&report, &plot, &video})
     if (*out) (*out)->commit();
   return 0;
@@ -144,19 +172,21 @@ int run(const CompareArgs& a) {
 
 Runner setup(CLI::App& app) {
   auto a = std::make_shared<CompareArgs>();
-  app.add_option("--reference", a->reference, "Traced keys of every frame (the actor's mouth)")->required();
+  app.add_option("--reference", a->reference, "Traced keys of every frame (the actor's mouth; '-': standard input)")
+      ->required();
   app.add_option("tracks", a->tracks,
                  "Syncs to score: tracks files (phonoscope sync), or mouth cues (Rhubarb TSV/JSON/XML, Moho .dat, "
-                 "Papagayo .pgo) synced here at the reference's frame rate")
+                 "Papagayo .pgo) synced here at the reference's frame rate ('-': standard input)")
       ->required();
   app.add_option("--names", a->names, "Names of the tracks files, in order")->delimiter(',');
   app.add_option("--phonemes", a->phonemes,
                  "Phone timings (TSV, TextGrid, Rhubarb, Papagayo) for closure hits");
   app.add_option("--transcript", a->transcript, "Transcript aligned to --audio for closure hits");
   app.add_option("--audio", a->audio, "The sound track (accents on the plot; alignment of --transcript)");
-  app.add_option("-o,--output", a->report, "JSON report ('-': standard output)");
-  app.add_option("--plot", a->plot, "PNG plot of the openings over time");
-  app.add_option("--video", a->video, "Side-by-side video: --source next to each sync rendered, with the sound");
+  app.add_option("-o,--output", a->report, "JSON report ('-': standard output; DIR/: DIR/comparison.json)");
+  app.add_option("--plot", a->plot, "PNG plot of the openings over time (DIR/: DIR/comparison.png)");
+  app.add_option("--video", a->video,
+                 "Side-by-side video: --source next to each sync rendered, with the sound (DIR/: DIR/comparison.mp4)");
   app.add_option("--source", a->source, "The actor's video for --video");
   app.add_option("--view", a->view, "View of the rendered panels (front, side, three-quarter, mouth)")
       ->capture_default_str();

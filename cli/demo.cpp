@@ -16,6 +16,7 @@ Runner setup(CLI::App& app) {
   app.add_option("-o,--output", *out, "Output folder (created; ends in /)");
   return [out]() {
     std::string folder = *out;
+    if (folder == "-") throw UsageError("-o -: the demo writes a folder; name one");
     if (folder.back() != '/') folder += '/';
     common::AtomicOutput output(folder, commonOptions().force);
     std::string part;  // the part the bar shows

@@ -4,6 +4,7 @@
 // as Live Link Face CSV or JSON, the 15 Oculus visemes); the animated face for 3D tools
 // as binary glTF.
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "common/text.h"
@@ -23,6 +24,13 @@ struct ExportArgs {
   std::string shape_names = "rhubarb", target_names = "parameters";
 };
 
+// The --format given, or the one -o's extension names.
+const exporters::Exporter& chosenExporter(const ExportArgs& args) {
+  if (!args.format.empty()) return exporters::findExporter(args.format);
+  if (const exporters::Exporter* e = exporters::exporterForFile(args.output)) return *e;
+  throw UsageError("-o " + args.output + ": give --format (no format's extension ends the name)");
+}
+
 void checkOptions(const ExportArgs& args, const std::string& format) {
   if (args.fps && !(*args.fps > 0 && *args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
   const int k = args.options.in_betweens;
@@ -35,11 +43,13 @@ void checkOptions(const ExportArgs& args, const std::string& format) {
   if (args.target_names == "arkit" && k > 1) throw UsageError("--in-betweens applies to --names parameters only");
 }
 
-int run(const ExportArgs& args) {
-  const exporters::Exporter& exporter = exporters::findExporter(args.format);
+int run(ExportArgs args) {
+  const exporters::Exporter& exporter = chosenExporter(args);
   checkOptions(args, exporter.name());
-  common::requireReadableFile(args.tracks, "tracks file");
+  args.output = outputTarget(args.output, defaultStem(args.tracks) + exporter.extension());
   Output output(args.output);
+  args.tracks = inputPath(args.tracks);
+  common::requireReadableFile(args.tracks, "tracks file");
 
   speechmap::FrameTracks tracks = speechmap::readFrameTracks(args.tracks);
   if (args.fps && tracks.frame_count > 0) tracks = speechmap::resample(tracks, *args.fps);
@@ -67,9 +77,12 @@ Runner setup(CLI::App& app) {
     names.push_back(exporter->name());
     help += "\n  " + exporter->name() + " (" + exporter->extension() + "): " + exporter->description();
   }
-  app.add_option("tracks", args->tracks, "Per-frame tension tracks (JSON, from `phonoscope sync`)")->required();
-  app.add_option("--format", args->format, help)->required()->check(CLI::IsMember(names));
-  app.add_option("-o,--output", args->output, "Output file ('-': standard output)")->required();
+  app.add_option("tracks", args->tracks, "Per-frame tension tracks (JSON, from `phonoscope sync`; '-': standard input)")
+      ->required();
+  app.add_option("--format", args->format, help + "\n(default: the format whose extension ends -o)")
+      ->check(CLI::IsMember(names));
+  app.add_option("-o,--output", args->output, "Output file ('-': standard output; DIR/: DIR/TRACKS' name + extension)")
+      ->required();
   app.add_option("--fps", args->fps,
                  "Resample to this frame rate first (e.g. the Moho document's); default: the tracks'");
   app.add_option("--sound-file", args->sound_file,

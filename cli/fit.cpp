@@ -1,6 +1,7 @@
 // phonoscope fit: the muscle tensions of every traced mouth key (fitting/fit.h; thesis
 // Investigation 4), as a fit file for `phonoscope sync --fit`.
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "common/text.h"
 #include "face/rig.h"
@@ -24,8 +25,9 @@ struct FitArgs {
   std::optional<double> fps;
 };
 
-// KEYS.keys.json (or KEYS.csv, ...) -> KEYS.fit.json in the current folder.
+// KEYS.keys.json (or KEYS.csv, ...) -> KEYS.fit.json.
 std::string defaultOutput(const std::string& keys) {
+  if (keys == "-") return "stdin.fit.json";
   std::string name = std::filesystem::path(keys).filename().string();
   const std::string suffix = ".keys.json";
   if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
@@ -63,15 +65,17 @@ void reportSummary(const fit::FitResult& r) {
   std::cerr << "\n";
 }
 
-int runFit(const FitArgs& a) {
+int runFit(FitArgs a) {
   if (!(a.smooth >= 0) || !std::isfinite(a.smooth)) throw UsageError("--smooth must be a weight >= 0");
   if (!(a.opening_weight >= 0) || !std::isfinite(a.opening_weight))
     throw UsageError("--opening-weight must be a weight >= 0");
   if (a.fps && !(*a.fps > 0 && *a.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
   const keys::CsvOptions csv = csvOptions(a);
+  Output out(outputTarget(a.output, defaultOutput(a.keys)));
+  a.keys = inputPath(a.keys);
+  if (!a.rig.empty()) a.rig = inputPath(a.rig);
   common::requireReadableFile(a.keys, "keys file");
   if (!a.rig.empty()) common::requireReadableFile(a.rig, "rig");
-  Output out(a.output.empty() ? defaultOutput(a.keys) : a.output);
 
   const keys::KeySet keys = keys::readKeysFile(a.keys, csv);
   const face::MouthModel model(a.rig.empty() ? face::defaultRig() : face::readRig(a.rig));
@@ -96,8 +100,9 @@ int runFit(const FitArgs& a) {
 
 Runner setup(CLI::App& app) {
   auto a = std::make_shared<FitArgs>();
-  app.add_option("keys", a->keys, "Traced mouth keys (JSON keys file or CSV)")->required();
-  app.add_option("-o,--output", a->output, "Fit file to write (default: KEYS.fit.json here; - for stdout)");
+  app.add_option("keys", a->keys, "Traced mouth keys (JSON keys file or CSV; '-': standard input)")->required();
+  app.add_option("-o,--output", a->output,
+                 "Fit file to write (default: KEYS.fit.json here; DIR/: in DIR; '-': standard output)");
   app.add_option("--rig", a->rig, "Rig JSON file (default: the built-in rig)");
   app.add_option("--opening-weight", a->opening_weight,
                  "How many times over the inner-lip opening's error counts (0: the points alone)")

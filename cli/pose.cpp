@@ -2,6 +2,7 @@
 // posed mesh (OBJ/PLY), and the frontal 2D mouth points as a one-key traced-keys file
 // (a synthetic key with known tensions, for testing the fit).
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "cli/render_options.h"
 #include "face/face_model.h"
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace phonoscope::cli {
 namespace {
@@ -76,60 +78,72 @@ keys::KeySet syntheticKey(const face::Rig& rig, const face::MouthMeasures& m, do
   return set;
 }
 
+// The posed mesh (.obj, .ply) or a still (.png) into `out`.
+void writePose(const PoseArgs& a, const face::FaceModel& model, const face::Pose& pose, Output& out) {
+  const std::string ext = std::filesystem::path(out.name()).extension().string();
+  render::RenderOptions still;
+  if (ext == ".png") {
+    ClipArgs view;
+    view.view = a.view, view.size = a.size;
+    still = renderOptions(view);
+  }
+  face::PoseOptions options;
+  options.lip_samples = a.lip_samples;
+  face::TriangleMesh mesh = face::poseMesh(model, pose, options);
+  if (ext == ".png")
+    render::renderStill(mesh, still, out.path());
+  else
+    face::writeMesh(mesh, out.path());
+  out.commit();
+}
+
+int run(PoseArgs a) {
+  const std::string output = a.output.empty() ? "" : outputTarget(a.output, "pose.obj");
+  const std::string keysOut = a.keys_out.empty() ? "" : outputTarget(a.keys_out, "pose.keys.json");
+  if (!output.empty() && output == keysOut) throw UsageError("-o and --keys-out name the same file");
+  if (a.json && (output == "-" || keysOut == "-")) throw UsageError("--json and an output to standard output");
+  const std::string ext = std::filesystem::path(output == "-" ? "pose.obj" : output).extension().string();
+  if (!output.empty() && ext != ".obj" && ext != ".ply" && ext != ".png")
+    throw UsageError("-o " + output + ": expected .obj, .ply or .png");
+  face::Pose pose = parsePose(a);
+  face::FaceModel model = face::defaultFace();
+  if (!a.rig.empty()) model.rig = face::readRig(inputPath(a.rig));
+  face::MouthModel mouth(model.rig);
+  face::MouthMeasures measures;
+  try {
+    measures = face::measureMouth(mouth, pose);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--set: ") + e.what());
+  }
+  std::optional<Output> mesh, keysFile;
+  if (!output.empty()) mesh.emplace(output, "pose.obj");
+  if (!keysOut.empty()) keysFile.emplace(keysOut);
+  if (mesh) writePose(a, model, pose, *mesh);
+  if (keysFile) {
+    keysFile->write(keys::keysJsonText(syntheticKey(model.rig, measures, a.pixels_per_mm)));
+    keysFile->commit();
+  }
+  if (a.json || (output.empty() && keysOut.empty())) std::cout << measuresJson(measures).dump(1) << "\n";
+  return 0;
+}
+
 Runner setup(CLI::App& app) {
   auto a = std::make_shared<PoseArgs>();
   app.add_option("--set", a->sets, "Tension NAME=VALUE (0..1), repeatable")->type_name("NAME=VALUE");
   app.add_option("--expression", a->expression, "Start from an expression: happy, sad, angry, surprise, fear, disgust");
   app.add_option("--rig", a->rig, "Rig JSON file (default: the built-in rig)");
   app.add_flag("--json", a->json, "Print the mouth measures and points as JSON");
-  app.add_option("-o,--output", a->output, "Write the posed mesh (.obj, .ply) or a rendered still (.png)");
+  app.add_option("-o,--output", a->output,
+                 "Write the posed mesh (.obj, .ply) or a rendered still (.png); '-': OBJ to standard output; "
+                 "DIR/: DIR/pose.obj");
   app.add_option("--view", a->view, "View of a .png still: front, side, three-quarter, split, mouth");
   app.add_option("--size", a->size, "Size of a .png still, WxH");
-  app.add_option("--keys-out", a->keys_out, "Write the frontal 2D mouth points as a one-key keys file");
+  app.add_option("--keys-out", a->keys_out,
+                 "Write the frontal 2D mouth points as a one-key keys file ('-': standard output)");
   app.add_option("--lip-samples", a->lip_samples, "Samples per lip patch side")->check(CLI::Range(2, 64));
   app.add_option("--pixels-per-mm", a->pixels_per_mm, "Scale of the --keys-out projection")->check(CLI::PositiveNumber);
-  return [a]() {
-    face::Pose pose = parsePose(*a);
-    face::FaceModel model = face::defaultFace();
-    if (!a->rig.empty()) model.rig = face::readRig(a->rig);
-    face::MouthModel mouth(model.rig);
-    face::MouthMeasures measures;
-    try {
-      measures = face::measureMouth(mouth, pose);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(std::string("--set: ") + e.what());
-    }
-    if (!a->output.empty()) {
-      std::string ext = std::filesystem::path(a->output).extension().string();
-      if (ext != ".obj" && ext != ".ply" && ext != ".png")
-        throw UsageError("-o " + a->output + ": expected .obj, .ply or .png");
-      render::RenderOptions still;
-      if (ext == ".png") {
-        ClipArgs view;
-        view.view = a->view, view.size = a->size;
-        still = renderOptions(view);
-      }
-      face::PoseOptions options;
-      options.lip_samples = a->lip_samples;
-      face::TriangleMesh mesh = face::poseMesh(model, pose, options);
-      Output out(a->output);
-      if (ext == ".png")
-        render::renderStill(mesh, still, out.path());
-      else
-        face::writeMesh(mesh, out.path());
-      out.commit();
-    }
-    if (!a->keys_out.empty()) {
-      Output keysFile(a->keys_out);
-      keysFile.write(keys::keysJsonText(syntheticKey(model.rig, measures, a->pixels_per_mm)));
-      keysFile.commit();
-    }
-    if (a->json || (a->output.empty() && a->keys_out.empty()))
-      std::cout << measuresJson(measures).dump(1) << "\n";
-    return 0;
-  };
+  return [a]() { return run(*a); };
 }
-
 }  // namespace
 
 PHONOSCOPE_COMMAND("pose", "Evaluate the face model for one pose: measures, mesh, synthetic key", setup);

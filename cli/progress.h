@@ -1,5 +1,7 @@
-// A progress bar for long jobs: drawn on standard error only when it is a terminal and
-// --quiet is off; silent otherwise, so logs and pipes stay clean.
+// Progress of long jobs on standard error, so that logs and pipes stay clean: a bar, drawn
+// only when standard error is a terminal and --quiet is off; or with --progress json one
+// line {"stage":"sync","fraction":0.25} each time the job advances by a percent, for
+// programs that run this one (as Rhubarb Lip Sync's --machineReadable).
 #pragma once
 
 #include <chrono>
@@ -9,14 +11,16 @@ namespace phonoscope::cli {
 
 class Progress {
  public:
-  explicit Progress(std::string label);  // shown when stderr is a tty and not --quiet
-  ~Progress();                           // ends the line
-  void update(double fraction);          // 0..1; redraws at most ~20 times a second
-  bool shown() const { return shown_; }
+  explicit Progress(std::string label);  // the stage, as shown; JSON: its first step, 0
+  ~Progress();                           // ends the line; JSON: the last step, 1 (unless failing)
+  void update(double fraction);          // 0..1; a bar redraws at most ~20 times a second
 
  private:
+  void line(double fraction);
+
   std::string label_;
-  bool shown_;
+  bool bar_, json_;
+  int percent_ = -1;  // JSON: the last percent written
   std::chrono::steady_clock::time_point last_{};
 };
 

@@ -2,6 +2,7 @@
 // video with the dialogue sound (AAC) or as numbered PNG frames; the lip-reading options
 // (view, silent, caption, slow motion) included (pipeline::renderTracks).
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/render_options.h"
@@ -18,12 +19,14 @@ struct RenderArgs {
   double fps = 0;  // 0: the tracks' rate
 };
 
-int run(const RenderArgs& args) {
-  pipeline::RenderRequest request = renderRequest(args.clip, args.output);
+int run(RenderArgs args) {
+  Output output(args.output, "clip.mp4");
+  pipeline::RenderRequest request = renderRequest(args.clip, output.name());
   if (args.fps < 0 || args.fps > 1000) throw UsageError("--fps must be in (0, 1000]");
+  args.tracks = inputPath(args.tracks);
+  if (!args.audio.empty()) args.audio = inputPath(args.audio);
   common::requireReadableFile(args.tracks, "tracks file");
   if (!args.audio.empty()) common::requireReadableFile(args.audio, "audio file");
-  Output output(args.output);
 
   const speechmap::FrameTracks tracks = speechmap::readFrameTracks(args.tracks);
   if (tracks.frame_count == 0) throw std::runtime_error(args.tracks + ": no frames");
@@ -40,9 +43,11 @@ int run(const RenderArgs& args) {
 Runner setup(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   app.add_option("tracks", args->tracks,
-                 "Per-frame tension tracks (JSON: {\"fps\":..,\"frames\":[{..}]} or the speech map's tracks)")
+                 "Per-frame tension tracks (JSON: {\"fps\":..,\"frames\":[{..}]} or the speech map's tracks; "
+                 "'-': standard input)")
       ->required();
-  app.add_option("-o,--output", args->output, "Video file (.mp4, .mov, .mkv) or folder ending in '/' for PNG frames")
+  app.add_option("-o,--output", args->output,
+                 "Video file (.mp4, .mov, .mkv; '-': MP4 to standard output) or folder ending in '/' for PNG frames")
       ->required();
   app.add_option("--audio", args->audio, "Sound track to mux (any file ffmpeg reads); sets the frame count");
   app.add_option("--fps", args->fps, "Frame rate (24, 25, 30 or any; default: the tracks' rate)");

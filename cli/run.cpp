@@ -3,6 +3,7 @@
 // muscles, sync, render; or from the sound track and a transcript: align, phonetic keys,
 // render. Each stage's time and real-time factor is reported.
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/render_options.h"
@@ -33,16 +34,22 @@ void reportTimes(const pipeline::RunResult& result) {
   std::fprintf(stderr, "\n");
 }
 
-int run(const RunArgs& a) {
+int run(RunArgs a) {
   if (a.video.empty() && a.transcript.empty()) throw UsageError("give --video or --transcript");
   if (!(a.fps > 0 && a.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
+  if (a.output == a.tracks_out) throw UsageError("-o and --tracks-out name the same file");
+  Output output(a.output, "clip.mp4");
+  std::optional<Output> tracks;
+  if (!a.tracks_out.empty()) tracks.emplace(outputTarget(a.tracks_out, defaultStem(a.audio) + ".tracks.json"));
   pipeline::RunRequest request;
-  request.render = renderRequest(a.clip, a.output);
+  request.render = renderRequest(a.clip, output.name());
+  const bool ownSound = a.video == a.audio;  // `run clip.mpg --video clip.mpg`, or both '-'
+  a.audio = inputPath(a.audio);
+  if (ownSound) a.video = a.audio;
+  else if (!a.video.empty()) a.video = inputPath(a.video);
+  if (a.transcript == "-") a.transcript = inputPath(a.transcript);
   common::requireReadableFile(a.audio, "audio");
   if (!a.video.empty()) common::requireReadableFile(a.video, "video");
-  Output output(a.output);
-  std::optional<Output> tracks;
-  if (!a.tracks_out.empty()) tracks.emplace(a.tracks_out);
 
   request.audio = a.audio;
   request.video = a.video;
@@ -66,11 +73,14 @@ int run(const RunArgs& a) {
 
 Runner setup(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
-  app.add_option("audio", a->audio, "The dialogue sound track (or the video, whose sound is used)")->required();
+  app.add_option("audio", a->audio, "The dialogue sound track (or the video, whose sound is used; '-': standard input)")
+      ->required();
   auto* video = app.add_option("--video", a->video, "Video of the actor: traced, fitted (muscle-fitted sync)");
   auto* transcript = app.add_option("--transcript", a->transcript, "What is said, text or file (phonetic sync)");
   video->excludes(transcript);
-  app.add_option("-o,--output", a->output, "The clip (.mp4, .mov, .mkv, or a folder ending in / for PNGs)")->required();
+  app.add_option("-o,--output", a->output,
+                 "The clip (.mp4, .mov, .mkv, or a folder ending in / for PNGs; '-': MP4 to standard output)")
+      ->required();
   app.add_option("--fps", a->fps, "Frame rate of the sync and the clip")->capture_default_str();
   addClipOptions(app, a->clip);
   app.add_option("--tracks-out", a->tracks_out, "Also keep the sync's tension tracks (JSON)");

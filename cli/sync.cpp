@@ -2,6 +2,7 @@
 // from phoneme timings (a transcript aligned with PocketSphinx, or a timing file), from
 // muscle-fitted keys, or, with neither, from the sound's opening alone (pipeline/).
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "common/text.h"
@@ -77,9 +78,19 @@ pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, const p
   return pipeline::syncFromAudio(sound, options);
 }
 
-int run(const SyncArgs& args) {
+// Every input argument that is "-" made the path of standard input's copy.
+void readInputs(SyncArgs& args) {
+  for (std::string* input : {&args.audio, &args.fit, &args.keys, &args.phonemes, &args.visemes})
+    if (!input->empty()) *input = inputPath(*input);
+  if (args.transcript == "-") args.transcript = inputPath(args.transcript);
+}
+
+int run(SyncArgs args) {
+  args.output = outputTarget(args.output, defaultStem(args.audio) + ".tracks.json");
   checkArgs(args);
-  const std::string soundFile = std::filesystem::absolute(args.audio).lexically_normal().string();
+  const std::string soundFile =
+      isStandardStream(args.audio) ? "" : std::filesystem::absolute(args.audio).lexically_normal().string();
+  readInputs(args);
   common::requireReadableFile(args.audio, "audio");
   if (!args.phonemes.empty()) common::requireReadableFile(args.phonemes, "phoneme file");
   if (!args.fit.empty()) common::requireReadableFile(args.fit, "fit");
@@ -94,6 +105,7 @@ int run(const SyncArgs& args) {
   audio::ReadOptions read;
   read.raw_rate_hz = args.raw_rate_hz.value_or(0);
   const audio::Audio sound = args.raw_rate_hz ? audio::readAudio(args.audio, read) : audio::readSoundTrack(args.audio);
+  progress.update(0.1);
   pipeline::SyncOptions options = syncOptions(args, table);
   options.progress = [&progress](double f) { progress.update(0.1 + 0.85 * f); };
   pipeline::Sync sync = makeSync(args, sound, options);
@@ -114,8 +126,10 @@ int run(const SyncArgs& args) {
 
 Runner setup(CLI::App& app) {
   auto args = std::make_shared<SyncArgs>();
-  app.add_option("audio", args->audio, "Sound track (WAV, FLAC, OGG, AIFF, ... or raw PCM)")->required();
-  app.add_option("-o,--output", args->output, "Tracks file to write (JSON, one value per frame; '-': standard output)")
+  app.add_option("audio", args->audio, "Sound track (WAV, FLAC, OGG, AIFF, ... or raw PCM; '-': standard input)")
+      ->required();
+  app.add_option("-o,--output", args->output,
+                 "Tracks file to write (JSON, one value per frame; '-': standard output; DIR/: DIR/AUDIO.tracks.json)")
       ->required();
   auto* fit = app.add_option("--fit", args->fit, "Muscle-fitted keys (the fit's JSON)");
   auto* keys = app.add_option("--keys", args->keys, "Traced mouth keys, fitted here to the muscle model");

@@ -7,7 +7,10 @@
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <map>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <unistd.h>
@@ -74,6 +77,25 @@ std::set<std::string> manifestNames(const fs::path& folder) {
   return names;
 }
 
+// The temporaries' shown names, in descending order: a path comes before any path it starts
+// with, so a file inside a registered folder is replaced before the folder is.
+struct ShownNames {
+  std::mutex mutex;
+  std::map<std::string, std::string, std::greater<>> names;
+};
+
+ShownNames& shownNames() {
+  static ShownNames* n = new ShownNames;  // never destroyed: messages may be made at exit
+  return *n;
+}
+
+// Moves `from` to `to`, failing with a message that names `shown`, not the temporary.
+void moveInto(const fs::path& from, const fs::path& to, const std::string& shown) {
+  std::error_code error;
+  fs::rename(from, to, error);
+  if (error) throw std::runtime_error(shown + ": cannot move into place (" + error.message() + ")");
+}
+
 void writeManifest(const fs::path& file, const std::vector<std::string>& names) {
   std::ofstream out(file, std::ios::binary);
   for (const std::string& n : names) out << n << "\n";
@@ -102,6 +124,7 @@ AtomicOutput::AtomicOutput(fs::path target, bool force) {
     private_ = makePrivateFolder(target_, whole);
     registerTemporary(private_);
     temporary_ = private_;
+    showTemporaryAs(private_, text);
     merge_ = true;
     return;
   }
@@ -115,6 +138,8 @@ AtomicOutput::AtomicOutput(fs::path target, bool force) {
   private_ = makePrivateFolder(folder, whole);
   registerTemporary(private_);
   temporary_ = directory_ ? private_ : private_ / whole.filename();
+  showTemporaryAs(private_, directory_ ? text : (folder.empty() ? std::string(".") : folder.string()));
+  if (!directory_) showTemporaryAs(temporary_, text);
 }
 
 AtomicOutput::~AtomicOutput() {
@@ -134,7 +159,7 @@ void AtomicOutput::commit() {
   if (directory_) {
     commitFolder();
   } else {
-    fs::rename(temporary_, target_);  // replaces a file or a link, never what a link points to
+    moveInto(temporary_, target_, target_.string());  // replaces a file or a link, never what it points to
     fs::remove(private_);
   }
   committed_ = true;
@@ -149,7 +174,7 @@ void AtomicOutput::commitFolder() {
   std::sort(names.begin(), names.end());
   if (!merge_) {  // a new folder
     writeManifest(private_ / kOutputManifest, names);
-    fs::rename(private_, target_);
+    moveInto(private_, target_, target_.string());
     return;
   }
   const std::set<std::string> ours = manifestNames(target_);
@@ -161,6 +186,7 @@ void AtomicOutput::commitFolder() {
   // What Phonoscope wrote before goes to a folder of its own first, and is put back if a
   // move fails; then the new entries move in.
   const fs::path old = makePrivateFolder(target_, name_);
+  showTemporaryAs(old, target_.string());
   std::vector<std::string> moved;
   try {
     for (const std::string& n : ours)
@@ -177,6 +203,33 @@ void AtomicOutput::commitFolder() {
   }
   fs::remove_all(old);
   fs::remove(private_);
+}
+
+ScratchFolder::ScratchFolder(const fs::path& folder, const fs::path& name)
+    : path_(makePrivateFolder(folder, name)) {
+  registerTemporary(path_);
+}
+
+ScratchFolder::~ScratchFolder() {
+  std::error_code ignored;
+  fs::remove_all(path_, ignored);
+  unregisterTemporary(path_);
+}
+
+void showTemporaryAs(const fs::path& path, const std::string& shown) {
+  ShownNames& n = shownNames();
+  std::lock_guard<std::mutex> lock(n.mutex);
+  n.names[path.string()] = shown;
+  n.names[fs::absolute(path).lexically_normal().string()] = shown;
+}
+
+std::string shownMessage(std::string message) {
+  ShownNames& n = shownNames();
+  std::lock_guard<std::mutex> lock(n.mutex);
+  for (const auto& [path, shown] : n.names)
+    for (std::size_t at = message.find(path); at != std::string::npos; at = message.find(path, at + shown.size()))
+      message.replace(at, path.size(), shown);
+  return message;
 }
 
 void writeOutputFile(const std::string& target, const std::string& bytes, bool force) {

@@ -12,7 +12,9 @@
 //
 // Temporaries are named ".NAME.tmp<PID>.XXXXXX"; a signal that stops the process removes
 // them (common/cleanup.h), and a later output to the same folder removes those whose
-// process has gone (killed with SIGKILL, say).
+// process has gone (killed with SIGKILL, say). Messages never name a temporary: each is
+// registered with the name it stands for (the target as the user named it) and
+// shownMessage() puts that name in its place.
 #pragma once
 
 #include <filesystem>
@@ -49,6 +51,29 @@ class AtomicOutput {
   bool merge_ = false;      // into a folder that exists: private_ is inside it
   bool committed_ = false;
 };
+
+// A private folder (mkdtemp, mode 0700) named as a temporary of `name` in `folder`, removed
+// with what it holds when destroyed or when a signal stops the process: where a writer
+// that needs a path writes what goes to standard output, and where standard input is kept
+// for readers that need a path.
+class ScratchFolder {
+ public:
+  ScratchFolder(const std::filesystem::path& folder, const std::filesystem::path& name);
+  ~ScratchFolder();
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Registers how messages name the temporary `path` (and what lies under it): `shown`.
+// Registrations last as long as the process, so that a message made while a temporary is
+// being removed (an exception leaving its scope) still names it rightly.
+void showTemporaryAs(const std::filesystem::path& path, const std::string& shown);
+// `message` with every registered temporary's path replaced by its shown name.
+std::string shownMessage(std::string message);
 
 // The manifest a folder output keeps of the names Phonoscope wrote into it.
 inline constexpr const char* kOutputManifest = ".phonoscope-output";

@@ -38,6 +38,16 @@ const Exporter& findExporter(const std::string& name) {
   throw std::runtime_error("unknown export format '" + name + "' (formats: " + known + ")");
 }
 
+const Exporter* exporterForFile(const std::string& file) {
+  const Exporter* best = nullptr;
+  for (const auto& e : exporters()) {
+    const std::string ext = e->extension();
+    const bool ends = file.size() > ext.size() && file.compare(file.size() - ext.size(), ext.size(), ext) == 0;
+    if (ends && (!best || ext.size() > best->extension().size())) best = e.get();
+  }
+  return best;
+}
+
 namespace detail {
 
 void requireRigParameters(const speechmap::FrameTracks& tracks, const ExportOptions& options) {

@@ -43,7 +43,7 @@ class Exporter {
  public:
   virtual ~Exporter() = default;
   virtual std::string name() const = 0;         // the --format value, e.g. "rhubarb-tsv"
-  virtual std::string extension() const = 0;    // the usual file extension, e.g. ".tsv"
+  virtual std::string extension() const = 0;    // the file extension that names it, e.g. ".rhubarb.tsv"
   virtual std::string description() const = 0;  // one line for --help
   // Writes the file's bytes (text or binary). Throws "source: problem" for tracks the
   // format cannot hold (no frames, no tracks, a parameter the face does not have).
@@ -58,5 +58,8 @@ class Exporter {
 const std::vector<std::unique_ptr<Exporter>>& exporters();
 // The exporter for a --format value; throws std::runtime_error listing the formats.
 const Exporter& findExporter(const std::string& name);
+// The exporter whose extension ends `file`, the longest that does (".rhubarb.tsv" before
+// ".tsv"); null when none does.
+const Exporter* exporterForFile(const std::string& file);
 
 }  // namespace phonoscope::exporters

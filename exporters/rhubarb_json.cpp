@@ -16,7 +16,7 @@ double centiseconds(double t_s) { return std::round(t_s * 100) / 100; }
 class RhubarbJsonExporter : public Exporter {
  public:
   std::string name() const override { return "rhubarb-json"; }
-  std::string extension() const override { return ".json"; }
+  std::string extension() const override { return ".rhubarb.json"; }
   std::string description() const override { return "Rhubarb Lip Sync mouth cues (JSON, shapes A-H, X)"; }
 
  protected:

@@ -20,7 +20,7 @@ std::string cueLine(double start_s, char shape) {
 class RhubarbTsvExporter : public Exporter {
  public:
   std::string name() const override { return "rhubarb-tsv"; }
-  std::string extension() const override { return ".tsv"; }
+  std::string extension() const override { return ".rhubarb.tsv"; }
   std::string description() const override { return "Rhubarb Lip Sync mouth cues (TSV, shapes A-H, X)"; }
 
  protected:
