@@ -30,6 +30,7 @@ std::vector<std::string> workerArguments(const BatchRequest& request, int row) {
                      "--row=" + std::to_string(row), "--view=" + request.defaults.view,
                      "--size=" + request.defaults.size, "--fps=" + std::to_string(request.defaults.fps)});
   if (!request.defaults.mouth_crop.empty()) a.push_back("--mouth-crop=" + request.defaults.mouth_crop);
+  if (!request.defaults.folder.empty()) a.push_back("--paths-from=" + fs::absolute(request.defaults.folder).string());
   return a;
 }
 

@@ -4,6 +4,7 @@
 // over-articulation, as a table, a JSON report, a plot of the openings and a video of the
 // actor beside each sync.
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "common/text.h"
@@ -27,9 +28,11 @@ struct CompareArgs {
   std::vector<std::string> tracks, names;
 };
 
-// The phones for the closure hits: the timing file's, or the transcript aligned to the sound.
-std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::optional<audio::Audio>& sound) {
-  if (!a.phonemes.empty()) return speechmap::readPhoneFile(a.phonemes);
+// The phones for the closure hits: the timing file's (Moho switches at `fps`), or the
+// transcript aligned to the sound.
+std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::optional<audio::Audio>& sound,
+                                               double fps) {
+  if (!a.phonemes.empty()) return speechmap::readPhoneFile(a.phonemes, "", fps);
   if (a.transcript.empty()) return {};
   return pipeline::alignTranscript(*sound, common::textOrFile(a.transcript)).phones;
 }
@@ -42,14 +45,49 @@ std::string reportName(const CompareArgs& a, const std::string& file) {
   return fs::absolute(file).lexically_proximate(folder).string();
 }
 
-std::vector<compare::Candidate> candidates(const CompareArgs& a) {
+// A candidate's tracks: a tracks file as it is; a file of mouth cues or phone timings
+// (Rhubarb TSV/JSON/XML, Moho, Papagayo, TSV, TextGrid) synced into phonetic tracks over
+// the reference's frames, as `sync --phonemes` does by default (shapes to tensions through
+// the viseme table). `cues` tells which it was.
+speechmap::FrameTracks candidateTracks(const std::string& path, const compare::MouthSeries& reference, bool& cues) {
+  namespace sm = speechmap;
+  const std::string text = common::readTextFile(path, "tracks file");
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  cues = first == std::string::npos || text[first] != '{' || text.find("\"mouthCues\"") != std::string::npos;
+  if (!cues) return sm::parseFrameTracks(text, path);
+  const double fps = reference.fps;
+  const int frames = int(reference.opening_mm.size());
+  const std::vector<sm::PhoneInterval> phones = sm::readPhoneFile(path, "", fps);
+  sm::FrameTracks tracks;
+  try {
+    tracks = sm::sampleTracks(sm::phoneticTracks(phones, sm::defaultVisemeTable(), fps, frames), fps, frames,
+                              "phonetic");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  tracks.visemes = sm::frameVisemes(phones, sm::defaultVisemeTable(), fps, frames);
+  return tracks;
+}
+
+std::vector<compare::Candidate> candidates(const CompareArgs& a, const compare::MouthSeries& reference) {
   std::vector<compare::Candidate> out;
   for (std::size_t k = 0; k < a.tracks.size(); ++k) {
-    speechmap::FrameTracks tracks = speechmap::readFrameTracks(a.tracks[k]);
-    const std::string name = a.names.empty() ? (tracks.method.empty() ? a.tracks[k] : tracks.method) : a.names[k];
-    out.push_back({name, reportName(a, a.tracks[k]), std::move(tracks)});
+    bool cues = false;
+    speechmap::FrameTracks tracks = candidateTracks(inputPath(a.tracks[k]), reference, cues);
+    const std::string name = !a.names.empty() ? a.names[k]
+                             : cues || tracks.method.empty() ? a.tracks[k] : tracks.method;
+    out.push_back({name, isStandardStream(a.tracks[k]) ? "-" : reportName(a, a.tracks[k]), std::move(tracks)});
   }
   return out;
+}
+
+// The outputs' targets (DIR/ gets the default names), none named twice.
+void checkOutputs(CompareArgs& a) {
+  a.report = a.report.empty() ? a.report : outputTarget(a.report, "comparison.json");
+  a.plot = a.plot.empty() ? a.plot : outputTarget(a.plot, "comparison.png");
+  a.video = a.video.empty() ? a.video : outputTarget(a.video, "comparison.mp4");
+  if ((!a.report.empty() && (a.report == a.plot || a.report == a.video)) || (!a.plot.empty() && a.plot == a.video))
+    throw UsageError("-o, --plot and --video must name different files");
 }
 
 render::View checkArgs(const CompareArgs& a) {
@@ -83,13 +121,29 @@ void writeVideo(const CompareArgs& a, const compare::Comparison& c, const keys::
   compare::writeSideBySide(syncs, names, options, path);
 }
 
-int run(const CompareArgs& a) {
+// Every input argument that is "-" made the path of standard input's copy (the tracks are
+// read in candidates()).
+void readInputs(CompareArgs& a) {
+  const bool ownSound = a.source == a.audio;  // --audio clip.mpg --source clip.mpg
+  std::vector<std::string> inputs = a.tracks;
+  inputs.insert(inputs.end(), {a.reference, a.phonemes, a.audio, ownSound ? "" : a.source, a.transcript});
+  requireOneStandardInput(inputs);
+  for (std::string* input : {&a.reference, &a.phonemes, &a.audio, &a.source})
+    if (!input->empty() && !(input == &a.source && ownSound)) *input = inputPath(*input);
+  if (ownSound) a.source = a.audio;
+  if (a.transcript == "-") a.transcript = inputPath(a.transcript);
+}
+
+int run(CompareArgs a) {
   const render::View view = checkArgs(a);
+  checkOutputs(a);
   // Existing outputs are refused before the work; all are written, then committed.
   std::optional<Output> report, plot, video;
   if (!a.report.empty()) report.emplace(a.report);
-  if (!a.plot.empty()) plot.emplace(a.plot);
-  if (!a.video.empty()) video.emplace(a.video);
+  if (!a.plot.empty()) plot.emplace(a.plot, "comparison.png");
+  if (!a.video.empty()) video.emplace(a.video, "comparison.mp4");
+  const std::string referenceName = isStandardStream(a.reference) ? "-" : reportName(a, a.reference);
+  readInputs(a);
   if (!a.source.empty()) common::requireReadableFile(a.source, "video");
   const face::MouthModel model(face::defaultRig());
   const keys::KeySet referenceKeys = keys::readKeysFile(a.reference);
@@ -97,8 +151,11 @@ int run(const CompareArgs& a) {
   std::optional<audio::Audio> sound;
   if (!a.audio.empty()) sound = audio::readSoundTrack(a.audio);
   const compare::Comparison comparison = compare::compareSyncs(
-      reference, speechmap::bilabialFrames(phonesOf(a, sound), reference.fps), candidates(a), model);
-  std::fputs(compare::scoreTable(comparison).c_str(), stdout);
+      reference, speechmap::bilabialFrames(phonesOf(a, sound, reference.fps), reference.fps), candidates(a, reference),
+      model);
+  // The table goes to standard output, unless an output does (then to standard error).
+  const bool toStandardOutput = a.report == "-" || a.plot == "-" || a.video == "-";
+  std::fputs(compare::scoreTable(comparison).c_str(), toStandardOutput ? stderr : stdout);
   if (plot) {
     std::vector<int> accents;
     if (sound)
@@ -108,7 +165,7 @@ int run(const CompareArgs& a) {
     compare::writeOpeningPlot(plot->path(), reference, comparison.series, names, accents);
   }
   if (video) writeVideo(a, comparison, referenceKeys, view, video->path());
-  if (report) report->write(compare::reportJson(comparison, reportName(a, a.reference)).dump(1) + "\n");
+  if (report) report->write(compare::reportJson(comparison, referenceName).dump(1) + "\n");
   for (auto* out : {&report, &plot, &video})
     if (*out) (*out)->commit();
   return 0;
@@ -116,15 +173,21 @@ int run(const CompareArgs& a) {
 
 Runner setup(CLI::App& app) {
   auto a = std::make_shared<CompareArgs>();
-  app.add_option("--reference", a->reference, "Traced keys of every frame (the actor's mouth)")->required();
-  app.add_option("tracks", a->tracks, "Tracks files (phonoscope sync) to score")->required();
+  app.add_option("--reference", a->reference, "Traced keys of every frame (the actor's mouth; '-': standard input)")
+      ->required();
+  app.add_option("tracks", a->tracks,
+                 "Syncs to score: tracks files (phonoscope sync), or mouth cues (Rhubarb TSV/JSON/XML, Moho .dat, "
+                 "Papagayo .pgo) synced here at the reference's frame rate ('-': standard input)")
+      ->required();
   app.add_option("--names", a->names, "Names of the tracks files, in order")->delimiter(',');
-  app.add_option("--phonemes", a->phonemes, "Phone timings (TSV, TextGrid, Rhubarb JSON) for closure hits");
+  app.add_option("--phonemes", a->phonemes,
+                 "Phone timings (TSV, TextGrid, Rhubarb, Papagayo) for closure hits");
   app.add_option("--transcript", a->transcript, "Transcript aligned to --audio for closure hits");
   app.add_option("--audio", a->audio, "The sound track (accents on the plot; alignment of --transcript)");
-  app.add_option("-o,--output", a->report, "JSON report ('-': standard output)");
-  app.add_option("--plot", a->plot, "PNG plot of the openings over time");
-  app.add_option("--video", a->video, "Side-by-side video: --source next to each sync rendered, with the sound");
+  app.add_option("-o,--output", a->report, "JSON report ('-': standard output; DIR/: DIR/comparison.json)");
+  app.add_option("--plot", a->plot, "PNG plot of the openings over time (DIR/: DIR/comparison.png)");
+  app.add_option("--video", a->video,
+                 "Side-by-side video: --source next to each sync rendered, with the sound (DIR/: DIR/comparison.mp4)");
   app.add_option("--source", a->source, "The actor's video for --video");
   app.add_option("--view", a->view, "View of the rendered panels (front, side, three-quarter, mouth)")
       ->capture_default_str();

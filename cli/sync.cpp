@@ -2,12 +2,14 @@
 // from phoneme timings (a transcript aligned with PocketSphinx, or a timing file), from
 // muscle-fitted keys, or, with neither, from the sound's opening alone (pipeline/).
 #include "cli/command.h"
+#include "cli/input.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "common/text.h"
 #include "pipeline/pipeline.h"
 
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
 namespace phonoscope::cli {
@@ -83,7 +85,7 @@ std::vector<sm::PhoneInterval> givenPhones(const SyncArgs& args, const audio::Au
                                            const pipeline::SyncOptions& options) {
   if (!args.transcript.empty())
     return pipeline::alignTranscript(sound, common::textOrFile(args.transcript), options.notes).phones;
-  if (!args.phonemes.empty()) return sm::readPhoneFile(args.phonemes, args.tier);
+  if (!args.phonemes.empty()) return sm::readPhoneFile(args.phonemes, args.tier, options.fps.value_or(25));
   return {};
 }
 
@@ -96,14 +98,26 @@ pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, pipelin
   }
   if (!args.transcript.empty()) return pipeline::syncFromTranscript(sound, common::textOrFile(args.transcript), options);
   if (!args.phonemes.empty())
-    return pipeline::syncFromPhones(sound, sm::readPhoneFile(args.phonemes, args.tier), options, args.phonemes);
+    return pipeline::syncFromPhones(sound, sm::readPhoneFile(args.phonemes, args.tier, options.fps.value_or(25)), options,
+                                    args.phonemes);
   if (args.recognizer == "none") return pipeline::syncFromAudio(sound, options);
   return pipeline::syncFromRecognition(
       sound, args.recognizer == "words" ? pipeline::Recognizer::Words : pipeline::Recognizer::Phones, options);
 }
 
-int run(const SyncArgs& args) {
+// Every input argument that is "-" made the path of standard input's copy.
+void readInputs(SyncArgs& args) {
+  for (std::string* input : {&args.audio, &args.fit, &args.keys, &args.phonemes, &args.visemes})
+    if (!input->empty()) *input = inputPath(*input);
+  if (args.transcript == "-") args.transcript = inputPath(args.transcript);
+}
+
+int run(SyncArgs args) {
+  args.output = outputTarget(args.output, defaultStem(args.audio) + ".tracks.json");
   checkArgs(args);
+  const std::string soundFile =
+      isStandardStream(args.audio) ? "" : std::filesystem::absolute(args.audio).lexically_normal().string();
+  readInputs(args);
   common::requireReadableFile(args.audio, "audio");
   if (!args.phonemes.empty()) common::requireReadableFile(args.phonemes, "phoneme file");
   if (!args.fit.empty()) common::requireReadableFile(args.fit, "fit");
@@ -118,9 +132,11 @@ int run(const SyncArgs& args) {
   audio::ReadOptions read;
   read.raw_rate_hz = args.raw_rate_hz.value_or(0);
   const audio::Audio sound = args.raw_rate_hz ? audio::readAudio(args.audio, read) : audio::readSoundTrack(args.audio);
+  progress.update(0.1);
   pipeline::SyncOptions options = syncOptions(args, table);
   options.progress = [&progress](double f) { progress.update(0.1 + 0.85 * f); };
-  const pipeline::Sync sync = makeSync(args, sound, options);
+  pipeline::Sync sync = makeSync(args, sound, options);
+  sync.tracks.sound_file = soundFile;
 
   output.write(sm::formatFrameTracks(sync.tracks));
   if (sheet) sheet->write(sm::exposureSheetTsv(sync.sheet));
@@ -137,8 +153,10 @@ int run(const SyncArgs& args) {
 
 Runner setup(CLI::App& app) {
   auto args = std::make_shared<SyncArgs>();
-  app.add_option("audio", args->audio, "Sound track (WAV, FLAC, OGG, AIFF, ... or raw PCM)")->required();
-  app.add_option("-o,--output", args->output, "Tracks file to write (JSON, one value per frame; '-': standard output)")
+  app.add_option("audio", args->audio, "Sound track (WAV, FLAC, OGG, AIFF, ... or raw PCM; '-': standard input)")
+      ->required();
+  app.add_option("-o,--output", args->output,
+                 "Tracks file to write (JSON, one value per frame; '-': standard output; DIR/: DIR/AUDIO.tracks.json)")
       ->required();
   auto* fit = app.add_option("--fit", args->fit, "Muscle-fitted keys (the fit's JSON)");
   auto* keys = app.add_option("--keys", args->keys, "Traced mouth keys, fitted here to the muscle model");
@@ -146,8 +164,9 @@ Runner setup(CLI::App& app) {
                                     "What is said: a text file, or the text itself (aligned with PocketSphinx); "
                                     "with --keys or --fit, its /m b p/ confirm the closures");
   auto* phonemes = app.add_option("--phonemes", args->phonemes,
-                                  "Phone timings: TSV (start end phone), Praat TextGrid or Rhubarb JSON; "
-                                  "with --keys or --fit, its /m b p/ confirm the closures");
+                                  "Phone timings: TSV (start end phone), Praat TextGrid, or mouth cues: Rhubarb "
+                                  "TSV/JSON/XML, Moho switch data (at --fps), Papagayo .pgo; with --keys or --fit, "
+                                  "its /m b p/ confirm the closures");
   fit->excludes(keys);
   transcript->excludes(phonemes);
   app.add_option("--recognizer", args->recognizer,
@@ -157,7 +176,8 @@ Runner setup(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--fps", args->fps, "Frame rate of the tracks (default 25, or the fit's)");
   app.add_option("--visemes", args->visemes, "Phone -> viseme -> tension table replacing the built-in one");
-  app.add_option("--tier", args->tier, "TextGrid tier holding the phones (default: phones/phone/...)");
+  app.add_option("--tier", args->tier,
+                 "TextGrid tier holding the phones (default: phones/phone/...), or the Papagayo voice (default: the first)");
   app.add_option("--lead", args->lead_frames, "Frames by which mouth shapes lead the sound (default: the table's)");
   app.add_option("--min-closed", args->min_closed_frames,
                  "Frames a closed mouth (m b p) is held at least (default: the table's)");

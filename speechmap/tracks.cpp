@@ -176,6 +176,7 @@ std::string formatFrameTracks(const FrameTracks& tracks) {
               {"tracks", std::move(tracksJson)}};
   if (!tracks.visemes.empty()) doc["visemes"] = tracks.visemes;
   if (!tracks.key_frames.empty()) doc["key_frames"] = tracks.key_frames;
+  if (!tracks.sound_file.empty()) doc["sound_file"] = tracks.sound_file;
   return doc.dump() + "\n";
 }
 
@@ -200,6 +201,10 @@ FrameTracks parseFrameTracks(const std::string& text, const std::string& name) {
     reader.fail("neither 'tracks' nor 'frames' found (not a tracks file)");
   if (out.visemes.empty()) reader.visemes(doc, out);
   reader.keyFrames(doc, out);
+  if (doc.contains("sound_file")) {
+    if (!doc["sound_file"].is_string()) reader.fail("'sound_file' must be a string");
+    out.sound_file = doc["sound_file"].get<std::string>();
+  }
   return out;
 }
 

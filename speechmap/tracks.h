@@ -10,7 +10,8 @@
 // written rounded to 1e-6; a parameter absent from a frame object is at rest (0) there.
 // method is "fitted", "phonetic", "audio" or absent. Phonetic syncs also name each
 // frame's viseme class (exporters read it for shape hints); fitted syncs list the frames
-// their keys came from (the comparison scores the frames between them too). Unknown
+// their keys came from (the comparison scores the frames between them too); "sound_file",
+// when present, is the sound the tracks were synced to (exporters name it as Rhubarb does). Unknown
 // fields are ignored.
 #pragma once
 
@@ -30,6 +31,7 @@ struct FrameTracks {
   std::map<std::string, std::vector<double>> tracks;  // frame_count values each
   std::vector<std::string> visemes;                   // empty, or frame_count labels
   std::vector<int> key_frames;                        // a fitted sync's keys (its traced frames)
+  std::string sound_file;                             // the sound synced to (absolute), or empty
 
   double duration_s() const { return fps > 0 ? frame_count / fps : 0.0; }
 };
