@@ -62,6 +62,42 @@ int parseFrame(const std::string& token, const std::string& where) {
   return static_cast<int>(value);
 }
 
+namespace {
+
+// Whether `token` is decimal digits with an optional leading '-', and its value (false past
+// the range of long long).
+bool wholeNumber(const std::string& token, long long& value) {
+  const std::size_t first = !token.empty() && token[0] == '-' ? 1 : 0;
+  if (token.size() == first || token.size() - first > 18) return false;
+  value = 0;
+  for (std::size_t i = first; i < token.size(); ++i) {
+    if (token[i] < '0' || token[i] > '9') return false;
+    value = value * 10 + (token[i] - '0');
+  }
+  if (first) value = -value;
+  return true;
+}
+
+}  // namespace
+
+long long parseWhole(const std::string& token, const std::string& where, long long low, long long high) {
+  long long value = 0;
+  if (!wholeNumber(token, value) || value < low || value > high)
+    throw std::runtime_error(where + ": '" + token + "' is not a whole number in " + std::to_string(low) + ".." +
+                             std::to_string(high));
+  return value;
+}
+
+Size parseSize(const std::string& text, const std::string& where, int max_side) {
+  const std::size_t x = text.find('x');
+  long long w = 0, h = 0;
+  if (x == std::string::npos || !wholeNumber(text.substr(0, x), w) || !wholeNumber(text.substr(x + 1), h) ||
+      w < 1 || h < 1 || w > max_side || h > max_side)
+    throw std::runtime_error(where + ": '" + text + "' is not WIDTHxHEIGHT with sides of 1.." +
+                             std::to_string(max_side) + " pixels");
+  return {int(w), int(h)};
+}
+
 bool isUtf8(const std::string& text) {
   const auto* s = reinterpret_cast<const unsigned char*>(text.data());
   const std::size_t n = text.size();

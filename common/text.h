@@ -28,6 +28,16 @@ std::string textOrFile(const std::string& argument);
 double parseNumber(const std::string& token, const std::string& where);
 // A whole frame number within +-1e9; throws "where: frame 'token' is not a whole number".
 int parseFrame(const std::string& token, const std::string& where);
+// A whole number in low..high written in decimal digits (a leading '-' allowed); throws
+// "where: 'token' is not a whole number in LOW..HIGH".
+long long parseWhole(const std::string& token, const std::string& where, long long low, long long high);
+
+// An image size "WIDTHxHEIGHT", each side a whole number in 1..max_side; throws "where:
+// 'text' is not WIDTHxHEIGHT with sides of 1..MAX pixels".
+struct Size {
+  int width = 0, height = 0;
+};
+Size parseSize(const std::string& text, const std::string& where, int max_side);
 
 // Whether `text` is well-formed UTF-8 (no overlong forms, surrogates or code points past
 // U+10FFFF).

@@ -3,6 +3,7 @@
 // same run) or to numbered PNG files.
 #include "render/render.h"
 
+#include "common/frames.h"
 #include "common/subprocess.h"
 
 
@@ -203,6 +204,8 @@ ClipFrames clipFrames(const ClipOptions& o) {
   validate(o.render);
   if (o.format == ClipFormat::Video && (o.render.width % 2 || o.render.height % 2))
     throw std::runtime_error("video needs an even width and height (H.264 4:2:0)");
+  common::requireFrameLimit(o.frame_count, "the clip");
+  common::requireFrameLimit(std::ceil(o.frame_count / o.speed - 1e-9), "the clip at speed " + number(o.speed));
   ClipFrames f;
   f.source = o.frame_count;
   f.output = int(std::ceil(o.frame_count / o.speed - 1e-9));

@@ -1,6 +1,8 @@
 // Render options: view names, validation, and the text forms the command line uses.
 #include "render/render.h"
 
+#include "common/text.h"
+
 #include <cstdio>
 #include <stdexcept>
 
@@ -23,9 +25,9 @@ View parseView(const std::string& name) {
 }
 
 void validate(const RenderOptions& o) {
-  if (o.width < 1 || o.height < 1 || o.width > 8192 || o.height > 8192)
-    throw std::runtime_error("image size " + std::to_string(o.width) + "x" +
-                             std::to_string(o.height) + " must be 1..8192 on each side");
+  if (o.width < 1 || o.height < 1 || o.width > kMaxRenderSide || o.height > kMaxRenderSide)
+    throw std::runtime_error("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " must be 1.." +
+                             std::to_string(kMaxRenderSide) + " on each side");
   if (o.view == View::Split && o.width < 2)
     throw std::runtime_error("the split view needs an image at least 2 pixels wide");
   if (o.samples != 1 && o.samples != 2 && o.samples != 4 && o.samples != 8)
@@ -44,13 +46,9 @@ Shading parseShading(const std::string& name) {
   throw std::runtime_error("unknown shading '" + name + "' (phong, gouraud)");
 }
 
-glm::ivec2 parseSize(const std::string& text) {
-  int w = 0, h = 0, used = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%n", &w, &h, &used) != 2 || used != int(text.size()))
-    throw std::runtime_error("size '" + text + "' is not WIDTHxHEIGHT (e.g. 640x480)");
-  if (w < 1 || h < 1 || w > 8192 || h > 8192)
-    throw std::runtime_error("size '" + text + "': width and height must be 1..8192");
-  return {w, h};
+glm::ivec2 parseSize(const std::string& text, const std::string& where) {
+  const common::Size size = common::parseSize(text, where, kMaxRenderSide);
+  return {size.width, size.height};
 }
 
 glm::vec3 parseColour(const std::string& text) {

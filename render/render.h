@@ -33,8 +33,11 @@ const std::vector<std::string>& viewNames();
 enum class Shading { Phong, Gouraud };  // per-fragment or per-vertex lighting (thesis used both)
 enum class Backend { Auto, Egl, OSMesa };  // Auto: EGL surfaceless, else OSMesa
 
+// The largest image the renderer draws: 8192 pixels a side.
+inline constexpr int kMaxRenderSide = 8192;
+
 struct RenderOptions {
-  int width = 640, height = 480;              // pixels, 1..8192 each
+  int width = 640, height = 480;              // pixels, 1..kMaxRenderSide each
   View view = View::Front;
   Shading shading = Shading::Phong;
   int samples = 4;                            // multisample anti-aliasing: 1 (off), 2, 4 or 8
@@ -46,9 +49,9 @@ struct RenderOptions {
 };
 
 // The command line's forms: "phong"/"gouraud", "640x480", "#c8ccd4" or "0.78,0.8,0.83".
-// Throw std::runtime_error naming the text and what is wrong.
+// Throw std::runtime_error naming the text and what is wrong (a size: "where: 'text' ...").
 Shading parseShading(const std::string& name);
-glm::ivec2 parseSize(const std::string& text);
+glm::ivec2 parseSize(const std::string& text, const std::string& where = "size");
 glm::vec3 parseColour(const std::string& text);
 
 // Throws std::runtime_error naming the bad field (size zero or too big, bad sample count,
@@ -129,7 +132,7 @@ struct ClipOptions {
 };
 
 // Source frames and output frames of a clip (ceil(source / speed)). Throws on bad options
-// (fps, speed, no frames).
+// (fps, speed, no frames, more output frames than common::kMaxFrames).
 struct ClipFrames {
   int source = 0, output = 0;
 };

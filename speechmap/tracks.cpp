@@ -40,10 +40,7 @@ class Reader {
     return text;
   }
 
-  void frameCount(std::size_t n) const {
-    if (n > std::size_t(kMaxFrames))
-      fail(std::to_string(n) + " frames: more than " + std::to_string(kMaxFrames) + ", the limit of a tracks file");
-  }
+  void frameCount(std::size_t n) const { common::requireFrameLimit(double(n), name_); }
 
   void tracksShape(const json& doc, FrameTracks& out) const {
     if (!doc["tracks"].is_object()) fail("'tracks' must be an object");

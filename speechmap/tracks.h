@@ -11,6 +11,7 @@
 // frame's viseme class (exporters read it for shape hints). Unknown fields are ignored.
 #pragma once
 
+#include "common/frames.h"
 #include "face/pose.h"
 #include "speechmap/timeline.h"
 
@@ -30,8 +31,8 @@ struct FrameTracks {
   double duration_s() const { return fps > 0 ? frame_count / fps : 0.0; }
 };
 
-// The largest frame count a tracks file may hold: 1,000,000 (11 hours at 25 fps).
-inline constexpr int kMaxFrames = 1000000;
+// The largest frame count a tracks file may hold: common::kMaxFrames (1,000,000).
+using common::kMaxFrames;
 
 // Evaluates every track at frames 0..frame_count-1.
 FrameTracks sampleTracks(const TrackSet& tracks, double fps, int frame_count, const std::string& method);
@@ -44,7 +45,7 @@ face::Pose snapshot(const FrameTracks& tracks, int frame);
 face::Pose poseAt(const FrameTracks& tracks, double time_s);
 
 // The same motion at another frame rate, the duration kept: tensions linear between the
-// source frames, the viseme label of the nearest earlier frame.
+// source frames, the viseme label of the nearest earlier frame. Throws past kMaxFrames.
 FrameTracks resample(const FrameTracks& tracks, double fps);
 
 // JSON text. Parsing validates and throws std::runtime_error "name: problem" for a file

@@ -41,6 +41,25 @@ TEST(Text, NumbersAreParsedWhole) {
   EXPECT_EQ(message([] { parseFrame("1.5", "x"); }), "x: frame '1.5' is not a whole number");
 }
 
+TEST(Text, WholeNumbersAndSizesAreParsedWholeAndInRange) {
+  EXPECT_EQ(parseWhole("-12", "x", -100, 100), -12);
+  EXPECT_EQ(message([] { parseWhole("2147483647", "--av-offset", -1000000, 1000000); }),
+            "--av-offset: '2147483647' is not a whole number in -1000000..1000000");
+  EXPECT_EQ(message([] { parseWhole("99999999999999999999", "x", 0, 9); }),
+            "x: '99999999999999999999' is not a whole number in 0..9");
+  for (const char* bad : {"", "-", "+3", "3.0", "1e3", " 3", "0x10"})
+    EXPECT_EQ(message([&] { parseWhole(bad, "x", -1000, 1000); }),
+              "x: '" + std::string(bad) + "' is not a whole number in -1000..1000");
+  const Size size = parseSize("640x480", "--size", 8192);
+  EXPECT_EQ(size.width, 640);
+  EXPECT_EQ(size.height, 480);
+  // 4294967360 is 2^32 + 64: a 32-bit reading would make it 64.
+  EXPECT_EQ(message([] { parseSize("4294967360x48", "--size", 8192); }),
+            "--size: '4294967360x48' is not WIDTHxHEIGHT with sides of 1..8192 pixels");
+  for (const char* bad : {"0x480", "640x", "x480", "640x480x2", "-640x480", "640 x 480", "8193x2"})
+    EXPECT_NE(message([&] { parseSize(bad, "--size", 8192); }), "no error") << bad;
+}
+
 TEST(Text, FilesAreReadUnderALimit) {
   const auto path = (std::filesystem::temp_directory_path() / ("phonoscope_text_" + std::to_string(::getpid()))).string();
   std::ofstream(path) << std::string(2000, 'x');

@@ -70,7 +70,7 @@ TEST(Tracks, BadFilesNameTheFileAndTheProblem) {
   EXPECT_EQ(message(R"({"fps":25,"frame_count":2,"tracks":{"jaw":[0]}})"),
             "bad.json: track 'jaw' must hold frame_count (2) values");
   EXPECT_EQ(message(R"({"fps":25,"frame_count":200000000,"tracks":{}})"),
-            "bad.json: 200000000 frames: more than 1000000, the limit of a tracks file");
+            "bad.json: 200000000 frames, more than 1000000, the limit of a clip or track");
   EXPECT_EQ(message(R"({"fps":25,"frames":[{"viseme":"a\tb"}]})"),
             "bad.json: viseme label 'a\tb' holds a control character");
   EXPECT_THROW(readFrameTracks("/nonexistent/tracks.json"), std::runtime_error);
