@@ -19,6 +19,14 @@ struct Audio {
   double duration_s() const { return rate_hz > 0 ? samples.size() / rate_hz : 0.0; }
 };
 
+// The longest sound track read: 2^28 samples a channel (4.7 hours at 16 kHz, 1.6 hours at
+// 48 kHz), 1 GiB as floats.
+inline constexpr long long kMaxSamples = 1LL << 28;
+
+// Throws "path: longer than 268435456 samples (N s at R Hz), the limit of a sound track"
+// when `samples` is past kMaxSamples.
+void requireSampleLimit(double samples, double rate_hz, const std::string& path);
+
 struct ReadOptions {
   double raw_rate_hz = 0;  // not 0: the file is headerless 16-bit little-endian PCM at this rate
   int raw_channels = 1;    // channel count of a headerless file
@@ -27,7 +35,8 @@ struct ReadOptions {
 // Reads any file libsndfile reads (WAV, FLAC, OGG/Vorbis, AIFF, ...), any rate and channel
 // count (rates 1 kHz..1 MHz), downmixed to mono. Throws std::runtime_error("path: problem")
 // for a missing, empty, truncated or non-audio file, a sample rate of 0 or out of range, no
-// samples, or non-finite samples.
+// samples, non-finite samples, or more than kMaxSamples (checked before they are read when
+// the header tells).
 Audio readAudio(const std::string& path, const ReadOptions& options = {});
 
 // Thrown by readAudio when libsndfile does not know the file's format at all.

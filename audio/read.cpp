@@ -93,6 +93,14 @@ SndfilePtr open(const std::string& path, const ReadOptions& options, SF_INFO& in
 
 }  // namespace
 
+void requireSampleLimit(double samples, double rate_hz, const std::string& path) {
+  if (samples <= double(kMaxSamples)) return;
+  char text[160];
+  std::snprintf(text, sizeof text, ": longer than %lld samples (%.0f s at %.0f Hz), the limit of a sound track",
+                kMaxSamples, kMaxSamples / rate_hz, rate_hz);
+  throw std::runtime_error(path + text);
+}
+
 std::vector<float> downmix(const std::vector<float>& interleaved, int channels) {
   if (channels <= 1) return interleaved;
   std::vector<float> mono(interleaved.size() / channels);
@@ -119,6 +127,7 @@ Audio readAudio(const std::string& path, const ReadOptions& options) {
          "sample rate " + std::to_string(info.samplerate) + " Hz is outside 1000..1000000 Hz");
   if (info.channels <= 0) fail(path, "channel count is " + std::to_string(info.channels));
   if (headerPromisesMore(file.get())) fail(path, "truncated (the header promises more audio)");
+  if (info.seekable) requireSampleLimit(double(info.frames), info.samplerate, path);
 
   Audio audio;
   audio.rate_hz = info.samplerate;
@@ -134,6 +143,7 @@ Audio readAudio(const std::string& path, const ReadOptions& options) {
     for (float x : mono)
       if (!std::isfinite(x)) fail(path, "non-finite sample values");
     audio.samples.insert(audio.samples.end(), mono.begin(), mono.end());
+    requireSampleLimit(double(audio.samples.size()), info.samplerate, path);
     block.resize(block_frames * info.channels);
   }
   if (sf_error(file.get()) != SF_ERR_NO_ERROR)

@@ -35,6 +35,7 @@ std::vector<float> decodeWithFfmpeg(const std::string& path, const std::string& 
     pending += n;
     const std::size_t whole = pending / 2;
     for (std::size_t i = 0; i < whole; ++i) samples.push_back(buffer[i] / 32768.0f);
+    requireSampleLimit(double(samples.size()), kDecodeRateHz, path);
     if (pending % 2) bytes[0] = bytes[whole * 2];
     pending %= 2;
   }

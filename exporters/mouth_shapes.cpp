@@ -43,8 +43,13 @@ std::vector<char> frameShapes(const speechmap::FrameTracks& tracks, const Export
   static const face::MouthModel model(face::defaultRig());
   detail::requireRigParameters(tracks, export_options);
   std::vector<char> shapes(tracks.frame_count);
+  face::Pose held;  // a held pose is measured once
+  char heldShape = 0;
   for (int f = 0; f < tracks.frame_count; ++f) {
-    shapes[f] = classifyMouth(face::measureMouth(model, speechmap::snapshot(tracks, f)), model.restWidth(), options);
+    face::Pose pose = speechmap::snapshot(tracks, f);
+    if (f == 0 || pose != held)
+      heldShape = classifyMouth(face::measureMouth(model, pose), model.restWidth(), options), held = std::move(pose);
+    shapes[f] = heldShape;
     if (tracks.visemes.empty() || shapes[f] == 'X') continue;
     try {
       if (char hinted = hintedShape(tracks.visemes[f])) shapes[f] = hinted;

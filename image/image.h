@@ -64,6 +64,10 @@ class TextLine {
 
 inline constexpr std::size_t kMaxTextCharacters = 1000;
 
+// TextLine's checks of its text, for text given before the work: throws "what: not UTF-8
+// text" or "what: more than 1000 characters, the limit of a caption or label".
+void requireTextLine(const std::string& utf8, const std::string& what);
+
 // Draws `text` with its top left corner at (x, y): the outline in `outline_colour`, the
 // glyphs over it in `colour`.
 void drawText(Image& image, const TextLine& text, int x, int y, const Rgb& colour,

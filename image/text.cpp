@@ -97,10 +97,15 @@ std::vector<std::uint8_t> dilated(const std::vector<std::uint8_t>& coverage, int
 
 }  // namespace
 
+void requireTextLine(const std::string& utf8, const std::string& what) {
+  common::requireUtf8(utf8, what);
+  if (utf8.size() > kMaxTextCharacters && codePoints(utf8).size() > kMaxTextCharacters)
+    throw std::runtime_error(what + ": more than " + std::to_string(kMaxTextCharacters) +
+                             " characters, the limit of a caption or label");
+}
+
 TextLine::TextLine(const std::string& utf8, int pixel_height, int outline) {
-  common::requireUtf8(utf8, "text");
-  if (codePoints(utf8).size() > kMaxTextCharacters)
-    throw std::runtime_error("text of more than " + std::to_string(kMaxTextCharacters) + " characters");
+  requireTextLine(utf8, "text");
   outline = std::clamp(outline, 0, 32);
   Font& f = font();
   std::lock_guard<std::mutex> lock(f.mutex);

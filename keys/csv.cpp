@@ -77,6 +77,7 @@ KeySet keysFromCsv(const std::string& text, const std::string& origin, const Csv
   auto at = [&](int n) { return origin + ": line " + std::to_string(n) + ": "; };
   if (std::find(header.begin(), header.end(), "frame") == header.end())
     throw std::runtime_error(origin + ": not a keys file: expected JSON, or CSV with a 'frame' column");
+  common::requireUtf8(text, origin);  // names and the source go into JSON
 
   KeySet set;
   set.source = meta.count("source") ? meta["source"] : "";
@@ -86,8 +87,12 @@ KeySet keysFromCsv(const std::string& text, const std::string& origin, const Csv
   };
   set.fps = options.fps > 0 ? options.fps : metaNumber("fps", 0.0);
   if (set.fps <= 0) throw std::runtime_error(origin + ": no frame rate (add a line \"# fps: 25\")");
-  set.image_width = options.image_width > 0 ? options.image_width : int(metaNumber("image_width", 0));
-  set.image_height = options.image_height > 0 ? options.image_height : int(metaNumber("image_height", 0));
+  auto metaSide = [&](const char* name, int given) {
+    if (given > 0 || !meta.count(name)) return given;
+    return int(common::parseWhole(meta[name], origin + ": # " + name, 1, (long long)kMaxCoordinate));
+  };
+  set.image_width = metaSide("image_width", options.image_width);
+  set.image_height = metaSide("image_height", options.image_height);
   std::string units = !options.units.empty() ? options.units : meta.count("units") ? meta["units"] : "";
   Side side = Side::kRight;
   if (meta.count("bs_side")) {

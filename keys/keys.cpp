@@ -1,6 +1,7 @@
 // The keys file format: names, validation, JSON reading and writing, file dispatch.
 #include "keys/keys.h"
 
+#include "common/frames.h"
 #include "common/text.h"
 
 #include <nlohmann/json.hpp>
@@ -80,10 +81,19 @@ std::string number(double v) {
 
 bool finite(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
+// A finite point within kMaxCoordinate of the origin on each axis, else what is wrong with it.
+std::string pointProblem(const Eigen::Vector2d& p) {
+  if (!finite(p)) return "has a non-finite coordinate";
+  if (std::abs(p.x()) > kMaxCoordinate || std::abs(p.y()) > kMaxCoordinate)
+    return "has a coordinate past +-1000000, the limit of a key coordinate";
+  return "";
+}
+
 void validateKey(const MouthKey& key, const KeySet& set, const std::string& where) {
   static const std::set<std::string> known(mouthPointNames().begin(), mouthPointNames().end());
   auto fail = [&](const std::string& problem) { throw std::runtime_error(where + problem); };
   if (key.frame < 0) fail("negative frame number");
+  if (key.frame >= common::kMaxFrames) fail("frame past " + std::to_string(common::kMaxFrames - 1) + ", the limit of keys");
   double expected = key.frame / set.fps;
   if (!std::isfinite(key.time_s) || std::abs(key.time_s - expected) > 0.5 / set.fps)
     fail("time_s " + number(key.time_s) + " does not match frame " + std::to_string(key.frame) +
@@ -92,7 +102,7 @@ void validateKey(const MouthKey& key, const KeySet& set, const std::string& wher
     if (!known.count(name)) fail("unknown point name '" + name + "'");
     auto alias = pointAliases().find(name);
     if (alias != pointAliases().end() && key.points.count(alias->second)) continue;  // checked by its canonical name
-    if (!finite(p)) fail("point " + name + " has a non-finite coordinate");
+    if (const std::string problem = pointProblem(p); !problem.empty()) fail("point " + name + " " + problem);
   }
   for (const auto& [alias, canonical] : pointAliases()) {
     auto a = key.points.find(alias), c = key.points.find(canonical);
@@ -102,11 +112,12 @@ void validateKey(const MouthKey& key, const KeySet& set, const std::string& wher
   }
   for (const auto& [name, p] : key.reference) {
     if (name.rfind("ref_", 0) != 0) fail("reference point '" + name + "' must be named ref_*");
-    if (!finite(p)) fail("reference point " + name + " has a non-finite coordinate");
+    if (const std::string problem = pointProblem(p); !problem.empty())
+      fail("reference point " + name + " " + problem);
   }
   for (auto [label, value] : {std::pair{"width", key.width}, std::pair{"height", key.height}})
-    if (value && (!std::isfinite(*value) || *value < 0))
-      fail(std::string(label) + " " + number(*value) + " is not a finite size >= 0");
+    if (value && !(*value >= 0 && *value <= kMaxCoordinate))
+      fail(std::string(label) + " " + number(*value) + " is not a size in 0..1000000");
   if (key.points.empty() && key.reference.empty() && !key.width && !key.height)
     fail("has no points and no measures");
 }
@@ -226,8 +237,9 @@ NamedPoints pointsFromJson(const json& v, const std::string& where, const char* 
 MouthKey keyFromJson(const json& k, size_t index, double fps, const std::string& origin) {
   std::string where = origin + ": key " + std::to_string(index) + ": ";
   if (!k.is_object()) throw std::runtime_error(where + "not an object");
-  if (!k.contains("frame") || !k["frame"].is_number_integer())
-    throw std::runtime_error(where + "needs an integer \"frame\"");
+  if (!k.contains("frame") || !k["frame"].is_number_integer() || k["frame"].get<long long>() < 0 ||
+      k["frame"].get<long long>() >= common::kMaxFrames)
+    throw std::runtime_error(where + "needs a whole \"frame\" in 0.." + std::to_string(common::kMaxFrames - 1));
   MouthKey key;
   key.frame = k["frame"].get<int>();
   where = origin + ": key " + std::to_string(index) + " (frame " + std::to_string(key.frame) + "): ";
@@ -268,7 +280,8 @@ KeySet keysFromJson(const json& j, const std::string& origin) {
   set.fps = j["fps"].get<double>();
   for (auto [field, target] : {std::pair{"image_width", &set.image_width}, std::pair{"image_height", &set.image_height}})
     if (j.contains(field)) {
-      if (!j[field].is_number_integer()) fail(std::string(field) + " is not an integer");
+      if (!j[field].is_number_integer() || std::abs(j[field].get<double>()) > kMaxCoordinate)
+        fail(std::string(field) + " is not a whole number in 1..1000000");
       *target = j[field].get<int>();
       if (*target == 0) fail("image size must be positive, got " + std::string(field) + " 0");
     }

@@ -50,8 +50,12 @@ bool naturalLess(const std::string& a, const std::string& b);
 // Fills in whichever of an alias and its canonical point is missing.
 void deriveAliases(MouthKey& key);
 
+// The largest coordinate, measure or image side a keys file may hold: 1,000,000 (px or mm);
+// frames run from 0 to common::kMaxFrames - 1.
+inline constexpr double kMaxCoordinate = 1e6;
+
 // Throws std::runtime_error "origin: key N (frame F): problem" for: non-finite
-// coordinates or measures, frames out of order or duplicated, a time that is not
+// coordinates or measures, coordinates, measures or frames past the limits above, frames out of order or duplicated, a time that is not
 // frame / fps, unknown point names, reference names without the ref_ prefix, an alias
 // that disagrees with its canonical point, a key with neither points nor measures;
 // "origin: problem" for a non-positive frame rate or image size, or unknown units.

@@ -4,6 +4,7 @@
 
 #include "common/frames.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -52,7 +53,7 @@ Sync phoneticSync(const audio::Audio& sound, const std::vector<sm::PhoneInterval
 }
 
 int avShift(const SyncOptions& options, const std::vector<sm::FittedKey>& keys, const audio::Analysis& analysis,
-            double fps, int frames) {
+            double fps, int frames, const std::string& origin) {
   const sm::MouthSeries mouth = sm::measureTracks(sm::sampleTracks(sm::fittedTracks(keys), fps, frames, ""),
                                                   face::MouthModel(face::defaultRig()));
   const sm::AvOffset offset = sm::estimateAvOffset(mouth.opening_mm, analysis.opening, int(std::lround(0.2 * fps)));
@@ -63,7 +64,14 @@ int avShift(const SyncOptions& options, const std::vector<sm::FittedKey>& keys, 
   const int shift = options.av_offset == SyncOptions::AvOffset::Correct ? -offset.lag_frames
                     : options.av_offset == SyncOptions::AvOffset::Shift  ? options.av_shift_frames
                                                                           : 0;
-  if (shift != 0) note(options, "keys moved by " + std::to_string(shift) + " frame(s)");
+  if (shift == 0) return 0;
+  note(options, "keys moved by " + std::to_string(shift) + " frame(s)");
+  const bool inside = std::any_of(keys.begin(), keys.end(), [&](const sm::FittedKey& k) {
+    return k.frame + shift >= 0 && k.frame + shift < frames;
+  });
+  if (!inside)
+    throw std::runtime_error(origin + ": keys moved by " + std::to_string(shift) +
+                             " frames all fall outside the clip's frames 0.." + std::to_string(frames - 1));
   return shift;
 }
 
@@ -124,7 +132,7 @@ Sync syncFromFit(const audio::Audio& sound, const std::vector<sm::FittedKey>& ke
   const audio::Analysis analysis = audio::analyse(sound, fps);
   progress(options, 0.5);
   Sync sync;
-  sync.keys = sm::fittedTracks(keys, avShift(options, keys, analysis, fps, frames));
+  sync.keys = sm::fittedTracks(keys, avShift(options, keys, analysis, fps, frames, origin));
   sync.tracks = sm::sampleTracks(sync.keys, fps, frames, "fitted");
   sync.sheet = sm::blankExposureSheet(fps, frames);
   for (const auto& [name, track] : sync.keys)

@@ -6,6 +6,7 @@
 
 #include "speechmap/phonemes.h"
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,9 +34,16 @@ struct Alignment {
   std::vector<std::string> guessed_words; // distinct words whose pronunciation was guessed
 };
 
+// The limits of a transcript: words of at most 100 letters or digits, at most 10,000 of
+// them (about an hour of speech).
+inline constexpr std::size_t kMaxWordLetters = 100;
+inline constexpr std::size_t kMaxTranscriptWords = 10000;
+
 // The words of a transcript as the dictionary spells them: lower case, punctuation
 // dropped (inner apostrophes kept), hyphenated words split, whole numbers spelt out.
-std::vector<std::string> transcriptWords(const std::string& transcript);
+// Throws "name: word 'abc...' has more than 100 letters, the limit of a word", "name: more
+// than 10000 words, the limit of a transcript" or "name: not UTF-8 text".
+std::vector<std::string> transcriptWords(const std::string& transcript, const std::string& name = "transcript");
 
 // A pronunciation for a word the dictionary lacks, from simple English letter-to-sound
 // rules (ARPAbet phones separated by spaces). Crude, but always a pronunciation.

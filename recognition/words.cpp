@@ -2,6 +2,8 @@
 // for words it lacks (recognition/align.h).
 #include "recognition/align.h"
 
+#include "common/text.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -21,6 +23,13 @@ const char* const kOnes[] = {"zero", "one", "two", "three", "four", "five", "six
                              "fifteen", "sixteen", "seventeen", "eighteen", "nineteen"};
 const char* const kTens[] = {"", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy",
                              "eighty", "ninety"};
+
+std::string tooLong(const std::string& token, const std::string& name) {
+  std::size_t cut = 20;  // on a character boundary
+  while (cut < token.size() && (static_cast<unsigned char>(token[cut]) & 0xC0) == 0x80) --cut;
+  return name + ": word '" + token.substr(0, cut) + "...' has more than " + std::to_string(kMaxWordLetters) +
+         " letters, the limit of a word";
+}
 
 void spellNumber(long n, std::vector<std::string>& out) {
   if (n < 20) {
@@ -43,7 +52,7 @@ void spellNumber(long n, std::vector<std::string>& out) {
   }
 }
 
-void addToken(const std::string& token, std::vector<std::string>& out) {
+void addToken(const std::string& token, const std::string& name, std::vector<std::string>& out) {
   std::string word;
   for (std::size_t i = 0; i < token.size(); ++i) {
     const unsigned char c = token[i];
@@ -52,6 +61,7 @@ void addToken(const std::string& token, std::vector<std::string>& out) {
     if (std::isalnum(c) || innerApostrophe) word += char(std::tolower(c));
   }
   if (word.empty()) return;
+  if (word.size() > kMaxWordLetters) throw std::runtime_error(tooLong(token, name));
   const bool number = std::all_of(word.begin(), word.end(), [](unsigned char c) { return std::isdigit(c); });
   if (number && word.size() <= 12) spellNumber(std::stol(word), out);
   else if (number) for (char d : word) out.push_back(kOnes[d - '0']);
@@ -106,13 +116,17 @@ std::string letterPhones(const std::string& w, std::size_t& i) {
 
 }  // namespace
 
-std::vector<std::string> transcriptWords(const std::string& transcript) {
+std::vector<std::string> transcriptWords(const std::string& transcript, const std::string& name) {
+  common::requireUtf8(transcript, name);
   std::vector<std::string> words;
   std::string token;
   for (char c : transcript + " ") {
     if (std::isspace(static_cast<unsigned char>(c)) || c == '-') {
-      addToken(token, words);
+      addToken(token, name, words);
       token.clear();
+      if (words.size() > kMaxTranscriptWords)
+        throw std::runtime_error(name + ": more than " + std::to_string(kMaxTranscriptWords) +
+                                 " words, the limit of a transcript");
     } else {
       token += c;
     }

@@ -1,5 +1,6 @@
 #include "speechmap/fitted.h"
 
+#include "common/frames.h"
 #include "common/statistics.h"
 #include "common/text.h"
 
@@ -20,8 +21,8 @@ FittedKey readKey(const json& k, const std::string& where) {
   if (!k.is_object()) fail("expected an object");
   FittedKey key;
   if (!k.contains("frame") || !k["frame"].is_number_integer() || k["frame"].get<long long>() < 0 ||
-      k["frame"].get<long long>() > 100000000)
-    fail("'frame' must be a whole number >= 0");
+      k["frame"].get<long long>() >= common::kMaxFrames)
+    fail("'frame' must be a whole number in 0.." + std::to_string(common::kMaxFrames - 1));
   key.frame = k["frame"].get<int>();
   if (k.contains("time_s")) {
     if (!k["time_s"].is_number() || !std::isfinite(k["time_s"].get<double>()) || k["time_s"].get<double>() < 0)

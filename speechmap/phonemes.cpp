@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -172,6 +173,16 @@ class TokenReader {
     if (t.quoted || !isNumber(t.text)) fail(t, std::string("expected ") + what + " (a number)");
     return std::strtod(t.text.c_str(), nullptr);
   }
+  // A count of items that follow, each at least one token: a whole number no larger than
+  // the tokens left.
+  int count(const char* what) {
+    const Token& t = take(what);
+    const double n = isNumber(t.text) && !t.quoted ? std::strtod(t.text.c_str(), nullptr) : -1;
+    if (!(n >= 0 && n <= double(tokens_.size() - next_)) || n != std::floor(n))
+      fail(t, std::string("expected ") + what + " (a whole number of at most " + std::to_string(tokens_.size() - next_) +
+                  ", the items that follow)");
+    return int(n);
+  }
   int lastLine() const { return next_ ? tokens_[next_ - 1].line : 0; }
   [[noreturn]] void fail(const Token& t, const std::string& problem) const {
     throw std::runtime_error(name_ + ":" + std::to_string(t.line) + ": " + problem);
@@ -189,8 +200,8 @@ Tier readTier(TokenReader& in) {
   tier.name = in.text("tier name");
   in.number("tier xmin");
   in.number("tier xmax");
-  double count = in.number("interval count");
-  for (int i = 0; i < int(count); ++i) {
+  const int count = in.count("interval count");
+  for (int i = 0; i < count; ++i) {
     PhoneInterval p;
     p.start_s = in.number("time");
     tier.lines.push_back(in.lastLine());
@@ -239,6 +250,7 @@ bool isSilenceLabel(const std::string& label) {
 }
 
 std::vector<PhoneInterval> parsePhoneTsv(const std::string& text, const std::string& name) {
+  common::requireUtf8(text, name);
   std::vector<PhoneInterval> phones;
   IntervalChecker checker;
   std::istringstream in(text);
@@ -268,9 +280,11 @@ std::vector<PhoneInterval> parsePhoneTsv(const std::string& text, const std::str
 
 std::vector<PhoneInterval> parseTextGrid(const std::string& text, const std::string& name,
                                          const std::string& tier) {
+  const std::string utf8 = toUtf8(text);
+  common::requireUtf8(utf8, name);
   std::vector<Token> tokens;
   try {
-    tokens = textGridTokens(toUtf8(text));
+    tokens = textGridTokens(utf8);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(name + ":" + e.what());
   }
@@ -281,7 +295,7 @@ std::vector<PhoneInterval> parseTextGrid(const std::string& text, const std::str
     throw std::runtime_error(name + ": not a TextGrid");
   in.number("xmin");
   in.number("xmax");
-  int tierCount = int(in.number("tier count"));
+  const int tierCount = in.count("tier count");
   std::vector<Tier> tiers;
   for (int i = 0; i < tierCount; ++i) tiers.push_back(readTier(in));
 

@@ -97,6 +97,25 @@ TEST(Text, LongerTextIsWiderAndBadTextIsRefused) {
   EXPECT_THROW(TextLine(std::string(kMaxTextCharacters + 1, 'a'), 12), std::runtime_error);
 }
 
+// The limit is in characters, not bytes, and named with the text it applies to.
+TEST(Text, TextIsCheckedBeforeTheWorkNamingTheLimit) {
+  std::string euros;
+  for (std::size_t i = 0; i < kMaxTextCharacters; ++i) euros += "\xE2\x82\xAC";
+  EXPECT_NO_THROW(requireTextLine(euros, "--caption"));
+  try {
+    requireTextLine(euros + "!", "--caption");
+    FAIL() << "1001 characters taken";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "--caption: more than 1000 characters, the limit of a caption or label");
+  }
+  try {
+    requireTextLine("a\xFF", "caption");
+    FAIL() << "not UTF-8, taken";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "caption: not UTF-8 text");
+  }
+}
+
 TEST(Video, FramesComeAsFfmpegDecodesThemCroppedAndScaled) {
   const fs::path clip = temp("pattern.mkv");
   // 10 frames of a test pattern at 25 fps, 64x48, lossless so the pixels are known.

@@ -52,7 +52,25 @@ TEST(BadKeys, NonFiniteCoordinates) {
   e = errorOf("# fps: 25\n# image_width: 360\n# image_height: 288\nframe,outer_0_x,outer_0_y\n0,1,2\n4,nan,2\n", ".csv");
   EXPECT_NE(e.find("key 1 (frame 4): point outer_0 has a non-finite coordinate"), std::string::npos) << e;
   e = errorOf("# fps: 25\n# units: mm\nframe,width,height\n0,40,inf\n", ".csv");
-  EXPECT_NE(e.find("key 0 (frame 0): height inf is not a finite size"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 0 (frame 0): height inf is not a size in 0..1000000"), std::string::npos) << e;
+}
+
+// Finite but absurd: the fit would be fed them and report a null residual.
+TEST(BadKeys, CoordinatesAndFramesPastTheLimits) {
+  std::string e = errorOf(json(R"({"frame": 0, "points": {"outer_0": [1e308, 2]}})"));
+  EXPECT_NE(e.find("key 0 (frame 0): point outer_0 has a coordinate past +-1000000, the limit of a key coordinate"),
+            std::string::npos)
+      << e;
+  e = errorOf(json(R"({"frame": 0, "reference": {"ref_nose": [3, -2e6]}})"));
+  EXPECT_NE(e.find("reference point ref_nose has a coordinate past +-1000000"), std::string::npos) << e;
+  e = errorOf(json(R"({"frame": 5000000000, "points": {"outer_0": [1, 2]}})"));
+  EXPECT_NE(e.find("key 0: needs a whole \"frame\" in 0..999999"), std::string::npos) << e;
+  e = errorOf("# fps: 25\n# image_width: 1e300\n# image_height: 288\nframe,outer_0_x,outer_0_y\n0,1,2\n", ".csv");
+  EXPECT_NE(e.find("# image_width: '1e300' is not a whole number in 1..1000000"), std::string::npos) << e;
+  e = errorOf("# fps: 25\n# units: mm\nframe,width\n2000000,40\n", ".csv");
+  EXPECT_NE(e.find("key 0 (frame 2000000): frame past 999999, the limit of keys"), std::string::npos) << e;
+  e = errorOf("# fps: 25\n# source: a\xff\n# units: mm\nframe,width\n0,40\n", ".csv");
+  EXPECT_NE(e.find(": not UTF-8 text"), std::string::npos) << e;
 }
 
 TEST(BadKeys, NonFiniteInMemoryIsRefusedOnWriting) {
@@ -82,7 +100,7 @@ TEST(BadKeys, ImageSizeOfZero) {
   e = errorOf(json(kGood, R"("fps": 25)"));  // pixels need an image size
   EXPECT_NE(e.find("image size must be positive, got 0x0"), std::string::npos) << e;
   e = errorOf("# fps: 25\n# image_width: 0\n# image_height: 0\nframe,outer_0_x,outer_0_y\n0,1,2\n", ".csv");
-  EXPECT_NE(e.find("image size must be positive"), std::string::npos) << e;
+  EXPECT_NE(e.find("# image_width: '0' is not a whole number in 1..1000000"), std::string::npos) << e;
 }
 
 TEST(BadKeys, WrongFormat) {
@@ -92,7 +110,7 @@ TEST(BadKeys, WrongFormat) {
   EXPECT_NE(errorOf("\x89PNG\r\n\x1a\n binary").find("not a keys file"), std::string::npos);
   EXPECT_NE(errorOf(json(R"({"frame": 0, "point": {}})")).find("key 0 (frame 0): unknown field \"point\""),
             std::string::npos);
-  EXPECT_NE(errorOf(json(R"({"frame": 1.5})")).find("key 0: needs an integer \"frame\""), std::string::npos);
+  EXPECT_NE(errorOf(json(R"({"frame": 1.5})")).find("key 0: needs a whole \"frame\" in 0..999999"), std::string::npos);
   EXPECT_NE(errorOf(json(R"({"frame": 0, "points": {"outer_12": [1, 2]}})")).find("unknown point name 'outer_12'"),
             std::string::npos);
   EXPECT_NE(errorOf(json(R"({"frame": 0, "points": {"outer_1": [1]}})")).find("point outer_1 is not [x, y]"),

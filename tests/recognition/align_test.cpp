@@ -101,6 +101,27 @@ TEST(Transcript, WordsAreNormalised) {
   EXPECT_TRUE(recognition::transcriptWords(" ... ").empty());
 }
 
+// A 300,000-letter word cost the aligner 1.3 GB; a 300,000-digit number was 300,000 words.
+TEST(Transcript, WordsAndTranscriptsPastTheLimitsAreRefusedSayingSo) {
+  const auto error = [](const std::string& text) {
+    try {
+      recognition::transcriptWords(text, "said.txt");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(recognition::transcriptWords(std::string(100, 'a')).size(), 1u);
+  EXPECT_EQ(error("hello " + std::string(300000, 'a')),
+            "said.txt: word 'aaaaaaaaaaaaaaaaaaaa...' has more than 100 letters, the limit of a word");
+  EXPECT_EQ(error(std::string(101, '7')),
+            "said.txt: word '77777777777777777777...' has more than 100 letters, the limit of a word");
+  std::string many;
+  for (int i = 0; i <= 10000; ++i) many += "no ";
+  EXPECT_EQ(error(many), "said.txt: more than 10000 words, the limit of a transcript");
+  EXPECT_EQ(error("caf\xC3"), "said.txt: not UTF-8 text");
+}
+
 TEST(Transcript, GuessedPronunciationsUseTheDictionaryPhoneSet) {
   const std::set<std::string> arpabet{"AA", "AE", "AH", "AO", "AW", "AY", "B",  "CH", "D",  "DH",
                                       "EH", "ER", "EY", "F",  "G",  "HH", "IH", "IY", "JH", "K",

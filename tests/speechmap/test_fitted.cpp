@@ -49,7 +49,9 @@ TEST(FittedKeys, BadFilesAreNamed) {
   EXPECT_EQ(errorOf([] { sm::parseFittedKeys(R"({"keys":[{"frame":3,"tensions":{"jaw":2}}]})", "f.json"); }),
             "f.json: keys[0]: tension 'jaw' must be in 0..1");
   EXPECT_EQ(errorOf([] { sm::parseFittedKeys(R"({"keys":[{"frame":-1,"tensions":{}}]})", "f.json"); }),
-            "f.json: keys[0]: 'frame' must be a whole number >= 0");
+            "f.json: keys[0]: 'frame' must be a whole number in 0..999999");
+  EXPECT_EQ(errorOf([] { sm::parseFittedKeys(R"({"keys":[{"frame":2147483647,"tensions":{}}]})", "f.json"); }),
+            "f.json: keys[0]: 'frame' must be a whole number in 0..999999");
 }
 
 TEST(AvOffset, RecoversAKnownShift) {

@@ -187,6 +187,28 @@ TEST(TextGrid, OverlapNamesTheLine) {
             "x: file ends early (expected xmax)");
 }
 
+// A count of -1 or 1e999 once read as an empty tier, and the file as good.
+TEST(TextGrid, CountsMustBeWholeAndNoMoreThanWhatFollows) {
+  const std::string head = "File type = \"ooTextFile\"\nObject class = \"TextGrid\"\n0\n1\n<exists>\n";
+  const std::string tier = "\"IntervalTier\"\n\"phones\"\n0\n1\n";
+  for (const char* count : {"-1", "1e999", "1.5", "4"})
+    EXPECT_EQ(errorOf([&] { sm::parseTextGrid(head + "1\n" + tier + count + "\n0\n1\n\"B\"\n", "c.TextGrid"); }),
+              "c.TextGrid:11: expected interval count (a whole number of at most 3, the items that follow)")
+        << count;
+  EXPECT_EQ(errorOf([&] { sm::parseTextGrid(head + "1e999\n" + tier, "c.TextGrid"); }),
+            "c.TextGrid:6: expected tier count (a whole number of at most 4, the items that follow)");
+  EXPECT_EQ(sm::parseTextGrid(head + "1\n" + tier + "1\n0\n1\n\"B\"\n", "c.TextGrid").size(), 1u);
+}
+
+TEST(PhoneTimings, TextThatIsNotUtf8IsRefusedOnReading) {
+  EXPECT_EQ(errorOf([] { sm::parsePhoneTsv("0 0.3 B b\xFFn\n", "p.tsv"); }), "p.tsv: not UTF-8 text");
+  std::string grid = kLongGrid;
+  grid.replace(grid.find("\"bin\""), 5, "\"b\xC0n\"");
+  EXPECT_EQ(errorOf([&] { sm::parseTextGrid(grid, "w.TextGrid"); }), "w.TextGrid: not UTF-8 text");
+  EXPECT_EQ(errorOf([] { sm::parseTextGrid(std::string("\xFF\xFE\x00\xDC", 4), "u.TextGrid"); }),
+            "u.TextGrid: not UTF-8 text");  // a lone low surrogate in UTF-16
+}
+
 TEST(Rhubarb, CuesBecomeShapePhonesAndIdleIsRest) {
   auto phones = sm::parseRhubarbJson(R"({"metadata":{"soundFile":"a.wav","duration":0.6},
     "mouthCues":[{"start":0.00,"end":0.10,"value":"X"},{"start":0.10,"end":0.25,"value":"A"},
