@@ -4,6 +4,7 @@
 // over-articulation, as a table, a JSON report, a plot of the openings and a video of the
 // actor beside each sync.
 #include "cli/command.h"
+#include "cli/inputs.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "common/text.h"
@@ -28,10 +29,11 @@ struct CompareArgs {
 };
 
 // The phones for the closure hits: the timing file's, or the transcript aligned to the sound.
-std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::optional<audio::Audio>& sound) {
+std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::string& transcript,
+                                               const std::optional<audio::Audio>& sound) {
   if (!a.phonemes.empty()) return speechmap::readPhoneFile(a.phonemes);
-  if (a.transcript.empty()) return {};
-  return pipeline::alignTranscript(*sound, common::textOrFile(a.transcript)).phones;
+  if (transcript.empty()) return {};
+  return pipeline::alignTranscript(*sound, transcript).phones;
 }
 
 // How the report names a file: relative to the report's own folder, so that the two can
@@ -65,6 +67,9 @@ render::View checkArgs(const CompareArgs& a) {
     throw UsageError(e.what());
   }
   if (view == render::View::Split) throw UsageError("--view: split does not fit a side-by-side panel");
+  for (const std::string& name : a.names) requireUtf8Argument(name, "--names");
+  for (const std::string& file : a.tracks) requireUtf8Argument(file, "the name of " + file);
+  requireUtf8Argument(a.reference, "the name of " + a.reference);  // the report names them
   return view;
 }
 
@@ -91,13 +96,14 @@ int run(const CompareArgs& a) {
   if (!a.plot.empty()) plot.emplace(a.plot);
   if (!a.video.empty()) video.emplace(a.video);
   if (!a.source.empty()) common::requireReadableFile(a.source, "video");
+  const std::string transcript = a.transcript.empty() ? "" : transcriptArgument(a.transcript);
   const face::MouthModel model(face::defaultRig());
   const keys::KeySet referenceKeys = keys::readKeysFile(a.reference);
   const compare::MouthSeries reference = compare::referenceSeries(referenceKeys, model, a.reference);
   std::optional<audio::Audio> sound;
   if (!a.audio.empty()) sound = audio::readSoundTrack(a.audio);
   const compare::Comparison comparison = compare::compareSyncs(
-      reference, compare::bilabialFrames(phonesOf(a, sound), reference.fps), candidates(a), model);
+      reference, compare::bilabialFrames(phonesOf(a, transcript, sound), reference.fps), candidates(a), model);
   std::fputs(compare::scoreTable(comparison).c_str(), stdout);
   if (plot) {
     std::vector<int> accents;

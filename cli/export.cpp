@@ -2,6 +2,7 @@
 // tensions as JSON, TSV or CSV; mouth cues for 2D rigs as Rhubarb Lip Sync TSV or JSON
 // and Moho switch data; the animated face for 3D tools as binary glTF.
 #include "cli/command.h"
+#include "cli/inputs.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "common/text.h"
@@ -25,11 +26,16 @@ int run(const ExportArgs& args) {
   if (args.fps && !(*args.fps > 0 && *args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
   if (args.in_betweens < 1 || args.in_betweens > 8) throw UsageError("--in-betweens must be 1..8");
   if (args.in_betweens > 1 && args.format != "gltf") throw UsageError("--in-betweens applies to --format gltf only");
+  requireUtf8Argument(args.sound_file, "--sound-file");
   common::requireReadableFile(args.tracks, "tracks file");
   Output output(args.output);
 
   speechmap::FrameTracks tracks = speechmap::readFrameTracks(args.tracks);
-  if (args.fps && tracks.frame_count > 0) tracks = speechmap::resample(tracks, *args.fps);
+  try {
+    if (args.fps && tracks.frame_count > 0) tracks = speechmap::resample(tracks, *args.fps);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(args.tracks + ": " + e.what());
+  }
   exporters::ExportOptions options;
   options.source = args.tracks;
   options.sound_file = args.sound_file;

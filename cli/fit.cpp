@@ -5,6 +5,7 @@
 #include "common/text.h"
 #include "face/rig.h"
 #include "fitting/fit.h"
+#include "image/image.h"
 
 #include <cmath>
 #include <cstdio>
@@ -39,12 +40,13 @@ keys::CsvOptions csvOptions(const FitArgs& a) {
   keys::CsvOptions csv;
   if (a.fps) csv.fps = *a.fps;
   if (!a.image_size.empty()) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(a.image_size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w <= 0 || h <= 0)
-      throw UsageError("--image-size must be WIDTHxHEIGHT in pixels, got '" + a.image_size + "'");
-    csv.image_width = w;
-    csv.image_height = h;
+    try {
+      const common::Size size = common::parseSize(a.image_size, "--image-size", image::kMaxSide);
+      csv.image_width = size.width;
+      csv.image_height = size.height;
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
   }
   return csv;
 }

@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
   cli.fallthrough();
   cli.add_flag("-q,--quiet", gCommon.quiet, "No progress output");
   cli.add_flag("-f,--force", gCommon.force, "Overwrite existing output files");
+  // Bad usage is one line, as every other failure is.
+  cli.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "phonoscope: " + std::string(e.what()) + " (see --help)\n";
+  });
 
   auto& all = commands();
   std::sort(all.begin(), all.end(), [](auto& a, auto& b) { return a.name < b.name; });

@@ -4,6 +4,7 @@
 #include "cli/command.h"
 #include "cli/output.h"
 #include "cli/render_options.h"
+#include "common/text.h"
 #include "face/face_model.h"
 #include "face/measurements.h"
 #include "keys/keys.h"
@@ -41,15 +42,11 @@ face::Pose parsePose(const PoseArgs& a) {
     if (eq == std::string::npos || eq == 0)
       throw UsageError("--set " + s + ": expected NAME=VALUE");
     std::string name = s.substr(0, eq), text = s.substr(eq + 1);
-    double value;
     try {
-      size_t used;
-      value = std::stod(text, &used);
-      if (used != text.size()) throw std::invalid_argument(text);
-    } catch (const std::exception&) {
-      throw UsageError("--set " + s + ": '" + text + "' is not a number");
+      pose[name] = common::parseNumber(text, "--set " + s);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
     }
-    pose[name] = value;
   }
   return pose;
 }
@@ -76,6 +73,50 @@ keys::KeySet syntheticKey(const face::Rig& rig, const face::MouthMeasures& m, do
   return set;
 }
 
+// The posed mesh (.obj, .ply) or a rendered still (.png) to `a.output`.
+void writePosed(const PoseArgs& a, const face::FaceModel& model, const face::Pose& pose) {
+  const std::string ext = std::filesystem::path(a.output).extension().string();
+  if (ext != ".obj" && ext != ".ply" && ext != ".png") throw UsageError("-o " + a.output + ": expected .obj, .ply or .png");
+  render::RenderOptions still;
+  if (ext == ".png") {
+    ClipArgs view;
+    view.view = a.view, view.size = a.size;
+    still = renderOptions(view);
+  }
+  face::PoseOptions options;
+  options.lip_samples = a.lip_samples;
+  const face::TriangleMesh mesh = face::poseMesh(model, pose, options);
+  Output out(a.output);
+  if (ext == ".png")
+    render::renderStill(mesh, still, out.path());
+  else
+    face::writeMesh(mesh, out.path());
+  out.commit();
+}
+
+int run(const PoseArgs& a) {
+  if (a.lip_samples < 2 || a.lip_samples > 64) throw UsageError("--lip-samples must be in 2..64");
+  if (!(a.pixels_per_mm >= 0.01 && a.pixels_per_mm <= 1000)) throw UsageError("--pixels-per-mm must be in 0.01..1000");
+  const face::Pose pose = parsePose(a);
+  face::FaceModel model = face::defaultFace();
+  if (!a.rig.empty()) model.rig = face::readRig(a.rig);
+  face::MouthModel mouth(model.rig);
+  face::MouthMeasures measures;
+  try {
+    measures = face::measureMouth(mouth, pose);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--set: ") + e.what());
+  }
+  if (!a.output.empty()) writePosed(a, model, pose);
+  if (!a.keys_out.empty()) {
+    Output keysFile(a.keys_out);
+    keysFile.write(keys::keysJsonText(syntheticKey(model.rig, measures, a.pixels_per_mm)));
+    keysFile.commit();
+  }
+  if (a.json || (a.output.empty() && a.keys_out.empty())) std::cout << measuresJson(measures).dump(1) << "\n";
+  return 0;
+}
+
 Runner setup(CLI::App& app) {
   auto a = std::make_shared<PoseArgs>();
   app.add_option("--set", a->sets, "Tension NAME=VALUE (0..1), repeatable")->type_name("NAME=VALUE");
@@ -86,48 +127,9 @@ Runner setup(CLI::App& app) {
   app.add_option("--view", a->view, "View of a .png still: front, side, three-quarter, split, mouth");
   app.add_option("--size", a->size, "Size of a .png still, WxH");
   app.add_option("--keys-out", a->keys_out, "Write the frontal 2D mouth points as a one-key keys file");
-  app.add_option("--lip-samples", a->lip_samples, "Samples per lip patch side")->check(CLI::Range(2, 64));
-  app.add_option("--pixels-per-mm", a->pixels_per_mm, "Scale of the --keys-out projection")->check(CLI::PositiveNumber);
-  return [a]() {
-    face::Pose pose = parsePose(*a);
-    face::FaceModel model = face::defaultFace();
-    if (!a->rig.empty()) model.rig = face::readRig(a->rig);
-    face::MouthModel mouth(model.rig);
-    face::MouthMeasures measures;
-    try {
-      measures = face::measureMouth(mouth, pose);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(std::string("--set: ") + e.what());
-    }
-    if (!a->output.empty()) {
-      std::string ext = std::filesystem::path(a->output).extension().string();
-      if (ext != ".obj" && ext != ".ply" && ext != ".png")
-        throw UsageError("-o " + a->output + ": expected .obj, .ply or .png");
-      render::RenderOptions still;
-      if (ext == ".png") {
-        ClipArgs view;
-        view.view = a->view, view.size = a->size;
-        still = renderOptions(view);
-      }
-      face::PoseOptions options;
-      options.lip_samples = a->lip_samples;
-      face::TriangleMesh mesh = face::poseMesh(model, pose, options);
-      Output out(a->output);
-      if (ext == ".png")
-        render::renderStill(mesh, still, out.path());
-      else
-        face::writeMesh(mesh, out.path());
-      out.commit();
-    }
-    if (!a->keys_out.empty()) {
-      Output keysFile(a->keys_out);
-      keysFile.write(keys::keysJsonText(syntheticKey(model.rig, measures, a->pixels_per_mm)));
-      keysFile.commit();
-    }
-    if (a->json || (a->output.empty() && a->keys_out.empty()))
-      std::cout << measuresJson(measures).dump(1) << "\n";
-    return 0;
-  };
+  app.add_option("--lip-samples", a->lip_samples, "Samples per lip patch side (2..64)");
+  app.add_option("--pixels-per-mm", a->pixels_per_mm, "Scale of the --keys-out projection (0.01..1000)");
+  return [a]() { return run(*a); };
 }
 
 }  // namespace

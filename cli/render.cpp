@@ -5,9 +5,12 @@
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/render_options.h"
+#include "common/frames.h"
 #include "common/text.h"
 #include "face/face_model.h"
 #include "pipeline/pipeline.h"
+
+#include <optional>
 
 namespace phonoscope::cli {
 namespace {
@@ -15,12 +18,12 @@ namespace {
 struct RenderArgs {
   std::string tracks, audio, output;
   ClipArgs clip;
-  double fps = 0;  // 0: the tracks' rate
+  std::optional<double> fps;  // none: the tracks' rate
 };
 
 int run(const RenderArgs& args) {
   pipeline::RenderRequest request = renderRequest(args.clip, args.output);
-  if (args.fps < 0 || args.fps > 1000) throw UsageError("--fps must be in (0, 1000]");
+  if (args.fps && !(*args.fps > 0 && *args.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
   common::requireReadableFile(args.tracks, "tracks file");
   if (!args.audio.empty()) common::requireReadableFile(args.audio, "audio file");
   Output output(args.output);
@@ -28,8 +31,13 @@ int run(const RenderArgs& args) {
   const speechmap::FrameTracks tracks = speechmap::readFrameTracks(args.tracks);
   if (tracks.frame_count == 0) throw std::runtime_error(args.tracks + ": no frames");
   pipeline::requireRigParameters(tracks, face::defaultRig(), args.tracks);
-  request.clip.fps = args.fps;
+  request.clip.fps = args.fps.value_or(tracks.fps);
   request.clip.audio = args.audio;
+  try {  // without sound, the clip is as long as the tracks: checked against the limit now
+    if (args.audio.empty()) request.clip.frame_count = common::frameCount(tracks.duration_s(), request.clip.fps);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(args.tracks + ": " + e.what());
+  }
   Progress progress("render");
   request.clip.progress = [&](double f) { progress.update(f); };
   pipeline::renderTracks(tracks, request, output.path());

@@ -1,6 +1,7 @@
 #include "cli/render_options.h"
 
 #include "cli/command.h"
+#include "image/image.h"
 
 #include <filesystem>
 
@@ -27,7 +28,7 @@ render::RenderOptions renderOptions(const ClipArgs& args) {
   render::RenderOptions o;
   try {
     o.view = render::parseView(args.view);
-    const glm::ivec2 size = render::parseSize(args.size);
+    const glm::ivec2 size = render::parseSize(args.size, "--size");
     o.width = size.x, o.height = size.y;
     o.shading = render::parseShading(args.shading);
     if (!args.background.empty()) o.background = render::parseColour(args.background);
@@ -53,6 +54,11 @@ pipeline::RenderRequest renderRequest(const ClipArgs& args, const std::string& o
   if (args.lip_samples < 2 || args.lip_samples > 64) throw UsageError("--lip-samples must be in 2..64");
   if (r.clip.format == render::ClipFormat::Video && (r.clip.render.width % 2 || r.clip.render.height % 2))
     throw UsageError("--size " + args.size + ": video needs an even width and height");
+  try {
+    image::requireTextLine(args.caption, "--caption");
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
   r.clip.silent = args.silent;
   r.clip.caption = args.caption;
   r.clip.speed = args.speed;

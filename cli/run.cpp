@@ -3,6 +3,7 @@
 // muscles, sync, render; or from the sound track and a transcript: align, phonetic keys,
 // render. Each stage's time and real-time factor is reported.
 #include "cli/command.h"
+#include "cli/inputs.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/render_options.h"
@@ -40,13 +41,13 @@ int run(const RunArgs& a) {
   request.render = renderRequest(a.clip, a.output);
   common::requireReadableFile(a.audio, "audio");
   if (!a.video.empty()) common::requireReadableFile(a.video, "video");
+  if (!a.transcript.empty()) request.transcript = transcriptArgument(a.transcript);
   Output output(a.output);
   std::optional<Output> tracks;
   if (!a.tracks_out.empty()) tracks.emplace(a.tracks_out);
 
   request.audio = a.audio;
   request.video = a.video;
-  if (!a.transcript.empty()) request.transcript = common::textOrFile(a.transcript);
   request.sync.fps = a.fps;
   request.sync.notes = [](const std::string& text) { note("run", text); };
   request.render.clip.fps = a.fps;

@@ -2,8 +2,10 @@
 // from phoneme timings (a transcript aligned with PocketSphinx, or a timing file), from
 // muscle-fitted keys, or, with neither, from the sound's opening alone (pipeline/).
 #include "cli/command.h"
+#include "cli/inputs.h"
 #include "cli/output.h"
 #include "cli/progress.h"
+#include "common/frames.h"
 #include "common/text.h"
 #include "pipeline/pipeline.h"
 
@@ -25,16 +27,14 @@ struct SyncArgs {
   std::optional<double> raw_rate_hz;
 };
 
-void checkAvOffset(const std::string& text) {
-  if (text == "report" || text == "auto") return;
-  std::size_t used = 0;
+// A shift of the keys by --av-offset N frames (0 for report and auto).
+int avShiftFrames(const std::string& text) {
+  if (text == "report" || text == "auto") return 0;
   try {
-    std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+    return int(common::parseWhole(text, "--av-offset", -common::kMaxFrames, common::kMaxFrames));
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string(e.what()) + " (or report, auto)");
   }
-  if (used == 0 || used != text.size())
-    throw UsageError("--av-offset must be 'report', 'auto' or a whole number of frames");
 }
 
 void checkArgs(const SyncArgs& args) {
@@ -45,7 +45,7 @@ void checkArgs(const SyncArgs& args) {
   if (!(p.articulation >= 0 && p.articulation <= 2)) throw UsageError("--articulation must be in 0..2");
   if (!(std::fabs(p.lead_frames) <= 10)) throw UsageError("--lead must be within -10..10 frames");
   if (p.min_closed_frames < 1 || p.min_closed_frames > 25) throw UsageError("--min-closed must be 1..25 frames");
-  checkAvOffset(args.av_offset);
+  avShiftFrames(args.av_offset);
   const std::vector<std::string> outputs{args.output, args.sheet, args.phases};
   for (std::size_t i = 0; i < outputs.size(); ++i)
     for (std::size_t j = i + 1; j < outputs.size(); ++j)
@@ -60,14 +60,15 @@ pipeline::SyncOptions syncOptions(const SyncArgs& args, const sm::VisemeTable& t
   o.av_offset = args.av_offset == "report" ? pipeline::SyncOptions::AvOffset::Report
                 : args.av_offset == "auto" ? pipeline::SyncOptions::AvOffset::Correct
                                            : pipeline::SyncOptions::AvOffset::Shift;
-  if (o.av_offset == pipeline::SyncOptions::AvOffset::Shift) o.av_shift_frames = std::stoi(args.av_offset);
+  o.av_shift_frames = avShiftFrames(args.av_offset);
   o.exposure_sheet = !args.sheet.empty();
   o.notes = [](const std::string& text) { note("sync", text); };
   return o;
 }
 
-pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, const pipeline::SyncOptions& options) {
-  if (!args.transcript.empty()) return pipeline::syncFromTranscript(sound, common::textOrFile(args.transcript), options);
+pipeline::Sync makeSync(const SyncArgs& args, const std::string& transcript, const audio::Audio& sound,
+                        const pipeline::SyncOptions& options) {
+  if (!transcript.empty()) return pipeline::syncFromTranscript(sound, transcript, options);
   if (!args.phonemes.empty())
     return pipeline::syncFromPhones(sound, sm::readPhoneFile(args.phonemes, args.tier), options, args.phonemes);
   if (!args.keys.empty()) return pipeline::syncFromKeys(sound, keys::readKeysFile(args.keys), options, args.keys);
@@ -78,6 +79,7 @@ pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, const p
 int run(const SyncArgs& args) {
   checkArgs(args);
   common::requireReadableFile(args.audio, "audio");
+  const std::string transcript = args.transcript.empty() ? "" : transcriptArgument(args.transcript);
   if (!args.phonemes.empty()) common::requireReadableFile(args.phonemes, "phoneme file");
   if (!args.fit.empty()) common::requireReadableFile(args.fit, "fit");
   if (!args.keys.empty()) common::requireReadableFile(args.keys, "keys");
@@ -93,7 +95,7 @@ int run(const SyncArgs& args) {
   const audio::Audio sound = args.raw_rate_hz ? audio::readAudio(args.audio, read) : audio::readSoundTrack(args.audio);
   pipeline::SyncOptions options = syncOptions(args, table);
   options.progress = [&progress](double f) { progress.update(0.1 + 0.85 * f); };
-  const pipeline::Sync sync = makeSync(args, sound, options);
+  const pipeline::Sync sync = makeSync(args, transcript, sound, options);
 
   output.write(sm::formatFrameTracks(sync.tracks));
   if (sheet) sheet->write(sm::exposureSheetTsv(sync.sheet));

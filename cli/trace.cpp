@@ -1,8 +1,10 @@
 // phonoscope trace: traces mouth keys from video of the actor (pipeline::traceKeys) and
 // writes a keys file (JSON, or CSV by the .csv extension), optionally a review sheet.
 #include "cli/command.h"
+#include "cli/inputs.h"
 #include "cli/output.h"
 #include "cli/progress.h"
+#include "common/frames.h"
 #include "common/text.h"
 #include "pipeline/pipeline.h"
 
@@ -19,7 +21,7 @@ struct TraceArgs {
   std::string video, output, review, review_keys;
   std::string landmark_model = trace::kDefaultLandmarkModel;
   bool all_frames = false, at_accents = false, no_stabilise = false;
-  int every = 0;
+  std::optional<int> every;
 };
 
 std::string defaultOutput(const std::string& video) {
@@ -41,8 +43,10 @@ void report(const TraceArgs& a, const pipeline::TracedKeys& traced, const std::s
 }
 
 int runTrace(const TraceArgs& a) {
-  if (a.every < 0) throw UsageError("--every needs a positive frame count");
+  if (a.every && (*a.every < 1 || *a.every > common::kMaxFrames))
+    throw UsageError("--every " + std::to_string(*a.every) + ": give a whole number of frames in 1..1000000");
   common::requireReadableFile(a.video, "video");
+  requireUtf8Argument(a.video, "the name of the video");  // the keys name their source
   // Refuse existing outputs before the long job; nothing is written until all succeeded.
   std::optional<Output> review;
   if (!a.review.empty()) review.emplace(a.review);
@@ -59,9 +63,9 @@ int runTrace(const TraceArgs& a) {
   request.video = a.video;
   request.landmark_model = a.landmark_model;
   request.choice = a.all_frames ? pipeline::KeyChoice::AllFrames
-                   : a.every > 0 ? pipeline::KeyChoice::Every
+                   : a.every ? pipeline::KeyChoice::Every
                                  : pipeline::KeyChoice::AtAccents;
-  request.every = a.every;
+  request.every = a.every.value_or(0);
   request.options.stabilise = !a.no_stabilise;
   pipeline::TracedKeys traced;
   {
@@ -88,7 +92,7 @@ Runner setupTrace(CLI::App& cmd) {
                  "Keys file (.json, or .csv for the plain CSV; '-' for standard output) "
                  "[default: VIDEO's name .keys.json in the current folder]");
   auto* all = cmd.add_flag("--all-frames", a->all_frames, "A key on every frame with a face");
-  auto* every = cmd.add_option("--every", a->every, "A key every N frames")->check(CLI::PositiveNumber);
+  auto* every = cmd.add_option("--every", a->every, "A key every N frames (1..1000000)");
   auto* accents = cmd.add_flag("--at-accents", a->at_accents,
                                "Keys at the sound track's accents and the mouth-opening extremes between "
                                "them (the default)");
