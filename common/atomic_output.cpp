@@ -179,6 +179,18 @@ void AtomicOutput::commitFolder() {
   fs::remove(private_);
 }
 
+void removeTemporariesOf(const fs::path& folder, pid_t pid) {
+  const std::string mark = ".tmp" + std::to_string(pid) + ".";
+  const std::size_t random = 6;  // mkdtemp's XXXXXX
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name[0] == '.' && name.size() > mark.size() + random &&
+        name.compare(name.size() - random - mark.size(), mark.size(), mark) == 0)
+      fs::remove_all(entry.path(), error);
+  }
+}
+
 void writeOutputFile(const std::string& target, const std::string& bytes, bool force) {
   if (target == "-") {
     std::cout.write(bytes.data(), std::streamsize(bytes.size()));

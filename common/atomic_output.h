@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <string>
+#include <sys/types.h>
 
 namespace phonoscope::common {
 
@@ -52,6 +53,10 @@ class AtomicOutput {
 
 // The manifest a folder output keeps of the names Phonoscope wrote into it.
 inline constexpr const char* kOutputManifest = ".phonoscope-output";
+
+// Removes the temporaries in `folder` of process `pid` (a child that was killed), whatever
+// their output.
+void removeTemporariesOf(const std::filesystem::path& folder, pid_t pid);
 
 // Writes `bytes` to `target` atomically ("-" writes them to standard output).
 void writeOutputFile(const std::string& target, const std::string& bytes, bool force);

@@ -1,9 +1,13 @@
 #include "common/cleanup.h"
 
+#include "common/atomic_output.h"
+
+#include <cerrno>
 #include <csignal>
 #include <mutex>
 #include <set>
 #include <thread>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace phonoscope::common {
@@ -13,6 +17,7 @@ struct Registry {
   std::mutex mutex;
   std::set<std::filesystem::path> temporaries;
   std::set<pid_t> children;
+  std::set<std::filesystem::path> child_folders;
 };
 
 Registry& registry() {
@@ -32,6 +37,12 @@ sigset_t stopSignals() {
   {
     std::lock_guard<std::mutex> lock(r.mutex);
     for (pid_t child : r.children) ::kill(child, SIGKILL);
+    if (!r.child_folders.empty())
+      for (pid_t child : r.children) {
+        while (::waitpid(child, nullptr, 0) < 0 && errno == EINTR) {
+        }
+        for (const auto& folder : r.child_folders) removeTemporariesOf(folder, child);
+      }
     std::error_code ignored;
     for (const auto& path : r.temporaries) std::filesystem::remove_all(path, ignored);
   }
@@ -59,6 +70,11 @@ void registerTemporary(const std::filesystem::path& path) {
 void unregisterTemporary(const std::filesystem::path& path) {
   std::lock_guard<std::mutex> lock(registry().mutex);
   registry().temporaries.erase(path);
+}
+
+void registerChildFolder(const std::filesystem::path& folder) {
+  std::lock_guard<std::mutex> lock(registry().mutex);
+  registry().child_folders.insert(folder);
 }
 
 void registerChild(pid_t pid) {

@@ -101,3 +101,15 @@ TEST(AtomicOutput, StaleTemporariesOfDeadProcessesGo) {
   writeOutputFile((f.path / "a.json").string(), "{}", false);
   EXPECT_EQ(f.names(), (std::vector<std::string>{".a.tmp" + std::to_string(::getpid()) + ".Live00", "a.json"}));
 }
+
+// What a killed child left, whatever its output's name; others' temporaries and files stay.
+TEST(AtomicOutput, TheTemporariesOfOneProcessGoTogether) {
+  Folder f;
+  for (const char* name : {".0001.tmp4194001.AbCdEf", ".0001.json.tmp4194001.Gh1234", ".0002.tmp4194002.AbCdEf",
+                           "tmp4194001.AbCdEf", ".0003.tmp41940011.AbCdEf"})
+    fs::create_directories(f.path / name);
+  std::ofstream(f.path / "0004.json") << "{}";
+  removeTemporariesOf(f.path, 4194001);
+  EXPECT_EQ(f.names(), (std::vector<std::string>{".0002.tmp4194002.AbCdEf", ".0003.tmp41940011.AbCdEf", "0004.json",
+                                                 "tmp4194001.AbCdEf"}));
+}
