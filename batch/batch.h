@@ -18,11 +18,13 @@ namespace phonoscope::batch {
 
 // ---- The manifest ------------------------------------------------------------------------
 
-// What a row gets for a column it leaves empty.
+// What a row gets for a column it leaves empty, and where its inputs may be.
 struct ManifestOptions {
   std::string view = "front";    // render view name
   std::string size = "640x480";  // WIDTHxHEIGHT, even numbers (H.264)
   double fps = 25;               // frames per second, (0, 1000]
+  // Folders a row's files may be in besides the manifest's own (--allow-inputs-under).
+  std::vector<std::filesystem::path> input_folders;
 };
 
 // One clip as its row asks for it: checked, with the defaults filled in.
@@ -30,7 +32,7 @@ struct ClipRequest {
   int row = 0;              // 1-based data row of the manifest (the header is not a row)
   std::string id;           // names the outputs OUT/<id>.mp4, OUT/<id>.json; default: the row, 0001
   std::string audio;        // as written in the manifest (relative to the manifest's folder)
-  std::string transcript;   // the words said (read from the file when the column names one)
+  std::string transcript;   // the words said (read from the file when the column names a .txt file)
   std::string video;        // as written; empty for transcript rows
   std::string view, size;   // render view and WIDTHxHEIGHT
   double fps = 25;          // frames per second
@@ -50,6 +52,9 @@ struct ManifestRow {
 // Columns (CSV header) or keys (JSON lines): id, audio, transcript, video, view, size, fps,
 // silent, caption, speed. CSV: RFC 4180 (quoted fields, "" for a quote, CRLF or LF, a
 // UTF-8 BOM); JSON lines: one object per line, values strings, numbers, booleans or null.
+// Every field is UTF-8 text. The files a row names (audio, video, a transcript .txt file)
+// must be, once links are resolved, inside the manifest's folder or one of
+// options.input_folders.
 // JSON lines when the name ends in .jsonl/.ndjson/.json or the text starts with '{'.
 // Throws "path: problem" when the file cannot be read, the CSV header is bad (an unknown or
 // repeated column, no audio column) or a quote is never closed; every other problem makes
@@ -88,7 +93,8 @@ void clearRow(const std::filesystem::path& folder, const std::string& id);
 // Makes one clip in `folder`: aligns the transcript (PocketSphinx), makes the phonetic
 // tracks and renders them (a video row: trace, fit, sync and render), then writes the
 // metadata: request, duration, words and phone timings, tension tracks. The metadata is
-// written last, as the sign that the row is done. Throws "what: problem".
+// committed last, right after the clip, as the sign that the row is done; a failure before
+// it is in place leaves neither at its final name. Throws "what: problem".
 void makeClip(const ClipRequest& clip, const std::filesystem::path& folder);
 
 // ---- The batch -------------------------------------------------------------------------

@@ -75,6 +75,21 @@ sm::FrameTracks videoClip(const ClipRequest& clip, const audio::Audio& sound, co
   return result.sync.tracks;
 }
 
+// The clip and its metadata, both written, committed together: the clip first, then the
+// metadata (the sign that the row is done). A crash between the two leaves a clip without
+// metadata, which rowState takes for a row to do; a metadata that fails to go into place
+// takes the clip away with it.
+void commitTogether(common::AtomicOutput& clip, common::AtomicOutput& metadata) {
+  clip.commit();
+  try {
+    metadata.commit();
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(clip.target(), ignored);
+    throw;
+  }
+}
+
 }  // namespace
 
 fs::path clipPath(const fs::path& folder, const std::string& id) { return folder / (id + ".mp4"); }
@@ -83,18 +98,31 @@ fs::path metadataPath(const fs::path& folder, const std::string& id) { return fo
 RowState rowState(const fs::path& folder, const ClipRequest& clip) {
   const fs::path metadata = metadataPath(folder, clip.id);
   std::error_code error;
-  if (!fs::exists(metadata, error)) return RowState::ToDo;
-  const nlohmann::json stored = nlohmann::json::parse(common::readTextFile(metadata.string(), "metadata"), nullptr, false);
+  if (!fs::exists(fs::symlink_status(metadata, error))) return RowState::ToDo;
+  nlohmann::json stored;
+  try {
+    stored = nlohmann::json::parse(common::readTextFile(metadata.string(), "metadata"), nullptr, false);
+  } catch (const std::runtime_error&) {  // not a file, too large, unreadable: not a batch's
+    return RowState::Conflict;
+  }
   if (!stored.is_object() || !stored.contains("request") || stored["request"] != requestJson(clip))
     return RowState::Conflict;
-  return fs::exists(clipPath(folder, clip.id), error) ? RowState::Done : RowState::ToDo;
+  return fs::is_regular_file(clipPath(folder, clip.id), error) ? RowState::Done : RowState::ToDo;
 }
 
 void clearRow(const fs::path& folder, const std::string& id) {
-  fs::remove(metadataPath(folder, id));  // first: the row stays undone if this stops midway
-  fs::remove(clipPath(folder, id));
+  // The metadata first: the row stays undone if this stops midway.
+  std::vector<fs::path> doomed{metadataPath(folder, id), clipPath(folder, id)};
   for (const auto& entry : fs::directory_iterator(folder))
-    if (isTemporaryOf(entry.path().filename().string(), id)) fs::remove_all(entry.path());
+    if (isTemporaryOf(entry.path().filename().string(), id)) doomed.push_back(entry.path());
+  std::error_code error;
+  for (const fs::path& path : {doomed[0], doomed[1]})
+    if (fs::is_directory(fs::symlink_status(path, error)))
+      throw std::runtime_error(path.string() + ": a folder, not the row's output (nothing removed)");
+  for (const fs::path& path : doomed) {
+    fs::remove_all(path, error);
+    if (error) throw std::runtime_error(path.string() + ": cannot remove (" + error.message() + ")");
+  }
 }
 
 void makeClip(const ClipRequest& clip, const fs::path& folder) {
@@ -104,17 +132,13 @@ void makeClip(const ClipRequest& clip, const fs::path& folder) {
                          {"clip", clipPath(folder, clip.id).filename().string()},
                          {"request", requestJson(clip)},
                          {"duration_s", sound.duration_s()}};
-  // The clip and its metadata are committed together: the clip first, the metadata (the
-  // sign that the row is done) right after it.
   common::AtomicOutput video(clipPath(folder, clip.id), true);
+  common::AtomicOutput out(metadataPath(folder, clip.id), true);
   const sm::FrameTracks tracks =
       clip.video.empty() ? phoneticClip(clip, sound, video.temporary(), meta) : videoClip(clip, sound, video.temporary(), meta);
   meta["tracks"] = nlohmann::json::parse(sm::formatFrameTracks(tracks));
-  const std::string metadata = meta.dump() + "\n";
-  common::AtomicOutput out(metadataPath(folder, clip.id), true);
-  out.write(metadata);
-  video.commit();
-  out.commit();
+  out.write(meta.dump() + "\n");
+  commitTogether(video, out);
 }
 
 }  // namespace phonoscope::batch

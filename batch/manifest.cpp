@@ -3,6 +3,7 @@
 
 #include "common/csv.h"
 #include "common/text.h"
+#include "image/image.h"
 #include "recognition/align.h"
 #include "render/render.h"
 
@@ -154,73 +155,102 @@ bool safeId(const std::string& id) {
   });
 }
 
-fs::path resolved(const fs::path& folder, const std::string& file) {
-  return fs::absolute(fs::path(file).is_absolute() ? fs::path(file) : folder / file).lexically_normal();
+// Where a row's files may be: the manifest's folder and the allowed ones, links resolved.
+struct InputFolders {
+  fs::path manifest;                // the manifest's folder, as named
+  std::vector<fs::path> canonical;  // it and the allowed folders, links resolved
+};
+
+InputFolders inputFolders(const std::string& manifest, const ManifestOptions& options) {
+  InputFolders folders;
+  folders.manifest = fs::absolute(manifest).parent_path();
+  folders.canonical.push_back(fs::canonical(folders.manifest));
+  for (const fs::path& allowed : options.input_folders) {
+    std::error_code error;
+    const fs::path real = fs::canonical(allowed, error);
+    if (error || !fs::is_directory(real))
+      throw std::runtime_error(allowed.string() + ": the folder --allow-inputs-under names does not exist");
+    folders.canonical.push_back(real);
+  }
+  return folders;
 }
 
-void checkFile(const fs::path& path, const std::string& written, const std::string& what) {
+bool isInside(const fs::path& path, const fs::path& folder) {
+  return std::mismatch(folder.begin(), folder.end(), path.begin(), path.end()).first == folder.end();
+}
+
+// A file a row names: relative to the manifest's folder, readable, and, its links resolved,
+// inside one of the input folders. Named in messages as the manifest wrote it.
+fs::path inputFile(const InputFolders& folders, const std::string& written, const std::string& what) {
+  const fs::path path =
+      fs::absolute(fs::path(written).is_absolute() ? fs::path(written) : folders.manifest / written).lexically_normal();
   try {
     common::requireReadableFile(path.string(), what);
   } catch (const std::runtime_error& e) {
-    // Name the file as the manifest wrote it.
-    std::string message = e.what();
+    const std::string message = e.what();
     throw std::runtime_error(written + message.substr(path.string().size()));
   }
+  const fs::path real = fs::canonical(path);
+  for (const fs::path& folder : folders.canonical)
+    if (isInside(real, folder)) return path;
+  throw std::runtime_error(written + ": " + what + " outside the manifest's folder (--allow-inputs-under allows a folder)");
 }
 
-// A transcript column names a text file (relative to the manifest) or is the text itself;
-// one word ending in .txt is taken for a file name.
-std::string transcriptText(const fs::path& folder, const std::string& value) {
-  std::error_code error;
-  const fs::path file = resolved(folder, value);
-  const bool fileName = value.find_first_of(" \t\n") == std::string::npos && lower(file.extension().string()) == ".txt";
-  if (fileName) checkFile(file, value, "transcript file");
-  if (!fs::is_regular_file(file, error)) return value;
-  return trimmed(common::readTextFile(file.string(), "transcript"));
+// A transcript column names a text file (one word ending in .txt, relative to the manifest)
+// or is the text itself.
+std::string transcriptText(const InputFolders& folders, const std::string& value) {
+  const bool fileName = value.find_first_of(" \t\n") == std::string::npos && lower(fs::path(value).extension().string()) == ".txt";
+  if (!fileName) return value;
+  const fs::path file = inputFile(folders, value, "transcript file");
+  const std::string text = trimmed(common::readTextFile(file.string(), "transcript"));
+  common::requireUtf8(text, value);
+  return text;
 }
 
 void checkRenderOptions(const ClipRequest& clip) {
   render::RenderOptions o;
   o.view = render::parseView(clip.view);
-  glm::ivec2 size;
-  try {
-    size = render::parseSize(clip.size);
-    o.width = size.x, o.height = size.y;
-    render::validate(o);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error("size: " + std::string(e.what()));
-  }
+  const glm::ivec2 size = render::parseSize(clip.size, "size");
+  o.width = size.x, o.height = size.y;
+  render::validate(o);
   if (size.x % 2 || size.y % 2)
     throw std::runtime_error("size " + clip.size + ": video needs an even width and height");
 }
 
-ClipRequest clipRequest(int number, const Fields& fields, const fs::path& folder, const ManifestOptions& options) {
-  ClipRequest clip;
-  clip.row = number;
-  clip.id = fieldOf(fields, "id");
-  if (clip.id.empty()) {
+std::string rowId(int number, const Fields& fields) {
+  std::string id = fieldOf(fields, "id");
+  if (id.empty()) {
     char text[16];
     std::snprintf(text, sizeof text, "%04d", number);
-    clip.id = text;
-  } else if (!safeId(clip.id)) {
-    throw std::runtime_error("id '" + clip.id + "': use up to 100 letters, digits, '-' and '_'");
+    id = text;
+  } else if (!safeId(id)) {
+    throw std::runtime_error("id '" + id + "': use up to 100 letters, digits, '-' and '_'");
   }
+  return id;
+}
+
+// The row's sources: audio, and a transcript or a video (or both).
+void readSources(const Fields& fields, const InputFolders& folders, ClipRequest& clip) {
   clip.audio = fieldOf(fields, "audio");
   if (clip.audio.empty()) throw std::runtime_error("no audio");
-  clip.audio_path = resolved(folder, clip.audio);
-  checkFile(clip.audio_path, clip.audio, "audio");
+  clip.audio_path = inputFile(folders, clip.audio, "audio");
   const std::string transcript = fieldOf(fields, "transcript");
   clip.video = fieldOf(fields, "video");
   if (transcript.empty() && clip.video.empty()) throw std::runtime_error("give a transcript or a video");
   if (!transcript.empty()) {
-    clip.transcript = transcriptText(folder, transcript);
-    if (recognition::transcriptWords(clip.transcript).empty())
+    clip.transcript = transcriptText(folders, transcript);
+    if (recognition::transcriptWords(clip.transcript, "transcript").empty())
       throw std::runtime_error("transcript '" + transcript + "' has no words");
   }
-  if (!clip.video.empty()) {
-    clip.video_path = resolved(folder, clip.video);
-    checkFile(clip.video_path, clip.video, "video");
-  }
+  if (!clip.video.empty()) clip.video_path = inputFile(folders, clip.video, "video");
+}
+
+ClipRequest clipRequest(int number, const Fields& fields, const InputFolders& folders, const ManifestOptions& options) {
+  for (const auto& [column, value] : fields) common::requireUtf8(value, column);
+  ClipRequest clip;
+  clip.row = number;
+  clip.id = rowId(number, fields);
+  readSources(fields, folders, clip);
   clip.view = fieldOf(fields, "view").empty() ? options.view : fieldOf(fields, "view");
   clip.size = fieldOf(fields, "size").empty() ? options.size : fieldOf(fields, "size");
   checkRenderOptions(clip);
@@ -229,6 +259,7 @@ ClipRequest clipRequest(int number, const Fields& fields, const fs::path& folder
   clip.speed = speed.empty() ? 1.0 : numberIn("speed", speed, 0.05, 20, false, "0.05..20");
   clip.silent = yesNo("silent", fieldOf(fields, "silent"));
   clip.caption = fieldOf(fields, "caption");
+  image::requireTextLine(clip.caption, "caption");
   return clip;
 }
 
@@ -240,7 +271,7 @@ std::vector<ManifestRow> readManifest(const std::string& path, const ManifestOpt
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   const std::vector<RawRow> raw = isJsonLines(path, text) ? jsonLinesRows(text) : csvRows(text, path);
 
-  const fs::path folder = fs::absolute(path).parent_path();
+  const InputFolders folders = inputFolders(path, options);
   std::vector<ManifestRow> rows;
   std::map<std::string, int> rowOfId;
   for (std::size_t i = 0; i < raw.size(); ++i) {
@@ -250,7 +281,7 @@ std::vector<ManifestRow> readManifest(const std::string& path, const ManifestOpt
     row.error = raw[i].error;
     if (row.error.empty()) {
       try {
-        row.clip = clipRequest(row.number, raw[i].fields, folder, options);
+        row.clip = clipRequest(row.number, raw[i].fields, folders, options);
         auto [it, fresh] = rowOfId.emplace(row.clip->id, row.number);
         if (!fresh) {
           row.clip.reset();

@@ -2,9 +2,12 @@
 // each (its own GL context, failures of its own), `jobs` at a time.
 #include "batch/batch.h"
 
+#include "common/atomic_output.h"
+#include "common/cleanup.h"
 #include "common/subprocess.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -26,9 +29,13 @@ std::string message(const std::string& line) {
 std::vector<std::string> workerArguments(const BatchRequest& request, int row) {
   std::vector<std::string> a{"/proc/self/exe", "--quiet"};
   if (request.force) a.push_back("--force");
+  char fps[32];
+  std::snprintf(fps, sizeof fps, "%.17g", request.defaults.fps);
   a.insert(a.end(), {"batch", fs::absolute(request.manifest).string(), "--output=" + request.output.string(),
                      "--row=" + std::to_string(row), "--view=" + request.defaults.view,
-                     "--size=" + request.defaults.size, "--fps=" + std::to_string(request.defaults.fps)});
+                     "--size=" + request.defaults.size, std::string("--fps=") + fps});
+  for (const fs::path& folder : request.defaults.input_folders)
+    a.push_back("--allow-inputs-under=" + fs::absolute(folder).string());
   return a;
 }
 
@@ -86,6 +93,7 @@ void runWorkers(const BatchRequest& request, const std::vector<const ManifestRow
     common::ChildProcess& worker = *it->second.first;
     const ManifestRow& row = *it->second.second;
     const int exit = worker.reaped(status);
+    if (WIFSIGNALED(status)) common::removeTemporariesOf(request.output, pid);  // it could not
     if (exit == 0)
       ++tally.made;
     else if (!worker.lastErrorLine().empty())
@@ -116,6 +124,7 @@ BatchRequest withOutputFolder(BatchRequest request) {
 BatchTally runBatch(const BatchRequest& given) {
   const std::vector<ManifestRow> rows = readManifest(given.manifest, given.defaults);
   const BatchRequest request = withOutputFolder(given);
+  common::registerChildFolder(request.output);  // a signal takes the workers' temporaries too
   BatchTally tally;
   runWorkers(request, rowsToDo(request, rows, tally), tally);
   return tally;

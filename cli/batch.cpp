@@ -8,6 +8,7 @@
 #include "render/render.h"
 
 #include <algorithm>
+#include <optional>
 #include <thread>
 
 namespace phonoscope::cli {
@@ -15,27 +16,29 @@ namespace {
 
 struct BatchArgs {
   std::string manifest, output, shard;
-  int jobs = 0;  // 0: one per core
-  int row = 0;   // 0: every row of the shard; else just this one, in this process
+  std::vector<std::string> input_folders;  // --allow-inputs-under
+  std::optional<int> jobs;  // none: one per core
+  std::optional<int> row;   // none: every row of the shard; else just this one, in this process
   batch::ManifestOptions defaults;
 };
 
 batch::BatchRequest request(const BatchArgs& args) {
-  if (args.jobs < 0 || args.jobs > 1024) throw UsageError("--jobs must be in 1..1024");
-  if (args.row < 0) throw UsageError("--row must be a row number (1 is the first row after the header)");
+  if (args.jobs && (*args.jobs < 1 || *args.jobs > 1024)) throw UsageError("--jobs must be in 1..1024");
+  if (args.row && *args.row < 1) throw UsageError("--row must be a row number (1 is the first row after the header)");
   if (args.row && !args.shard.empty()) throw UsageError("give --row or --shard, not both");
   if (!(args.defaults.fps > 0 && args.defaults.fps <= 1000)) throw UsageError("--fps must be in (0, 1000]");
   batch::BatchRequest r;
   try {
     if (!args.shard.empty()) r.shard = batch::parseShard(args.shard);
     render::parseView(args.defaults.view);
-    render::parseSize(args.defaults.size);
+    render::parseSize(args.defaults.size, "--size");
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
   }
   r.manifest = args.manifest;
   r.defaults = args.defaults;
-  r.jobs = args.jobs ? args.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+  r.defaults.input_folders.assign(args.input_folders.begin(), args.input_folders.end());
+  r.jobs = args.jobs.value_or(int(std::max(1u, std::thread::hardware_concurrency())));
   r.force = commonOptions().force;
   r.output = args.output;
   return r;
@@ -44,7 +47,7 @@ batch::BatchRequest request(const BatchArgs& args) {
 int run(const BatchArgs& args) {
   batch::BatchRequest r = request(args);
   if (args.row) {
-    batch::runRow(r, args.row);
+    batch::runRow(r, *args.row);
     return 0;
   }
   Progress progress("batch");
@@ -72,6 +75,8 @@ Runner setup(CLI::App& app) {
   app.add_option("--view", args->defaults.view, "View for rows that give none")->capture_default_str();
   app.add_option("--size", args->defaults.size, "Size for rows that give none")->capture_default_str();
   app.add_option("--fps", args->defaults.fps, "Frame rate for rows that give none")->capture_default_str();
+  app.add_option("--allow-inputs-under", args->input_folders,
+                 "Rows may also name files in this folder (repeatable; by default only the manifest's folder)");
   return [args] { return run(*args); };
 }
 

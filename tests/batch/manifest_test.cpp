@@ -226,3 +226,61 @@ TEST(BatchManifest, ShardText) {
   for (const char* bad : {"16/16", "-1/4", "1/0", "1", "1/2/3", "a/b", "1/2x", ""})
     EXPECT_THROW(parseShard(bad), std::runtime_error) << bad;
 }
+
+// A manifest names inputs inside its own folder: absolute paths, ../ and links out of it
+// are refused unless --allow-inputs-under names the folder they are in. A transcript is
+// read from a file only when it names a .txt file, else it is the text itself.
+TEST(BatchManifest, RowsReadOnlyInsideTheManifestsFolder) {
+  const fs::path outside = fs::temp_directory_path() / ("phonoscope_manifest_outside_" + std::to_string(::getpid()));
+  fs::create_directories(outside);
+  std::ofstream(outside / "o.wav") << "not read here";
+  std::ofstream(outside / "o.txt") << "secret words";
+  const fs::path link = folder() / "clips" / "link.wav";
+  fs::remove(link);
+  fs::create_symlink(outside / "o.wav", link);
+  const std::string o = outside.string(), up = "../" + outside.filename().string();
+  const std::string csv = "audio,transcript\n" + o + "/o.wav,bin\n" + up + "/o.wav,bin\nclips/link.wav,bin\n" +
+                          "clips/a.wav," + o + "/o.txt\nclips/a.wav," + up + "/o.txt\n" +
+                          "clips/a.wav,/etc/hostname\nclips/a.wav,clips/a.mpg\n";
+  const std::string refused = ": audio outside the manifest's folder (--allow-inputs-under allows a folder)";
+  auto rows = read("confined.csv", csv);
+  std::vector<std::string> e = errors(rows);
+  ASSERT_EQ(e.size(), 7u);
+  EXPECT_EQ(e[0], o + "/o.wav" + refused);
+  EXPECT_EQ(e[1], up + "/o.wav" + refused);
+  EXPECT_EQ(e[2], "clips/link.wav" + refused);
+  EXPECT_EQ(e[3], o + "/o.txt: transcript file outside the manifest's folder (--allow-inputs-under allows a folder)");
+  EXPECT_EQ(e[4], up + "/o.txt: transcript file outside the manifest's folder (--allow-inputs-under allows a folder)");
+  ASSERT_EQ(e[5], "");
+  EXPECT_EQ(rows[5].clip->transcript, "/etc/hostname");  // words, not a file to read
+  ASSERT_EQ(e[6], "");
+  EXPECT_EQ(rows[6].clip->transcript, "clips/a.mpg");
+
+  ManifestOptions allowed;
+  allowed.input_folders = {outside};
+  rows = read("confined.csv", csv, allowed);
+  e = errors(rows);
+  EXPECT_EQ(e, std::vector<std::string>(7, ""));
+  EXPECT_EQ(rows[3].clip->transcript, "secret words");
+  allowed.input_folders = {outside / "none"};
+  EXPECT_THROW(read("confined.csv", csv, allowed), std::runtime_error);
+  fs::remove(link);
+  fs::remove_all(outside);
+}
+
+// Text that is not UTF-8 fails the row as it is read, not the JSON writer after the work.
+TEST(BatchManifest, TextThatIsNotUtf8OrTooLongIsABadRow) {
+  std::ofstream(folder() / "clips" / "latin1.txt") << "caf\xE9";
+  auto rows = read("utf8.csv", "audio,transcript,caption\n"
+                               "clips/a.wav,bin,caf\xC3\n"
+                               "clips/a.wav,b\xFFn,\n"
+                               "clips/a\xFF.wav,bin,\n"
+                               "clips/a.wav,clips/latin1.txt,\n"
+                               "clips/a.wav,bin," + std::string(1001, 'c') + "\n"
+                               "clips/a.wav,bin " + std::string(101, 'n') + ",\n");
+  EXPECT_EQ(errors(rows), (std::vector<std::string>{
+                              "caption: not UTF-8 text", "transcript: not UTF-8 text", "audio: not UTF-8 text",
+                              "clips/latin1.txt: not UTF-8 text",
+                              "caption: more than 1000 characters, the limit of a caption or label",
+                              "transcript: word 'nnnnnnnnnnnnnnnnnnnn...' has more than 100 letters, the limit of a word"}));
+}
