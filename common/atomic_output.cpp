@@ -105,9 +105,10 @@ AtomicOutput::AtomicOutput(fs::path target, bool force) {
     merge_ = true;
     return;
   }
-  if (present(target_) && !force) throw std::runtime_error(text + ": output exists (use --force to overwrite)");
+  // What --force cannot change first.
   if (present(target_) && (directory_ || isFolder(target_)))
     throw std::runtime_error(text + (directory_ ? ": exists and is not a folder" : ": is a folder, not a file"));
+  if (present(target_) && !force) throw std::runtime_error(text + ": output exists (use --force to overwrite)");
   const fs::path folder = target_.parent_path();
   if (!folder.empty() && !isFolder(folder))
     throw std::runtime_error(text + ": folder " + folder.string() + " does not exist");
