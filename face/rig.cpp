@@ -1,12 +1,12 @@
 #include "face/rig.h"
 
+#include "common/text.h"
+
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace phonoscope::face {
@@ -241,10 +241,12 @@ json parseObject(const Reader& r, const std::string& text) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    r.fail("json", e.what());
+  } catch (const json::parse_error& e) {  // its message quotes the bytes, which may not be text
+    throw std::runtime_error(r.source + ": not a JSON rig (syntax error at byte " + std::to_string(e.byte) + ")");
+  } catch (const json::out_of_range&) {  // a number such as 1e999
+    throw std::runtime_error(r.source + ": not a JSON rig (a number past the range of a double)");
   }
-  if (!j.is_object()) r.fail("json", "expected an object");
+  if (!j.is_object()) throw std::runtime_error(r.source + ": not a JSON rig (expected an object)");
   return j;
 }
 
@@ -265,11 +267,8 @@ Rig rigFromJson(const std::string& text, const std::string& source) {
 }
 
 Rig readRig(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error(path + ": cannot read the rig file");
-  std::stringstream text;
-  text << f.rdbuf();
-  return rigFromJson(text.str(), path);
+  common::requireReadableFile(path, "rig");
+  return rigFromJson(common::readTextFile(path, "rig"), path);
 }
 
 // ---- Placing the rig on another face -------------------------------------------------

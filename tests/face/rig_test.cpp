@@ -50,6 +50,22 @@ TEST(Rig, MalformedFilesSayWhatAndWhere) {
   EXPECT_THROW(readRig("/nonexistent/rig.json"), std::runtime_error);
 }
 
+// A number past a double's range is nlohmann's out_of_range, not a parse_error: the reader
+// let it escape (the fuzzer's crash), to end the program instead of refusing the file.
+TEST(Rig, ANumberPastADoubleIsRefused) {
+  std::string text = rigToJson(defaultRig());
+  const std::size_t at = text.find("\"zone_deg\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t value = text.find(':', at) + 1;
+  text.replace(value, text.find_first_of(",}", value) - value, " 1.1e999");
+  try {
+    rigFromJson(text, "huge.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "huge.json: not a JSON rig (a number past the range of a double)");
+  }
+}
+
 TEST(Rig, ConfluenceDoesNotDependOnMuscleOrder) {
   Rig rig = defaultRig();
   Rig shuffled = rig;
