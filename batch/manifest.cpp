@@ -59,6 +59,7 @@ std::vector<RawRow> csvRows(const std::string& text, const std::string& name) {
   if (records.empty()) throw std::runtime_error(name + ": no header line (columns: " + columnList() + ")");
   std::vector<std::string> header;
   for (const std::string& h : records[0].fields) {
+    common::requireUtf8(h, name + ": the header");
     const std::string column = lower(trimmed(h));
     if (!isColumn(column))
       throw std::runtime_error(name + ": unknown column '" + h + "' (columns: " + columnList() + ")");
@@ -179,9 +180,11 @@ bool isInside(const fs::path& path, const fs::path& folder) {
   return std::mismatch(folder.begin(), folder.end(), path.begin(), path.end()).first == folder.end();
 }
 
-// A file a row names: relative to the manifest's folder, readable, and, its links resolved,
-// inside one of the input folders. Named in messages as the manifest wrote it.
+// A file a row names: no NUL in its name, relative to the manifest's folder, readable, and,
+// its links resolved, inside one of the input folders. Named in messages as the manifest wrote it.
 fs::path inputFile(const InputFolders& folders, const std::string& written, const std::string& what) {
+  // The system would read the name only up to the NUL: another file than the one named.
+  if (written.find('\0') != std::string::npos) throw std::runtime_error(what + ": the name holds a NUL byte");
   const fs::path path =
       fs::absolute(fs::path(written).is_absolute() ? fs::path(written) : folders.manifest / written).lexically_normal();
   try {

@@ -132,12 +132,12 @@ BatchTally runBatch(const BatchRequest& given) {
 
 void runRow(const BatchRequest& given, int number) {
   const std::vector<ManifestRow> rows = readManifest(given.manifest, given.defaults);
-  const BatchRequest request = withOutputFolder(given);
   if (number < 1 || number > int(rows.size()))
-    throw std::runtime_error("--row " + std::to_string(number) + ": " + request.manifest + " has " +
+    throw std::runtime_error("--row " + std::to_string(number) + ": " + given.manifest + " has " +
                              std::to_string(rows.size()) + " rows");
   const ManifestRow& row = rows[number - 1];
-  if (!row.clip) throw std::runtime_error(request.manifest + ": " + rowLabel(row) + ": " + row.error);
+  if (!row.clip) throw std::runtime_error(given.manifest + ": " + rowLabel(row) + ": " + row.error);
+  const BatchRequest request = withOutputFolder(given);  // a bad row makes nothing
   const RowState state = rowState(request.output, *row.clip);
   if (!request.force && state == RowState::Done) return;
   if (!request.force && state == RowState::Conflict) throw std::runtime_error(conflictMessage(request.output, *row.clip));

@@ -30,10 +30,14 @@ batch::BatchRequest request(const BatchArgs& args) {
   batch::BatchRequest r;
   try {
     if (!args.shard.empty()) r.shard = batch::parseShard(args.shard);
-    render::parseView(args.defaults.view);
     render::parseSize(args.defaults.size, "--size");
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
+  }
+  try {
+    render::parseView(args.defaults.view);
+  } catch (const std::runtime_error& e) {
+    throw UsageError("--view: " + std::string(e.what()));
   }
   r.manifest = args.manifest;
   r.defaults = args.defaults;

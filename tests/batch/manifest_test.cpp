@@ -284,3 +284,18 @@ TEST(BatchManifest, TextThatIsNotUtf8OrTooLongIsABadRow) {
                               "caption: more than 1000 characters, the limit of a caption or label",
                               "transcript: word 'nnnnnnnnnnnnnnnnnnnn...' has more than 100 letters, the limit of a word"}));
 }
+
+// A name is the whole of the field: a NUL in it (CSV bytes, or \u0000 in JSON) does not cut
+// it short to name another file (the fuzzer's crash: the message was cut at the NUL).
+TEST(BatchManifest, FileNamesWithANulByteAreBadRows) {
+  const std::string nul(1, '\0');
+  auto rows = read("nul.csv", "audio,transcript,video\n"
+                              "clips/a.wav" + nul + "x,bin,\n"
+                              "clips/a.wav,clips/a" + nul + ".txt,\n"
+                              "clips/a.wav,bin,clips/a.mpg" + nul + "\n");
+  EXPECT_EQ(errors(rows), (std::vector<std::string>{"audio: the name holds a NUL byte",
+                                                    "transcript file: the name holds a NUL byte",
+                                                    "video: the name holds a NUL byte"}));
+  rows = read("nul.jsonl", R"({"audio":"clips/a.wav\u0000x","transcript":"bin"})" "\n");
+  EXPECT_EQ(errors(rows), std::vector<std::string>{"audio: the name holds a NUL byte"});
+}
