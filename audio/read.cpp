@@ -117,6 +117,7 @@ Audio readAudio(const std::string& path, const ReadOptions& options) {
   std::error_code error;
   if (!fs::exists(path, error)) fail(path, "file not found");
   if (!fs::is_regular_file(path, error)) fail(path, "not a regular file");
+  if (!std::ifstream(path)) fail(path, "cannot be read");
   if (fs::file_size(path, error) == 0) fail(path, "empty file");
 
   SF_INFO info;

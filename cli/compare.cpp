@@ -96,6 +96,10 @@ int run(const CompareArgs& a) {
   if (!a.plot.empty()) plot.emplace(a.plot);
   if (!a.video.empty()) video.emplace(a.video);
   if (!a.source.empty()) common::requireReadableFile(a.source, "video");
+  common::requireReadableFile(a.reference, "keys file");
+  for (const std::string& file : a.tracks) common::requireReadableFile(file, "tracks file");
+  if (!a.audio.empty()) common::requireReadableFile(a.audio, "audio");
+  if (!a.phonemes.empty()) common::requireReadableFile(a.phonemes, "phoneme file");
   const std::string transcript = a.transcript.empty() ? "" : transcriptArgument(a.transcript);
   const face::MouthModel model(face::defaultRig());
   const keys::KeySet referenceKeys = keys::readKeysFile(a.reference);

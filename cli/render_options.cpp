@@ -24,19 +24,32 @@ void addClipOptions(CLI::App& app, ClipArgs& args) {
       ->capture_default_str();
 }
 
+namespace {
+
+// Runs `parse`, a bad value being a usage error naming `option` (unless the message does).
+template <class Parse>
+auto optionValue(const std::string& option, Parse parse) {
+  try {
+    return parse();
+  } catch (const std::runtime_error& e) {
+    throw UsageError(option.empty() ? std::string(e.what()) : option + ": " + e.what());
+  }
+}
+
+}  // namespace
+
 render::RenderOptions renderOptions(const ClipArgs& args) {
   render::RenderOptions o;
-  try {
-    o.view = render::parseView(args.view);
-    const glm::ivec2 size = render::parseSize(args.size, "--size");
-    o.width = size.x, o.height = size.y;
-    o.shading = render::parseShading(args.shading);
-    if (!args.background.empty()) o.background = render::parseColour(args.background);
-    o.samples = args.samples;
-    render::validate(o);
-  } catch (const std::runtime_error& e) {
-    throw UsageError(e.what());
-  }
+  o.view = optionValue("--view", [&] { return render::parseView(args.view); });
+  const glm::ivec2 size = optionValue("", [&] { return render::parseSize(args.size, "--size"); });
+  o.width = size.x, o.height = size.y;
+  o.shading = optionValue("--shading", [&] { return render::parseShading(args.shading); });
+  if (!args.background.empty())
+    o.background = optionValue("--background", [&] { return render::parseColour(args.background); });
+  if (args.samples != 1 && args.samples != 2 && args.samples != 4 && args.samples != 8)
+    throw UsageError("--samples must be 1, 2, 4 or 8");
+  o.samples = args.samples;
+  optionValue("--view " + args.view, [&] { return render::validate(o), 0; });
   o.backend = args.backend == "egl" ? render::Backend::Egl
               : args.backend == "osmesa" ? render::Backend::OSMesa
                                          : render::Backend::Auto;

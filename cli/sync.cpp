@@ -46,6 +46,8 @@ void checkArgs(const SyncArgs& args) {
   if (!(std::fabs(p.lead_frames) <= 10)) throw UsageError("--lead must be within -10..10 frames");
   if (p.min_closed_frames < 1 || p.min_closed_frames > 25) throw UsageError("--min-closed must be 1..25 frames");
   avShiftFrames(args.av_offset);
+  if (args.raw_rate_hz && !(*args.raw_rate_hz >= 1000 && *args.raw_rate_hz <= 1e6))
+    throw UsageError("--raw-rate must be in 1000..1000000 Hz");
   const std::vector<std::string> outputs{args.output, args.sheet, args.phases};
   for (std::size_t i = 0; i < outputs.size(); ++i)
     for (std::size_t j = i + 1; j < outputs.size(); ++j)
@@ -83,6 +85,7 @@ int run(const SyncArgs& args) {
   if (!args.phonemes.empty()) common::requireReadableFile(args.phonemes, "phoneme file");
   if (!args.fit.empty()) common::requireReadableFile(args.fit, "fit");
   if (!args.keys.empty()) common::requireReadableFile(args.keys, "keys");
+  if (!args.visemes.empty()) common::requireReadableFile(args.visemes, "viseme table");
   const sm::VisemeTable table = args.visemes.empty() ? sm::defaultVisemeTable() : sm::readVisemeTable(args.visemes);
   Output output(args.output);
   std::optional<Output> sheet, phases;

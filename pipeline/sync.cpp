@@ -52,6 +52,16 @@ Sync phoneticSync(const audio::Audio& sound, const std::vector<sm::PhoneInterval
   return sync;
 }
 
+// Fitted keys moved by `shift` frames must leave some key inside the clip.
+void requireKeysInside(const std::vector<sm::FittedKey>& keys, int shift, int frames, const std::string& origin) {
+  const bool inside = std::any_of(keys.begin(), keys.end(), [&](const sm::FittedKey& k) {
+    return k.frame + shift >= 0 && k.frame + shift < frames;
+  });
+  if (!inside)
+    throw std::runtime_error(origin + ": keys moved by " + std::to_string(shift) +
+                             " frames all fall outside the clip's frames 0.." + std::to_string(frames - 1));
+}
+
 int avShift(const SyncOptions& options, const std::vector<sm::FittedKey>& keys, const audio::Analysis& analysis,
             double fps, int frames, const std::string& origin) {
   const sm::MouthSeries mouth = sm::measureTracks(sm::sampleTracks(sm::fittedTracks(keys), fps, frames, ""),
@@ -65,13 +75,8 @@ int avShift(const SyncOptions& options, const std::vector<sm::FittedKey>& keys, 
                     : options.av_offset == SyncOptions::AvOffset::Shift  ? options.av_shift_frames
                                                                           : 0;
   if (shift == 0) return 0;
+  requireKeysInside(keys, shift, frames, origin);
   note(options, "keys moved by " + std::to_string(shift) + " frame(s)");
-  const bool inside = std::any_of(keys.begin(), keys.end(), [&](const sm::FittedKey& k) {
-    return k.frame + shift >= 0 && k.frame + shift < frames;
-  });
-  if (!inside)
-    throw std::runtime_error(origin + ": keys moved by " + std::to_string(shift) +
-                             " frames all fall outside the clip's frames 0.." + std::to_string(frames - 1));
   return shift;
 }
 
@@ -129,6 +134,8 @@ Sync syncFromFit(const audio::Audio& sound, const std::vector<sm::FittedKey>& ke
     if (keys[i].frame >= frames)
       throw std::runtime_error(origin + ": keys[" + std::to_string(i) + "] at frame " + std::to_string(keys[i].frame) +
                                " is past the audio's last frame (" + std::to_string(frames - 1) + ")");
+  if (options.av_offset == SyncOptions::AvOffset::Shift && options.av_shift_frames != 0)
+    requireKeysInside(keys, options.av_shift_frames, frames, origin);  // before the work
   const audio::Analysis analysis = audio::analyse(sound, fps);
   progress(options, 0.5);
   Sync sync;

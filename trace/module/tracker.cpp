@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <limits>
 #include <sstream>
@@ -36,14 +37,16 @@ Landmarks* loadLandmarks(const std::string& path) {
     throw std::runtime_error(path + ": landmark model not found (Debian's libdlib-data provides " +
                              std::string(kDefaultLandmarkModel) + ")");
   if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": landmark model is not a file");
+  if (!std::ifstream(path)) throw std::runtime_error(path + ": landmark model cannot be read");
   // The detector's model is decoded (a fifth of a second) while the predictor's is read.
   std::future<dlib::frontal_face_detector> detector =
       std::async(std::launch::async, [] { return dlib::get_frontal_face_detector(); });
   try {
     dlib::deserialize(path) >> impl_->predictor;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // dlib's message may run over lines: its first, cut short
+    const std::string said = e.what();
     throw std::runtime_error(path + ": not a dlib shape predictor model (" +
-                             std::string(e.what()).substr(0, 120) + ")");
+                             said.substr(0, std::min<std::size_t>(said.find('\n'), 120)) + ")");
   }
   if (impl_->predictor.num_parts() != 68)
     throw std::runtime_error(path + ": the model has " + std::to_string(impl_->predictor.num_parts()) +
