@@ -22,7 +22,7 @@ namespace {
 
 struct PoseArgs {
   std::vector<std::string> sets;
-  std::string expression, rig, output, keys_out, view = "front", size = "640x480";
+  std::string expression, rig, rig_out, output, keys_out, view = "front", size = "640x480";
   bool json = false;
   int lip_samples = 8;
   double pixels_per_mm = 4;
@@ -110,10 +110,18 @@ int run(const PoseArgs& a) {
   if (!a.output.empty()) writePosed(a, model, pose);
   if (!a.keys_out.empty()) {
     Output keysFile(a.keys_out);
-    keysFile.write(keys::keysJsonText(syntheticKey(model.rig, measures, a.pixels_per_mm)));
+    const keys::KeySet key = syntheticKey(model.rig, measures, a.pixels_per_mm);
+    const bool csv = std::filesystem::path(a.keys_out).extension() == ".csv";
+    keysFile.write(csv ? keys::keysCsvText(key) : keys::keysJsonText(key));
     keysFile.commit();
   }
-  if (a.json || (a.output.empty() && a.keys_out.empty())) std::cout << measuresJson(measures).dump(1) << "\n";
+  if (!a.rig_out.empty()) {
+    Output rigFile(a.rig_out);
+    rigFile.write(face::rigToJson(model.rig));
+    rigFile.commit();
+  }
+  if (a.json || (a.output.empty() && a.keys_out.empty() && a.rig_out.empty()))
+    std::cout << measuresJson(measures).dump(1) << "\n";
   return 0;
 }
 
@@ -126,7 +134,8 @@ Runner setup(CLI::App& app) {
   app.add_option("-o,--output", a->output, "Write the posed mesh (.obj, .ply) or a rendered still (.png)");
   app.add_option("--view", a->view, "View of a .png still: front, side, three-quarter, split, mouth");
   app.add_option("--size", a->size, "Size of a .png still, WxH");
-  app.add_option("--keys-out", a->keys_out, "Write the frontal 2D mouth points as a one-key keys file");
+  app.add_option("--keys-out", a->keys_out, "Write the frontal 2D mouth points as a one-key keys file (.csv: CSV)");
+  app.add_option("--rig-out", a->rig_out, "Write the rig in use (JSON), to edit into another face's");
   app.add_option("--lip-samples", a->lip_samples, "Samples per lip patch side (2..64)");
   app.add_option("--pixels-per-mm", a->pixels_per_mm, "Scale of the --keys-out projection (0.01..1000)");
   return [a]() { return run(*a); };

@@ -151,5 +151,22 @@ TEST_F(FitCli, PoseKeysOutRoundTrip) {
   }
 }
 
+// The files pose writes for others to read: the rig in use, and its key as CSV as well as JSON.
+TEST_F(FitCli, PoseWritesItsRigAndCsvKeys) {
+  ASSERT_EQ(run("pose --rig-out " + path("rig.json")).status, 0);
+  EXPECT_EQ(face::rigToJson(face::readRig(path("rig.json"))), face::rigToJson(face::defaultRig()));
+  ASSERT_EQ(run("pose --set jaw=0.3 --keys-out " + path("open.csv")).status, 0);
+  ASSERT_EQ(run("pose --set jaw=0.3 --keys-out " + path("open.json")).status, 0);
+  EXPECT_NE(read(path("open.csv")).find(','), std::string::npos);
+  const keys::KeySet csv = keys::readKeysFile(path("open.csv")), json = keys::readKeysFile(path("open.json"));
+  ASSERT_EQ(csv.keys.size(), 1u);
+  ASSERT_EQ(json.keys.size(), 1u);
+  ASSERT_EQ(csv.keys[0].points.size(), json.keys[0].points.size());
+  for (const auto& [name, p] : json.keys[0].points) {
+    ASSERT_TRUE(csv.keys[0].points.count(name)) << name;
+    EXPECT_LT((csv.keys[0].points.at(name) - p).norm(), 1e-3) << name;
+  }
+}
+
 }  // namespace
 }  // namespace phonoscope::fitting
