@@ -9,5 +9,7 @@ add_library(phonoscope_face STATIC ${_sources})
 target_include_directories(phonoscope_face PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(phonoscope_face PUBLIC phonoscope_common Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json
   PRIVATE OpenMeshCore)
-# OpenMesh's property containers trip a false -Wmaybe-uninitialized inside its headers.
-set_source_files_properties(mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# OpenMesh's property containers trip GCC's false -Wmaybe-uninitialized inside its headers.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

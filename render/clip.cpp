@@ -80,7 +80,7 @@ struct Job {
 class FrameWriter {
  public:
   FrameWriter(const ClipOptions& options, const std::string& path)
-      : options_(options), path_(path), caption_(options.caption, options.render.width, options.render.height) {
+      : path_(path), caption_(options.caption, options.render.width, options.render.height) {
     if (options.format == ClipFormat::Video) {
       common::ChildOptions child;
       child.pipe_input = true;
@@ -170,7 +170,6 @@ class FrameWriter {
     ++written_;
   }
 
-  const ClipOptions& options_;
   std::string path_;
   const image::Caption caption_;
   std::unique_ptr<common::ChildProcess> ffmpeg_;
