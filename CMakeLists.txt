@@ -49,6 +49,18 @@ function(phonoscope_module name)
   add_dependencies(phonoscope_modules phonoscope_${name}_module)
 endfunction()
 
+# The fuzz build (scripts/fuzz.sh makes it in a folder of its own): everything compiled with
+# Clang's AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's coverage, and the
+# fuzz targets of fuzz/, one per reader.
+option(PHONOSCOPE_FUZZ "Build the libFuzzer targets (Clang only; see scripts/fuzz.sh)" OFF)
+if(PHONOSCOPE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PHONOSCOPE_FUZZ needs Clang (CC=clang CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The libraries in the order the data flows through them (SPEC 1; README "Architecture").
 add_subdirectory(common)       # files, processes, CSV, text, statistics, frames
 add_subdirectory(audio)        # sound track -> accents, pauses, voicing, opening
@@ -65,6 +77,10 @@ add_subdirectory(exporters)    # tracks -> Rhubarb, Moho, glTF, tables
 add_subdirectory(pipeline)     # the stages as functions, composed
 add_subdirectory(batch)        # clips by the hundred from a manifest
 add_subdirectory(cli)          # the phonoscope command
+
+if(PHONOSCOPE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

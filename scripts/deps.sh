@@ -15,6 +15,7 @@ packages=(
   espeak-ng libespeak-ng-dev
   libpng-dev libfreetype-dev fonts-dejavu-core
   nodejs $(command -v npm >/dev/null || echo npm)  # export tests: Khronos glTF validator (npm)
+  clang libclang-rt-dev  # fuzz tests: libFuzzer, AddressSanitizer, UndefinedBehaviorSanitizer
 )
 
 missing=()

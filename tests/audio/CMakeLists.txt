@@ -9,10 +9,3 @@ phonoscope_test(audio_tests
   LIBS phonoscope_audio PkgConfig::ESPEAK PkgConfig::SNDFILE nlohmann_json::nlohmann_json)
 add_dependencies(audio_tests phonoscope)  # the command-line tests run it
 
-# libFuzzer target for the reader (Clang only; see the comment in fuzz_read.cpp).
-if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_executable(fuzz_read_audio fuzz_read.cpp)
-  target_compile_options(fuzz_read_audio PRIVATE -fsanitize=fuzzer)
-  target_link_options(fuzz_read_audio PRIVATE -fsanitize=fuzzer)
-  target_link_libraries(fuzz_read_audio PRIVATE phonoscope_audio)
-endif()

@@ -1,0 +1,18 @@
+// The phone timing TSV reader (sync --phonemes): phones read are in order, inside their times.
+#include "fuzz/fuzz.h"
+#include "speechmap/phonemes.h"
+
+namespace {
+
+void readPhones(const std::uint8_t* data, std::size_t size) {
+  using namespace phonoscope;
+  double end_s = 0;
+  for (const speechmap::PhoneInterval& p : speechmap::parsePhoneTsv(fuzz::text(data, size), "phones.tsv")) {
+    fuzz::require(p.start_s >= end_s - 1e-6 && p.end_s >= p.start_s);
+    end_s = p.end_s;
+  }
+}
+
+}  // namespace
+
+PHONOSCOPE_FUZZ_TARGET(readPhones)

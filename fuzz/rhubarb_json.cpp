@@ -1,0 +1,19 @@
+// The Rhubarb Lip Sync JSON reader (sync --phonemes): cues read are in order, inside their
+// times.
+#include "fuzz/fuzz.h"
+#include "speechmap/phonemes.h"
+
+namespace {
+
+void readRhubarb(const std::uint8_t* data, std::size_t size) {
+  using namespace phonoscope;
+  double end_s = 0;
+  for (const speechmap::PhoneInterval& p : speechmap::parseRhubarbJson(fuzz::text(data, size), "cues.json")) {
+    fuzz::require(p.start_s >= end_s - 1e-6 && p.end_s >= p.start_s);
+    end_s = p.end_s;
+  }
+}
+
+}  // namespace
+
+PHONOSCOPE_FUZZ_TARGET(readRhubarb)
