@@ -11,10 +11,17 @@
 #include <grp.h>
 #include <unistd.h>
 
+#include <cstdio>
+#include <set>
+
 namespace fs = std::filesystem;
 using phonoscope::test::Ran;
 
 namespace {
+
+// The subcommands with a TEST_F below; the program's --help must list no other.
+const std::set<std::string> kInTheMatrix = {"analyse", "batch", "compare", "demo", "export", "fit",
+                                            "pose", "render", "run", "sync", "trace"};
 
 struct Case {
   std::vector<std::string> args;  // after "phonoscope"
@@ -89,6 +96,7 @@ class BadInput : public ::testing::Test {
       std::string line;
       for (const std::string& a : c.args) line += " " + a.substr(0, 40);
       SCOPED_TRACE("phonoscope" + line);
+      EXPECT_TRUE(kInTheMatrix.count(c.args[0])) << "a case of a subcommand the matrix does not list";
       const auto before = phonoscope::test::snapshot(folder_);
       const Ran ran = phonoscope::test::runProgram({c.args, folder_, {}, before_exec});
       EXPECT_EQ(ran.status, c.status) << ran.err;
@@ -443,4 +451,21 @@ TEST_F(BadInput, Unreadable) {
       {{"batch", "locked.csv", "-o", "out/"}, 1, "locked.csv: manifest cannot be read"},
       {{"batch", "locked-row.csv", "--row", "1", "-o", "out/"}, 1, "locked.wav"},
   }, asAnotherUser);
+}
+
+// The matrix covers every subcommand the program lists in its --help.
+TEST(BadInputMatrix, CoversEverySubcommand) {
+  FILE* help = ::popen((std::string(PHONOSCOPE_CLI) + " --help").c_str(), "r");
+  ASSERT_NE(help, nullptr);
+  std::set<std::string> listed;
+  bool inList = false;
+  for (char buffer[512]; std::fgets(buffer, sizeof buffer, help);) {
+    const std::string line = buffer;
+    if (line.rfind("Subcommands:", 0) == 0)
+      inList = true;
+    else if (inList && line.size() > 2 && line[0] == ' ' && line[2] != ' ')
+      listed.insert(line.substr(2, line.find(' ', 2) - 2));
+  }
+  ASSERT_EQ(::pclose(help), 0);
+  EXPECT_EQ(listed, kInTheMatrix);
 }
