@@ -142,7 +142,7 @@ TEST(RenderCommand, BadInputGivesAClearMessageAndLeavesNothingBehind) {
       {"render " + tracks + " --audio " + (folder / "noise.wav").string() + " -o " + out, 1,
        "noise.wav: not a readable audio file"},
       {"render " + tracks + " --view back -o " + out, 2, "unknown view 'back'"},
-      {"render " + tracks + " --size 0x0 -o " + out, 2, "size '0x0'"},
+      {"render " + tracks + " --size 0x0 -o " + out, 2, "--size: '0x0'"},
       {"render " + tracks + " --size 641x480 -o " + out, 2, "even width and height"},
       {"render " + tracks + " -o " + (folder / "clip.avi").string(), 2, ".mp4, .mov or .mkv"},
   };
