@@ -2,9 +2,12 @@
 // each (its own GL context, failures of its own), `jobs` at a time.
 #include "batch/batch.h"
 
+#include "common/atomic_output.h"
+#include "common/cleanup.h"
 #include "common/subprocess.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -26,11 +29,15 @@ std::string message(const std::string& line) {
 std::vector<std::string> workerArguments(const BatchRequest& request, int row) {
   std::vector<std::string> a{"/proc/self/exe", "--quiet"};
   if (request.force) a.push_back("--force");
+  char fps[32];
+  std::snprintf(fps, sizeof fps, "%.17g", request.defaults.fps);
   a.insert(a.end(), {"batch", fs::absolute(request.manifest).string(), "--output=" + request.output.string(),
                      "--row=" + std::to_string(row), "--view=" + request.defaults.view,
-                     "--size=" + request.defaults.size, "--fps=" + std::to_string(request.defaults.fps)});
+                     "--size=" + request.defaults.size, std::string("--fps=") + fps});
   if (!request.defaults.mouth_crop.empty()) a.push_back("--mouth-crop=" + request.defaults.mouth_crop);
   if (!request.defaults.folder.empty()) a.push_back("--paths-from=" + fs::absolute(request.defaults.folder).string());
+  for (const fs::path& folder : request.defaults.input_folders)
+    a.push_back("--allow-inputs-under=" + fs::absolute(folder).string());
   return a;
 }
 
@@ -88,6 +95,7 @@ void runWorkers(const BatchRequest& request, const std::vector<const ManifestRow
     common::ChildProcess& worker = *it->second.first;
     const ManifestRow& row = *it->second.second;
     const int exit = worker.reaped(status);
+    if (WIFSIGNALED(status)) common::removeTemporariesOf(request.output, pid);  // it could not
     if (exit == 0)
       ++tally.made;
     else if (!worker.lastErrorLine().empty())
@@ -118,6 +126,7 @@ BatchRequest withOutputFolder(BatchRequest request) {
 BatchTally runBatch(const BatchRequest& given) {
   const std::vector<ManifestRow> rows = readManifest(given.manifest, given.defaults);
   const BatchRequest request = withOutputFolder(given);
+  common::registerChildFolder(request.output);  // a signal takes the workers' temporaries too
   BatchTally tally;
   runWorkers(request, rowsToDo(request, rows, tally), tally);
   return tally;
@@ -125,12 +134,12 @@ BatchTally runBatch(const BatchRequest& given) {
 
 void runRow(const BatchRequest& given, int number) {
   const std::vector<ManifestRow> rows = readManifest(given.manifest, given.defaults);
-  const BatchRequest request = withOutputFolder(given);
   if (number < 1 || number > int(rows.size()))
-    throw std::runtime_error("--row " + std::to_string(number) + ": " + request.manifest + " has " +
+    throw std::runtime_error("--row " + std::to_string(number) + ": " + given.manifest + " has " +
                              std::to_string(rows.size()) + " rows");
   const ManifestRow& row = rows[number - 1];
-  if (!row.clip) throw std::runtime_error(request.manifest + ": " + rowLabel(row) + ": " + row.error);
+  if (!row.clip) throw std::runtime_error(given.manifest + ": " + rowLabel(row) + ": " + row.error);
+  const BatchRequest request = withOutputFolder(given);  // a bad row makes nothing
   const RowState state = rowState(request.output, *row.clip);
   if (!request.force && state == RowState::Done) return;
   if (!request.force && state == RowState::Conflict) throw std::runtime_error(conflictMessage(request.output, *row.clip));

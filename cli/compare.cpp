@@ -5,6 +5,7 @@
 // actor beside each sync.
 #include "cli/command.h"
 #include "cli/input.h"
+#include "cli/inputs.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "common/text.h"
@@ -29,12 +30,12 @@ struct CompareArgs {
 };
 
 // The phones for the closure hits: the timing file's (Moho switches at `fps`), or the
-// transcript aligned to the sound.
-std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::optional<audio::Audio>& sound,
-                                               double fps) {
+// transcript (read before the work) aligned to the sound.
+std::vector<speechmap::PhoneInterval> phonesOf(const CompareArgs& a, const std::string& transcript,
+                                               const std::optional<audio::Audio>& sound, double fps) {
   if (!a.phonemes.empty()) return speechmap::readPhoneFile(a.phonemes, "", fps);
-  if (a.transcript.empty()) return {};
-  return pipeline::alignTranscript(*sound, common::textOrFile(a.transcript)).phones;
+  if (transcript.empty()) return {};
+  return pipeline::alignTranscript(*sound, transcript).phones;
 }
 
 // How the report names a file: relative to the report's own folder, so that the two can
@@ -103,6 +104,9 @@ render::View checkArgs(const CompareArgs& a) {
     throw UsageError(e.what());
   }
   if (view == render::View::Split) throw UsageError("--view: split does not fit a side-by-side panel");
+  for (const std::string& name : a.names) requireUtf8Argument(name, "--names");
+  for (const std::string& file : a.tracks) requireUtf8Argument(file, "the name of " + file);
+  requireUtf8Argument(a.reference, "the name of " + a.reference);  // the report names them
   return view;
 }
 
@@ -145,14 +149,19 @@ int run(CompareArgs a) {
   const std::string referenceName = isStandardStream(a.reference) ? "-" : reportName(a, a.reference);
   readInputs(a);
   if (!a.source.empty()) common::requireReadableFile(a.source, "video");
+  common::requireReadableFile(a.reference, "keys file");
+  for (const std::string& file : a.tracks) common::requireReadableFile(file, "tracks file");
+  if (!a.audio.empty()) common::requireReadableFile(a.audio, "audio");
+  if (!a.phonemes.empty()) common::requireReadableFile(a.phonemes, "phoneme file");
+  const std::string transcript = a.transcript.empty() ? "" : transcriptArgument(a.transcript);
   const face::MouthModel model(face::defaultRig());
   const keys::KeySet referenceKeys = keys::readKeysFile(a.reference);
   const compare::MouthSeries reference = compare::referenceSeries(referenceKeys, model, a.reference);
   std::optional<audio::Audio> sound;
   if (!a.audio.empty()) sound = audio::readSoundTrack(a.audio);
   const compare::Comparison comparison = compare::compareSyncs(
-      reference, speechmap::bilabialFrames(phonesOf(a, sound, reference.fps), reference.fps), candidates(a, reference),
-      model);
+      reference, speechmap::bilabialFrames(phonesOf(a, transcript, sound, reference.fps), reference.fps),
+      candidates(a, reference), model);
   // The table goes to standard output, unless an output does (then to standard error).
   const bool toStandardOutput = a.report == "-" || a.plot == "-" || a.video == "-";
   std::fputs(compare::scoreTable(comparison).c_str(), toStandardOutput ? stderr : stdout);

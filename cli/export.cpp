@@ -5,6 +5,7 @@
 // as binary glTF.
 #include "cli/command.h"
 #include "cli/input.h"
+#include "cli/inputs.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "common/text.h"
@@ -41,6 +42,7 @@ void checkOptions(const ExportArgs& args, const std::string& format) {
   if (args.shape_names != "rhubarb" && format != "moho") throw UsageError("--shape-names applies to --format moho only");
   if (args.target_names != "parameters" && format != "gltf") throw UsageError("--names applies to --format gltf only");
   if (args.target_names == "arkit" && k > 1) throw UsageError("--in-betweens applies to --names parameters only");
+  requireUtf8Argument(args.sound_file, "--sound-file");
 }
 
 int run(ExportArgs args) {
@@ -52,7 +54,11 @@ int run(ExportArgs args) {
   common::requireReadableFile(args.tracks, "tracks file");
 
   speechmap::FrameTracks tracks = speechmap::readFrameTracks(args.tracks);
-  if (args.fps && tracks.frame_count > 0) tracks = speechmap::resample(tracks, *args.fps);
+  try {
+    if (args.fps && tracks.frame_count > 0) tracks = speechmap::resample(tracks, *args.fps);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(args.tracks + ": " + e.what());
+  }
   exporters::ExportOptions options = args.options;
   options.source = args.tracks;
   options.sound_file = args.sound_file.empty() ? tracks.sound_file : args.sound_file;

@@ -90,6 +90,10 @@ int main(int argc, char** argv) {
                  "standard error, for programs that run this one")
       ->check(CLI::IsMember({"bar", "json"}))
       ->capture_default_str();
+  // Bad usage is one line, as every other failure is.
+  cli.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "phonoscope: " + std::string(e.what()) + " (see --help)\n";
+  });
 
   auto& all = commands();
   std::sort(all.begin(), all.end(), [](auto& a, auto& b) { return a.name < b.name; });

@@ -5,6 +5,7 @@
 #include "cli/input.h"
 #include "cli/output.h"
 #include "cli/render_options.h"
+#include "common/text.h"
 #include "face/face_model.h"
 #include "face/measurements.h"
 #include "keys/keys.h"
@@ -23,7 +24,7 @@ namespace {
 
 struct PoseArgs {
   std::vector<std::string> sets;
-  std::string expression, rig, output, keys_out, view = "front", size = "640x480";
+  std::string expression, rig, rig_out, output, keys_out, view = "front", size = "640x480";
   bool json = false;
   int lip_samples = 8;
   double pixels_per_mm = 4;
@@ -43,15 +44,11 @@ face::Pose parsePose(const PoseArgs& a) {
     if (eq == std::string::npos || eq == 0)
       throw UsageError("--set " + s + ": expected NAME=VALUE");
     std::string name = s.substr(0, eq), text = s.substr(eq + 1);
-    double value;
     try {
-      size_t used;
-      value = std::stod(text, &used);
-      if (used != text.size()) throw std::invalid_argument(text);
-    } catch (const std::exception&) {
-      throw UsageError("--set " + s + ": '" + text + "' is not a number");
+      pose[name] = common::parseNumber(text, "--set " + s);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
     }
-    pose[name] = value;
   }
   return pose;
 }
@@ -98,10 +95,14 @@ void writePose(const PoseArgs& a, const face::FaceModel& model, const face::Pose
 }
 
 int run(PoseArgs a) {
+  if (a.lip_samples < 2 || a.lip_samples > 64) throw UsageError("--lip-samples must be in 2..64");
+  if (!(a.pixels_per_mm >= 0.01 && a.pixels_per_mm <= 1000)) throw UsageError("--pixels-per-mm must be in 0.01..1000");
   const std::string output = a.output.empty() ? "" : outputTarget(a.output, "pose.obj");
   const std::string keysOut = a.keys_out.empty() ? "" : outputTarget(a.keys_out, "pose.keys.json");
+  const std::string rigOut = a.rig_out.empty() ? "" : outputTarget(a.rig_out, "rig.json");
   if (!output.empty() && output == keysOut) throw UsageError("-o and --keys-out name the same file");
-  if (a.json && (output == "-" || keysOut == "-")) throw UsageError("--json and an output to standard output");
+  if (!rigOut.empty() && (rigOut == output || rigOut == keysOut)) throw UsageError("--rig-out names another output's file");
+  if (a.json && (output == "-" || keysOut == "-" || rigOut == "-")) throw UsageError("--json and an output to standard output");
   const std::string ext = std::filesystem::path(output == "-" ? "pose.obj" : output).extension().string();
   if (!output.empty() && ext != ".obj" && ext != ".ply" && ext != ".png")
     throw UsageError("-o " + output + ": expected .obj, .ply or .png");
@@ -115,15 +116,22 @@ int run(PoseArgs a) {
   } catch (const std::runtime_error& e) {
     throw UsageError(std::string("--set: ") + e.what());
   }
-  std::optional<Output> mesh, keysFile;
+  std::optional<Output> mesh, keysFile, rigFile;
   if (!output.empty()) mesh.emplace(output, "pose.obj");
   if (!keysOut.empty()) keysFile.emplace(keysOut);
+  if (!rigOut.empty()) rigFile.emplace(rigOut);
   if (mesh) writePose(a, model, pose, *mesh);
   if (keysFile) {
-    keysFile->write(keys::keysJsonText(syntheticKey(model.rig, measures, a.pixels_per_mm)));
+    const keys::KeySet key = syntheticKey(model.rig, measures, a.pixels_per_mm);
+    const bool csv = std::filesystem::path(keysOut).extension() == ".csv";
+    keysFile->write(csv ? keys::keysCsvText(key) : keys::keysJsonText(key));
     keysFile->commit();
   }
-  if (a.json || (output.empty() && keysOut.empty())) std::cout << measuresJson(measures).dump(1) << "\n";
+  if (rigFile) {
+    rigFile->write(face::rigToJson(model.rig));
+    rigFile->commit();
+  }
+  if (a.json || (output.empty() && keysOut.empty() && rigOut.empty())) std::cout << measuresJson(measures).dump(1) << "\n";
   return 0;
 }
 
@@ -139,9 +147,10 @@ Runner setup(CLI::App& app) {
   app.add_option("--view", a->view, "View of a .png still: front, side, three-quarter, split, mouth");
   app.add_option("--size", a->size, "Size of a .png still, WxH");
   app.add_option("--keys-out", a->keys_out,
-                 "Write the frontal 2D mouth points as a one-key keys file ('-': standard output)");
-  app.add_option("--lip-samples", a->lip_samples, "Samples per lip patch side")->check(CLI::Range(2, 64));
-  app.add_option("--pixels-per-mm", a->pixels_per_mm, "Scale of the --keys-out projection")->check(CLI::PositiveNumber);
+                 "Write the frontal 2D mouth points as a one-key keys file (.csv: CSV; '-': standard output)");
+  app.add_option("--rig-out", a->rig_out, "Write the rig in use (JSON), to edit into another face's");
+  app.add_option("--lip-samples", a->lip_samples, "Samples per lip patch side (2..64)");
+  app.add_option("--pixels-per-mm", a->pixels_per_mm, "Scale of the --keys-out projection (0.01..1000)");
   return [a]() { return run(*a); };
 }
 }  // namespace

@@ -4,6 +4,7 @@
 // render. Each stage's time and real-time factor is reported.
 #include "cli/command.h"
 #include "cli/input.h"
+#include "cli/inputs.h"
 #include "cli/output.h"
 #include "cli/progress.h"
 #include "cli/render_options.h"
@@ -50,10 +51,10 @@ int run(RunArgs a) {
   if (a.transcript == "-") a.transcript = inputPath(a.transcript);
   common::requireReadableFile(a.audio, "audio");
   if (!a.video.empty()) common::requireReadableFile(a.video, "video");
+  if (!a.transcript.empty()) request.transcript = transcriptArgument(a.transcript);
 
   request.audio = a.audio;
   request.video = a.video;
-  if (!a.transcript.empty()) request.transcript = common::textOrFile(a.transcript);
   request.sync.fps = a.fps;
   request.sync.notes = [](const std::string& text) { note("run", text); };
   request.render.clip.fps = a.fps;

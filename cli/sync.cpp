@@ -3,8 +3,10 @@
 // muscle-fitted keys, or, with neither, from the sound's opening alone (pipeline/).
 #include "cli/command.h"
 #include "cli/input.h"
+#include "cli/inputs.h"
 #include "cli/output.h"
 #include "cli/progress.h"
+#include "common/frames.h"
 #include "common/text.h"
 #include "pipeline/pipeline.h"
 
@@ -31,16 +33,14 @@ struct SyncArgs {
   std::optional<double> raw_rate_hz;
 };
 
-void checkAvOffset(const std::string& text) {
-  if (text == "report" || text == "auto") return;
-  std::size_t used = 0;
+// A shift of the keys by --av-offset N frames (0 for report and auto).
+int avShiftFrames(const std::string& text) {
+  if (text == "report" || text == "auto") return 0;
   try {
-    std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+    return int(common::parseWhole(text, "--av-offset", -common::kMaxFrames, common::kMaxFrames));
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string(e.what()) + " (or report, auto)");
   }
-  if (used == 0 || used != text.size())
-    throw UsageError("--av-offset must be 'report', 'auto' or a whole number of frames");
 }
 
 void checkArgs(const SyncArgs& args) {
@@ -52,7 +52,9 @@ void checkArgs(const SyncArgs& args) {
   if (args.lead_frames && !(std::fabs(*args.lead_frames) <= 10)) throw UsageError("--lead must be within -10..10 frames");
   if (args.min_closed_frames && (*args.min_closed_frames < 1 || *args.min_closed_frames > 25))
     throw UsageError("--min-closed must be 1..25 frames");
-  checkAvOffset(args.av_offset);
+  avShiftFrames(args.av_offset);
+  if (args.raw_rate_hz && !(*args.raw_rate_hz >= 1000 && *args.raw_rate_hz <= 1e6))
+    throw UsageError("--raw-rate must be in 1000..1000000 Hz");
   const std::vector<std::string> outputs{args.output, args.sheet, args.phases};
   for (std::size_t i = 0; i < outputs.size(); ++i)
     for (std::size_t j = i + 1; j < outputs.size(); ++j)
@@ -74,29 +76,29 @@ pipeline::SyncOptions syncOptions(const SyncArgs& args, const sm::VisemeTable& t
   o.av_offset = args.av_offset == "report" ? pipeline::SyncOptions::AvOffset::Report
                 : args.av_offset == "auto" ? pipeline::SyncOptions::AvOffset::Correct
                                            : pipeline::SyncOptions::AvOffset::Shift;
-  if (o.av_offset == pipeline::SyncOptions::AvOffset::Shift) o.av_shift_frames = std::stoi(args.av_offset);
+  o.av_shift_frames = avShiftFrames(args.av_offset);
   o.exposure_sheet = !args.sheet.empty();
   o.notes = [](const std::string& text) { note("sync", text); };
   return o;
 }
 
-// The phones of the transcript or the timing file, when one is given.
-std::vector<sm::PhoneInterval> givenPhones(const SyncArgs& args, const audio::Audio& sound,
-                                           const pipeline::SyncOptions& options) {
-  if (!args.transcript.empty())
-    return pipeline::alignTranscript(sound, common::textOrFile(args.transcript), options.notes).phones;
+// The phones of the transcript (read before the work) or the timing file, when one is given.
+std::vector<sm::PhoneInterval> givenPhones(const SyncArgs& args, const std::string& transcript,
+                                           const audio::Audio& sound, const pipeline::SyncOptions& options) {
+  if (!transcript.empty()) return pipeline::alignTranscript(sound, transcript, options.notes).phones;
   if (!args.phonemes.empty()) return sm::readPhoneFile(args.phonemes, args.tier, options.fps.value_or(25));
   return {};
 }
 
-pipeline::Sync makeSync(const SyncArgs& args, const audio::Audio& sound, pipeline::SyncOptions options) {
+pipeline::Sync makeSync(const SyncArgs& args, const std::string& transcript, const audio::Audio& sound,
+                        pipeline::SyncOptions options) {
   const bool fitted = !args.keys.empty() || !args.fit.empty();
   if (fitted) {
-    options.confirming_phones = givenPhones(args, sound, options);  // they confirm the closures
+    options.confirming_phones = givenPhones(args, transcript, sound, options);  // they confirm the closures
     return args.keys.empty() ? pipeline::syncFromFit(sound, sm::readFittedKeys(args.fit), options, args.fit)
                              : pipeline::syncFromKeys(sound, keys::readKeysFile(args.keys), options, args.keys);
   }
-  if (!args.transcript.empty()) return pipeline::syncFromTranscript(sound, common::textOrFile(args.transcript), options);
+  if (!transcript.empty()) return pipeline::syncFromTranscript(sound, transcript, options);
   if (!args.phonemes.empty())
     return pipeline::syncFromPhones(sound, sm::readPhoneFile(args.phonemes, args.tier, options.fps.value_or(25)), options,
                                     args.phonemes);
@@ -119,9 +121,11 @@ int run(SyncArgs args) {
       isStandardStream(args.audio) ? "" : std::filesystem::absolute(args.audio).lexically_normal().string();
   readInputs(args);
   common::requireReadableFile(args.audio, "audio");
+  const std::string transcript = args.transcript.empty() ? "" : transcriptArgument(args.transcript);
   if (!args.phonemes.empty()) common::requireReadableFile(args.phonemes, "phoneme file");
   if (!args.fit.empty()) common::requireReadableFile(args.fit, "fit");
   if (!args.keys.empty()) common::requireReadableFile(args.keys, "keys");
+  if (!args.visemes.empty()) common::requireReadableFile(args.visemes, "viseme table");
   const sm::VisemeTable table = args.visemes.empty() ? sm::defaultVisemeTable() : sm::readVisemeTable(args.visemes);
   Output output(args.output);
   std::optional<Output> sheet, phases;
@@ -135,7 +139,7 @@ int run(SyncArgs args) {
   progress.update(0.1);
   pipeline::SyncOptions options = syncOptions(args, table);
   options.progress = [&progress](double f) { progress.update(0.1 + 0.85 * f); };
-  pipeline::Sync sync = makeSync(args, sound, options);
+  pipeline::Sync sync = makeSync(args, transcript, sound, options);
   sync.tracks.sound_file = soundFile;
 
   output.write(sm::formatFrameTracks(sync.tracks));

@@ -128,9 +128,10 @@ AtomicOutput::AtomicOutput(fs::path target, bool force) {
     merge_ = true;
     return;
   }
-  if (present(target_) && !force) throw std::runtime_error(text + ": output exists (use --force to overwrite)");
+  // What --force cannot change first.
   if (present(target_) && (directory_ || isFolder(target_)))
     throw std::runtime_error(text + (directory_ ? ": exists and is not a folder" : ": is a folder, not a file"));
+  if (present(target_) && !force) throw std::runtime_error(text + ": output exists (use --force to overwrite)");
   const fs::path folder = target_.parent_path();
   if (!folder.empty() && !isFolder(folder))
     throw std::runtime_error(text + ": folder " + folder.string() + " does not exist");
@@ -230,6 +231,18 @@ std::string shownMessage(std::string message) {
     for (std::size_t at = message.find(path); at != std::string::npos; at = message.find(path, at + shown.size()))
       message.replace(at, path.size(), shown);
   return message;
+}
+
+void removeTemporariesOf(const fs::path& folder, pid_t pid) {
+  const std::string mark = ".tmp" + std::to_string(pid) + ".";
+  const std::size_t random = 6;  // mkdtemp's XXXXXX
+  std::error_code error;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name[0] == '.' && name.size() > mark.size() + random &&
+        name.compare(name.size() - random - mark.size(), mark.size(), mark) == 0)
+      fs::remove_all(entry.path(), error);
+  }
 }
 
 void writeOutputFile(const std::string& target, const std::string& bytes, bool force) {

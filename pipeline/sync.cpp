@@ -115,8 +115,18 @@ Sync phoneticSync(const audio::Audio& sound, const std::vector<sm::PhoneInterval
   return sync;
 }
 
+// Fitted keys moved by `shift` frames must leave some key inside the clip.
+void requireKeysInside(const std::vector<sm::FittedKey>& keys, int shift, int frames, const std::string& origin) {
+  const bool inside = std::any_of(keys.begin(), keys.end(), [&](const sm::FittedKey& k) {
+    return k.frame + shift >= 0 && k.frame + shift < frames;
+  });
+  if (!inside)
+    throw std::runtime_error(origin + ": keys moved by " + std::to_string(shift) +
+                             " frames all fall outside the clip's frames 0.." + std::to_string(frames - 1));
+}
+
 int avShift(const SyncOptions& options, const std::vector<sm::FittedKey>& keys, const audio::Analysis& analysis,
-            double fps, int frames) {
+            double fps, int frames, const std::string& origin) {
   const sm::MouthSeries mouth = sm::measureTracks(sm::sampleTracks(sm::fittedTracks(keys), fps, frames, ""), mouthModel());
   const sm::AvOffset offset = sm::estimateAvOffset(mouth.opening_mm, analysis.opening, int(std::lround(0.2 * fps)));
   char text[128];
@@ -126,7 +136,9 @@ int avShift(const SyncOptions& options, const std::vector<sm::FittedKey>& keys, 
   const int shift = options.av_offset == SyncOptions::AvOffset::Correct ? -offset.lag_frames
                     : options.av_offset == SyncOptions::AvOffset::Shift  ? options.av_shift_frames
                                                                           : 0;
-  if (shift != 0) note(options, "keys moved by " + std::to_string(shift) + " frame(s)");
+  if (shift == 0) return 0;
+  requireKeysInside(keys, shift, frames, origin);
+  note(options, "keys moved by " + std::to_string(shift) + " frame(s)");
   return shift;
 }
 
@@ -183,10 +195,12 @@ Sync syncFromFit(const audio::Audio& sound, const std::vector<sm::FittedKey>& tr
     if (keys[i].frame >= frames)
       throw std::runtime_error(origin + ": keys[" + std::to_string(i) + "] at frame " + std::to_string(keys[i].frame) +
                                " is past the audio's last frame (" + std::to_string(frames - 1) + ")");
+  if (options.av_offset == SyncOptions::AvOffset::Shift && options.av_shift_frames != 0)
+    requireKeysInside(keys, options.av_shift_frames, frames, origin);  // before the work
   const audio::Analysis analysis = audio::analyse(sound, fps);
   progress(options, 0.5);
   Sync sync;
-  const int shift = avShift(options, keys, analysis, fps, frames);
+  const int shift = avShift(options, keys, analysis, fps, frames, origin);
   sync.keys = sm::fittedTracks(keys, shift);
   sync.tracks = sm::sampleTracks(sync.keys, fps, frames, "fitted");
   for (const sm::FittedKey& k : keys)

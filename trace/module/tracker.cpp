@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <limits>
 #include <map>
@@ -57,13 +58,15 @@ Landmarks* loadLandmarks(const std::string& path) {
     throw std::runtime_error(path + ": landmark model not found (Debian's libdlib-data provides " +
                              std::string(kDefaultLandmarkModel) + ")");
   if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": landmark model is not a file");
+  if (!std::ifstream(path)) throw std::runtime_error(path + ": landmark model cannot be read");
   std::shared_ptr<const LoadedLandmarkModel> model;
   try {
     model = sharedModel(path);
-  } catch (const std::exception& e) {
-    std::string problem = e.what();  // "path: problem"
+  } catch (const std::exception& e) {  // "path: problem"; dlib's may run over lines: its first, cut short
+    std::string problem = e.what();
     if (problem.rfind(path + ": ", 0) == 0) problem.erase(0, path.size() + 2);
-    throw std::runtime_error(path + ": not a dlib shape predictor model (" + problem.substr(0, 120) + ")");
+    throw std::runtime_error(path + ": not a dlib shape predictor model (" +
+                             problem.substr(0, std::min<std::size_t>(problem.find('\n'), 120)) + ")");
   }
   if (model->predictor.num_parts() != 68)
     throw std::runtime_error(path + ": the model has " + std::to_string(model->predictor.num_parts()) +
