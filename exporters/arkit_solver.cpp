@@ -21,7 +21,8 @@ const std::vector<std::pair<const char*, const char*>> kMuscleShapes = {
     {"mouthFrownRight", "depressor_anguli_r"}, {"mouthStretchLeft", "risorius_l"},
     {"mouthStretchRight", "risorius_r"},     {"mouthUpperUpLeft", "levator_labii_l"},
     {"mouthUpperUpRight", "levator_labii_r"}, {"mouthLowerDownLeft", "depressor_labii_l"},
-    {"mouthLowerDownRight", "depressor_labii_r"}, {"mouthShrugLower", "mentalis"}};
+    {"mouthLowerDownRight", "depressor_labii_r"}, {"mouthShrugLower", "mentalis"},
+    {"mouthRollLower", "lower_lip_tuck"}};  // the lower lip drawn in over the teeth (f, v)
 
 // Shapes outside the mouth that are a parameter of the face: ARKit name, parameters (mean).
 const std::vector<std::pair<const char*, std::vector<const char*>>> kParameterShapes = {
@@ -111,7 +112,8 @@ ArkitSolver::ArkitSolver(const face::MouthModel& model) : model_(model) {
   for (const auto& [shape, parameter] : kMuscleShapes)
     if (std::find(parameters.begin(), parameters.end(), parameter) != parameters.end())
       basis_.push_back({shape, difference(mouthPoints({{parameter, 1.0}}), rest_), {{parameter, 1.0}}, {}});
-  basis_.push_back({"mouthRollLower", rolled(rest_, {7, 8, 9, 10, 11}, {12, 19, 18, 17, 16}), {}, {}});
+  if (std::find(parameters.begin(), parameters.end(), "lower_lip_tuck") == parameters.end())  // a rig without it
+    basis_.push_back({"mouthRollLower", rolled(rest_, {7, 8, 9, 10, 11}, {12, 19, 18, 17, 16}), {}, {}});
   basis_.push_back({"mouthRollUpper", rolled(rest_, {1, 2, 3, 4, 5}, {12, 13, 14, 15, 16}), {}, {}});
 
   displacements_.resize(3 * rest_.size(), basis_.size());

@@ -199,12 +199,12 @@ TEST(BatchManifest, BadHeaderOrFileStopsTheWholeManifest) {
   const std::string base = (folder() / "").string();
   EXPECT_EQ(problem("h1.csv", "audio,colour\nclips/a.wav,red\n"),
             base + "h1.csv: unknown column 'colour' (columns: id, audio, transcript, video, view, size, fps, silent, "
-                   "caption, speed)");
+                   "caption, speed, mouth_crop)");
   EXPECT_NE(problem("h2.csv", "transcript\nbin\n").find("h2.csv: no audio column"), std::string::npos);
   EXPECT_EQ(problem("h3.csv", "audio,audio\na,b\n"), base + "h3.csv: column 'audio' given twice");
   EXPECT_EQ(problem("h4.csv", "audio,transcript\nclips/a.wav,\"bin\nblue\n"), base + "h4.csv:2: quote never closed");
   EXPECT_EQ(problem("h5.csv", ""), base + "h5.csv: no header line (columns: id, audio, transcript, video, view, "
-                                          "size, fps, silent, caption, speed)");
+                                          "size, fps, silent, caption, speed, mouth_crop)");
   EXPECT_THROW(readManifest((folder() / "none.csv").string(), {}), std::runtime_error);
 }
 

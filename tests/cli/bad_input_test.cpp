@@ -21,7 +21,7 @@ namespace {
 
 // The subcommands with a TEST_F below; the program's --help must list no other.
 const std::set<std::string> kInTheMatrix = {"analyse", "batch", "compare", "demo", "export", "fit",
-                                            "pose", "render", "run", "sync", "trace"};
+                                            "learn", "pose", "render", "run", "sync", "trace"};
 
 struct Case {
   std::vector<std::string> args;  // after "phonoscope"
@@ -59,6 +59,10 @@ class BadInput : public ::testing::Test {
     write("manifest.csv", "audio,transcript\nspeech.wav,bin blue\n");
     write("outside.csv", "audio,transcript\n" + std::string(PHONOSCOPE_CLI) + ",bin blue\n");
     write("header.csv", "audio,colour\nspeech.wav,red\n");
+    write("learn-bad-column.csv", "name,colour\nx,red\n");
+    write("learn-no-clips.csv", "name,video,transcript\n");
+    write("learn-no-phones.csv", "name,keys\nx,keys.json\n");
+    write("learn-missing.csv", "name,keys,transcript\nx,missing.json,bin blue\n");
     write("far.json", R"({"format":"phonoscope-keys","version":1,"fps":25,"units":"mm","keys":[)"
                       R"({"frame":0,"points":{"inner_2":[0,1e308],"inner_6":[0,-2]}}]})");
     for (const char* name : {"folder", "full"}) fs::create_directories(folder_ / name);
@@ -287,7 +291,9 @@ TEST_F(BadInput, Sync) {
       {sync({"--transcript", "long-word.txt"}), 1, "long-word.txt: word 'aaaaaaaaaaaaaaaaaaaa...' has more than 100"},
       {sync({"--transcript", "latin1.txt"}), 1, "latin1.txt: not UTF-8 text"},
       {sync({"--transcript", "..."}), 1, "--transcript: no words to align"},
-      {sync({"--transcript", "hi", "--fit", "fit.json"}), 2, "--fit excludes --transcript"},
+      {sync({"--transcript", "hi", "--phonemes", "phones.tsv"}), 2, "excludes"},
+      {sync({"--keys", "keys.json", "--fit", "fit.json"}), 2, "excludes"},
+      {sync({"--recognizer", "vowels"}), 2, "--recognizer"},
       {sync({"--fps", "0"}), 2, "--fps must be in (0, 1000]"},
       {sync({"--lead", "100"}), 2, "--lead must be within -10..10 frames"},
       {sync({"--min-closed", "0"}), 2, "--min-closed must be 1..25 frames"},
@@ -413,6 +419,21 @@ TEST_F(BadInput, Batch) {
   });
 }
 
+TEST_F(BadInput, Learn) {
+  expectRefused({
+      {{"learn", "missing.csv", "-o", "new.json"}, 1, "missing.csv: manifest not found"},
+      {{"learn", "folder", "-o", "new.json"}, 1, "folder: manifest is not a file"},
+      {{"learn", "learn-bad-column.csv", "-o", "new.json"}, 1, "learn-bad-column.csv: unknown column 'colour'"},
+      {{"learn", "learn-no-clips.csv", "-o", "new.json"}, 1, "learn-no-clips.csv: no clips"},
+      {{"learn", "learn-no-phones.csv", "-o", "new.json"}, 1, "give a transcript or phone timings"},
+      {{"learn", "learn-missing.csv", "-o", "new.json"}, 1, "missing.json"},
+      {{"learn", "learn-no-phones.csv", "-o", "nowhere/new.json"}, 1, "nowhere"},
+      {{"learn", "learn-no-phones.csv", "-o", "folder"}, 1, "folder"},
+      {{"learn", "learn-no-phones.csv", "-o", "full/mine.txt"}, 1, "exists"},
+      {{"learn", "learn-no-phones.csv"}, 2, "-o"},
+  });
+}
+
 TEST_F(BadInput, Demo) {
   expectRefused({
       {{"demo", "-o", "full/"}, 1, "full: output folder exists and is not empty"},
@@ -464,7 +485,7 @@ TEST(BadInputMatrix, CoversEverySubcommand) {
     if (line.rfind("Subcommands:", 0) == 0)
       inList = true;
     else if (inList && line.size() > 2 && line[0] == ' ' && line[2] != ' ')
-      listed.insert(line.substr(2, line.find(' ', 2) - 2));
+      listed.insert(line.substr(2, line.find_first_of(" ,", 2) - 2));  // "analyse, analyze": the name
   }
   ASSERT_EQ(::pclose(help), 0);
   EXPECT_EQ(listed, kInTheMatrix);

@@ -143,7 +143,7 @@ TEST_F(Habits, AFolderOutputTakesTheDefaultName) {
   writeWav(path("tone.wav"));
   ASSERT_EQ(run("--quiet analyse tone.wav -o out/ --format tsv").status, 0);
   EXPECT_EQ(read("out/tone.tsv").rfind("time_s\tframe", 0), 0u) << read("out/tone.tsv");
-  ASSERT_EQ(run("--quiet sync tone.wav -o out/").status, 0);
+  ASSERT_EQ(run("--quiet sync tone.wav --recognizer none -o out/").status, 0);
   EXPECT_EQ(json::parse(read("out/tone.tracks.json"))["method"], "audio");
 }
 
@@ -202,7 +202,7 @@ TEST_F(Habits, ProgressAsJsonLines) {
   EXPECT_EQ(glb.back(), 1.0);
 
   writeWav(path("tone.wav"));
-  const Result s = run("--progress json --quiet sync tone.wav -o tone.json");  // --quiet keeps the lines
+  const Result s = run("--progress json --quiet sync tone.wav --recognizer none -o tone.json");  // --quiet keeps the lines
   ASSERT_EQ(s.status, 0) << s.err;
   const std::vector<double> sync = progressSteps(s, "sync");
   EXPECT_EQ(sync, (std::vector<double>{0.0, 0.1, 0.95, 1.0})) << "begun, sound read, synced, written";

@@ -57,7 +57,7 @@ TEST_F(Arkit, TheBasisIsTheModelsOwnMouth) {
       EXPECT_LT((shape.displacement_mm[k] - (at[k] - base[k])).norm(), 1e-9) << shape.name << " point " << k;
     ++fromPoses;
   }
-  EXPECT_EQ(fromPoses, 14);  // all but mouthClose and the rolls
+  EXPECT_EQ(fromPoses, 15);  // all but mouthClose and mouthRollUpper (mouthRollLower is the tuck)
   EXPECT_EQ(solver.basis().front().pose, (face::Pose{{"jaw", 1.0}}));
 }
 
