@@ -93,13 +93,12 @@ void writeMouthClip(const std::string& clip, const image::Crop& crop, const glm:
   const std::string filter = "crop=" + std::to_string(crop.width) + ":" + std::to_string(crop.height) + ":" +
                              std::to_string(crop.x) + ":" + std::to_string(crop.y) + ",scale=" +
                              std::to_string(crop_size.x) + ":" + std::to_string(crop_size.y) + ":flags=area";
-  // The render's encoder settings: the same frames give the same bytes on any machine.
-  const common::ProgramResult r = common::runProgram(
-      {"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-i", clip, "-map", "0:v:0", "-map", "0:a?",
-       "-vf", filter, "-frames:v", std::to_string(frame_count), "-c:v", "libx264", "-preset", "veryfast", "-crf", "18",
-       "-pix_fmt", "yuv420p", "-threads", "2", "-fflags", "+bitexact", "-flags:v", "+bitexact", "-c:a", "copy",
-       "-movflags", "+faststart", "-f", "mp4", path},
-      "Debian's ffmpeg");
+  std::vector<std::string> argv{"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-i", clip, "-map", "0:v:0",
+                                "-map", "0:a?", "-vf", filter, "-frames:v", std::to_string(frame_count)};
+  const std::vector<std::string> video = render::h264Arguments();  // the clip's own encoding
+  argv.insert(argv.end(), video.begin(), video.end());
+  argv.insert(argv.end(), {"-c:a", "copy", "-movflags", "+faststart", "-f", "mp4", path});
+  const common::ProgramResult r = common::runProgram(argv, "Debian's ffmpeg");
   if (r.status != 0) {
     const std::string line = r.err.substr(0, r.err.find('\n'));  // its last part: no temporary name
     throw std::runtime_error("the mouth clip could not be made: ffmpeg: " + line.substr(line.rfind(": ") + 1));

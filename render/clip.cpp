@@ -48,6 +48,17 @@ bool withSound(const ClipOptions& o) {
   return !o.audio.empty() && !o.silent && (o.speed == 1.0 || o.slowed_sound);
 }
 
+}  // namespace
+
+std::vector<std::string> h264Arguments() {
+  // A fixed encoder thread count and bit-exact muxing: the same frames give the same bytes
+  // on any machine (x264 otherwise splits its work by the number of cores).
+  return {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p",
+          "-threads", "2", "-fflags", "+bitexact", "-flags:v", "+bitexact"};
+}
+
+namespace {
+
 std::vector<std::string> ffmpegArguments(const ClipOptions& o, const std::string& path) {
   const RenderOptions& r = o.render;
   std::vector<std::string> a{"ffmpeg", "-hide_banner", "-loglevel", "error", "-y",
@@ -56,10 +67,8 @@ std::vector<std::string> ffmpegArguments(const ClipOptions& o, const std::string
                              "-framerate", number(o.fps), "-i", "-"};
   bool sound = withSound(o);
   if (sound) a.insert(a.end(), {"-i", o.audio, "-map", "0:v:0", "-map", "1:a:0"});
-  // A fixed encoder thread count and bit-exact muxing: the same frames give the same bytes
-  // on any machine (x264 otherwise splits its work by the number of cores).
-  a.insert(a.end(), {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p",
-                     "-threads", "2", "-fflags", "+bitexact", "-flags:v", "+bitexact"});
+  const std::vector<std::string> video = h264Arguments();
+  a.insert(a.end(), video.begin(), video.end());
   if (sound) {
     a.insert(a.end(), {"-c:a", "aac", "-b:a", "160k", "-flags:a", "+bitexact"});
     if (o.speed != 1.0) a.insert(a.end(), {"-filter:a", atempoChain(o.speed)});

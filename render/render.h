@@ -133,6 +133,10 @@ struct ClipOptions {
 
 // Source frames and output frames of a clip (ceil(source / speed)). Throws on bad options
 // (fps, speed, no frames, more output frames than common::kMaxFrames).
+// ffmpeg's video encoder arguments for every clip Phonoscope writes: H.264 (yuv420p,
+// CRF 18), two encoder threads and bit-exact muxing, so the same frames give the same bytes.
+std::vector<std::string> h264Arguments();
+
 struct ClipFrames {
   int source = 0, output = 0;
 };
