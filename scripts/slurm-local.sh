@@ -125,16 +125,22 @@ write_conf() {
   CHANGED=1
 }
 
+# stop_pid NAME PID: SIGTERM, then up to 10 s for it to go.
+stop_pid() {
+  local i
+  say "stopping $1 ($2)"
+  kill -TERM "$2"
+  for i in $(seq 1 50); do
+    kill -0 "$2" 2>/dev/null || return 0
+    sleep 0.2
+  done
+}
+
 stop_slurm() {
-  local name pid i
+  local name pid
   for name in slurmd slurmctld; do
     pid=$(live_pid "/run/$name.pid" "$name") || continue
-    say "stopping $name ($pid)"
-    kill -TERM "$pid"
-    for i in $(seq 1 50); do
-      kill -0 "$pid" 2>/dev/null || break
-      sleep 0.2
-    done
+    stop_pid "$name" "$pid"
   done
 }
 
@@ -186,19 +192,14 @@ cmd_start() {
 
 cmd_stop() {
   need_tools
-  local name pid i
+  local name pid
   for name in slurmd slurmctld munged; do
     grep -qxF "$name" "$RUN/started" 2>/dev/null || continue
     case "$name" in
       munged) pid=$(live_pid /run/munge/munged.pid munged) || continue ;;
       *) pid=$(live_pid "/run/$name.pid" "$name") || continue ;;
     esac
-    say "stopping $name ($pid)"
-    kill -TERM "$pid"
-    for i in $(seq 1 50); do
-      kill -0 "$pid" 2>/dev/null || break
-      sleep 0.2
-    done
+    stop_pid "$name" "$pid"
   done
   rm -f "$RUN/started"
 }
