@@ -444,6 +444,11 @@ TEST_F(BadInput, Demo) {
 
 // Inputs that are there but cannot be read, one line each, naming the file.
 TEST_F(BadInput, Unreadable) {
+  // The cases run as another user, who must be able to reach the program: a clone in a
+  // private folder (mktemp -d makes them 0700) keeps it out.
+  if (phonoscope::test::runProgram({{"--version"}, folder_, {}, asAnotherUser}).status != 0)
+    GTEST_SKIP() << "another user cannot run " << PHONOSCOPE_CLI << " (a private folder on its path), so the "
+                 << "unreadable-input cases cannot run here";
   expectRefused({
       {{"render", "locked.json", "-o", "new.mp4"}, 1, "locked.json: tracks file cannot be read"},
       {{"render", "tracks.json", "--audio", "locked.wav", "-o", "new.mp4"}, 1, "locked.wav: audio file cannot be read"},
