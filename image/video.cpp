@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <future>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace phonoscope::image {
@@ -41,11 +44,7 @@ std::string filters(const VideoInfo& info, const VideoFormat& f, int& width, int
   return chain;
 }
 
-}  // namespace
-
-VideoInfo probeVideo(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": video not found");
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": video is not a file");
+VideoInfo runProbe(const std::string& path) {
   const common::ProgramResult probe =
       common::runProgram({"ffprobe", "-v", "error", "-select_streams", "v:0", "-show_entries",
                           "stream=width,height,avg_frame_rate,r_frame_rate,nb_frames", "-of", "json", path},
@@ -66,8 +65,52 @@ VideoInfo probeVideo(const std::string& path) {
   return info;
 }
 
-VideoReader::VideoReader(const std::string& path, const VideoFormat& format) : path_(path), info_(probeVideo(path)) {
+void requireFile(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": video not found");
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": video is not a file");
+}
+
+// One ffprobe per file and version of it: the trace stage asks for the same video's
+// properties from two threads (the frames and the sound's accents), and each ffprobe
+// costs about 0.2 s of start-up. A file changed since (size or mtime) is probed again.
+VideoInfo probeOnce(const std::string& path) {
+  namespace fs = std::filesystem;
+  const std::string key = path + '\n' + std::to_string(fs::file_size(path)) + ' ' +
+                          std::to_string(fs::last_write_time(path).time_since_epoch().count());
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_future<VideoInfo>> probed;
+  std::promise<VideoInfo> mine;
+  std::shared_future<VideoInfo> result;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto [it, fresh] = probed.try_emplace(key, mine.get_future().share());
+    result = it->second;
+    if (!fresh) return result.get();
+  }
+  try {
+    mine.set_value(runProbe(path));
+  } catch (...) {
+    mine.set_exception(std::current_exception());
+    std::lock_guard<std::mutex> lock(mutex);
+    probed.erase(key);  // a failure is not remembered: the next call says it again
+  }
+  return result.get();
+}
+
+}  // namespace
+
+VideoInfo probeVideo(const std::string& path) {
+  requireFile(path);
+  return probeOnce(path);
+}
+
+// ffmpeg starts before the probe is read when its filters do not depend on the frame
+// size (no crop, no scaling): the two programs' start-ups, about 0.2 s each, then overlap.
+VideoReader::VideoReader(const std::string& path, const VideoFormat& format, VideoProber probe) : path_(path) {
   channels_ = format.grey ? 1 : 3;
+  const bool sized_filters = format.crop || (format.width > 0 && format.height > 0);
+  requireFile(path);
+  if (sized_filters) info_ = probe(path);
   const std::string chain = filters(info_, format, width_, height_);
   std::vector<std::string> argv{"ffmpeg", "-nostdin", "-v", "error", "-i", path, "-map", "0:v:0"};
   if (!chain.empty()) argv.insert(argv.end(), {"-vf", chain});
@@ -76,6 +119,10 @@ VideoReader::VideoReader(const std::string& path, const VideoFormat& format) : p
   options.pipe_output = true;
   options.install_hint = "Debian's ffmpeg";
   ffmpeg_ = std::make_unique<common::ChildProcess>(argv, options);
+  if (!sized_filters) {
+    info_ = probe(path);
+    width_ = info_.width, height_ = info_.height;
+  }
 }
 
 bool VideoReader::next(std::vector<std::uint8_t>& pixels) {

@@ -1,7 +1,7 @@
 // Video files decoded to frames by the ffmpeg program (any format it reads): the stream's
-// frame rate, size and frame count from ffprobe, then the frames one after another through
-// a pipe, in grey (what the face tracker sees) or RGB, optionally cropped and scaled by
-// ffmpeg on the way.
+// frame rate, size and frame count from ffprobe (once per file and process), then the
+// frames one after another through a pipe, in grey (what the face tracker sees) or RGB,
+// optionally cropped and scaled by ffmpeg on the way.
 #pragma once
 
 #include "image/image.h"
@@ -20,8 +20,9 @@ struct VideoInfo {
   int frame_count = 0;  // as the container states it (0: unknown)
 };
 
-// The first video stream's properties. Throws "path: problem" for a missing file, one
-// ffprobe cannot read, one without a video stream, frame rate or size.
+// The first video stream's properties, asked of ffprobe once per file (its size and mtime)
+// in a process. Throws "path: problem" for a missing file, one ffprobe cannot read, one
+// without a video stream, frame rate or size.
 VideoInfo probeVideo(const std::string& path);
 
 // A region of the frame in pixels (x, y of its top left corner).
@@ -35,10 +36,14 @@ struct VideoFormat {
   int width = 0, height = 0;  // scaled to this size after the crop (0: as it is)
 };
 
+// How a reader learns a video's properties: probeVideo, or a loaded module's host's
+// probeVideo, so that a process probes each file once (probeVideo remembers its answers).
+using VideoProber = VideoInfo (*)(const std::string& path);
+
 class VideoReader {
  public:
   // Starts decoding. Throws "path: problem" as probeVideo does.
-  VideoReader(const std::string& path, const VideoFormat& format = {});
+  VideoReader(const std::string& path, const VideoFormat& format = {}, VideoProber probe = probeVideo);
   const VideoInfo& info() const { return info_; }
   int width() const { return width_; }    // of the frames delivered
   int height() const { return height_; }

@@ -11,9 +11,7 @@ TracedKeys traceKeys(const TraceRequest& request) {
   // The sound's accents are found while the landmark model loads.
   std::future<std::vector<int>> accents;
   if (request.choice == KeyChoice::AtAccents)
-    accents = std::async(std::launch::async, [&request] {
-      return trace::videoAccentFrames(request.video, trace::videoFrameRate(request.video));
-    });
+    accents = std::async(std::launch::async, [&request] { return trace::videoAccentFrames(request.video); });
   const trace::LandmarkModel model(request.landmark_model);
   TracedKeys out;
   const auto start = std::chrono::steady_clock::now();

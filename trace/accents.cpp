@@ -6,8 +6,10 @@
 
 namespace phonoscope::trace {
 
-std::vector<int> videoAccentFrames(const std::string& video, double fps) {
-  audio::Analysis analysis = audio::analyse(audio::readSoundTrack(video), fps);
+std::vector<int> videoAccentFrames(const std::string& video) {
+  // The sound first: its ffmpeg starts while the frames' reader probes the video.
+  const audio::Audio sound = audio::readSoundTrack(video);
+  const audio::Analysis analysis = audio::analyse(sound, videoFrameRate(video));
   std::vector<int> frames;
   for (const audio::Accent& a : analysis.accents) frames.push_back(a.frame);
   return frames;

@@ -124,9 +124,10 @@ std::vector<int> keysEvery(const std::vector<double>& opening, int n);
 std::vector<int> keysAtAccents(const std::vector<int>& accent_frames, const std::vector<double>& opening,
                                const KeySelectionOptions& options = {});
 
-// The accents of a video's own sound track, as frame numbers at fps (the audio library's
-// readSoundTrack and analyse). Throws "path: problem" when the video has no sound track.
-std::vector<int> videoAccentFrames(const std::string& video, double fps);
+// The accents of a video's own sound track, as frame numbers at the video's frame rate (the
+// audio library's readSoundTrack and analyse). Throws "path: problem" when the video has no
+// sound track.
+std::vector<int> videoAccentFrames(const std::string& video);
 
 // ---- Review contact sheet (review.cpp) ----
 struct ReviewOptions {

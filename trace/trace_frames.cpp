@@ -39,7 +39,7 @@ double videoFrameRate(const std::string& path) {
 Trace traceVideo(const std::string& path, const LandmarkModel& model, const TraceOptions& options,
                  const std::function<void(double)>& progress) {
   requireVideoFile(path);
-  return trackerModule().trace(path, model.landmarks(), options, progress);
+  return trackerModule().trace(path, model.landmarks(), options, progress, image::probeVideo);
 }
 
 std::vector<int> framesWithoutFace(const Trace& trace) {

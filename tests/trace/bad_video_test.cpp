@@ -84,7 +84,7 @@ TEST(BadVideo, FramesWithoutAFaceAreSkippedNeverInvented) {
   writeVideo(path, frames);
   trace::Trace trace = trace::traceVideo(path.string(), grid::model());
   try {  // the written video has no sound: no accents to key at
-    trace::videoAccentFrames(path.string(), 25);
+    trace::videoAccentFrames(path.string());
     ADD_FAILURE() << "accents from a silent video";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": ", 0), 0u) << e.what();

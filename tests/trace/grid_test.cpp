@@ -83,7 +83,7 @@ TEST_P(GridClip, FaceLipsJitterAndKeysAtAccents) {
   EXPECT_LT(std::sqrt(sum / n), 0.5) << "pixels of jitter";
 
   // Keys at the sound track's accents: one every 3 to 8 frames, one near each accent.
-  std::vector<int> accents = trace::videoAccentFrames(grid::clip(name), trace.fps);
+  std::vector<int> accents = trace::videoAccentFrames(grid::clip(name));
   EXPECT_GE(accents.size(), 3u);
   std::vector<int> keys = trace::keysAtAccents(accents, trace::innerOpenings(trace));
   double spacing = double(trace.frames.size()) / keys.size();

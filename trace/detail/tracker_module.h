@@ -3,6 +3,7 @@
 // predictor (and OpenCV's image processing) so that only the commands that trace load them.
 #pragma once
 
+#include "image/video.h"
 #include "trace/trace.h"
 
 #include <functional>
@@ -15,8 +16,10 @@ struct Landmarks;  // the loaded detector and 68-point predictor (the module's)
 struct TrackerModule {
   Landmarks* (*load)(const std::string& path);  // throws "path: problem"
   void (*free)(Landmarks* landmarks);
+  // probe: the host's image::probeVideo, which remembers what it found (the module's own
+  // copy of the image library would probe the file again).
   Trace (*trace)(const std::string& path, const Landmarks& landmarks, const TraceOptions& options,
-                 const std::function<void(double)>& progress);
+                 const std::function<void(double)>& progress, image::VideoProber probe);
 };
 
 }  // namespace phonoscope::trace::detail

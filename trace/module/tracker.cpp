@@ -258,8 +258,8 @@ class FaceTracker {
 };
 
 Trace traceFrames(const std::string& path, const Landmarks& model, const TraceOptions& options,
-                  const std::function<void(double)>& progress) {
-  image::VideoReader video(path);
+                  const std::function<void(double)>& progress, image::VideoProber probe) {
+  image::VideoReader video(path, {}, probe);
   Trace trace;
   trace.source = path;
   trace.fps = video.info().fps;
