@@ -19,9 +19,17 @@ constexpr std::array<MaterialLook, kMaterialCount> kMaterialLooks{{
     {"brow", {0.30f, 0.21f, 0.15f}, 0.03f, 8.f, 0.90f, false, {90, 60, 40}},
 }};
 
+}  // namespace
+
 double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 
-}  // namespace
+double linearToSrgb(double c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1 / 2.4) - 0.055; }
+
+Palette materialPalette() {
+  Palette palette;
+  for (int i = 0; i < kMaterialCount; ++i) palette[i] = kMaterialLooks[i].srgb;
+  return palette;
+}
 
 const MaterialLook& materialLook(Material m) { return kMaterialLooks[static_cast<int>(m)]; }
 

@@ -37,4 +37,14 @@ const char* materialName(Material m);  // materialLook(m).name: "skin", "lip", .
 // linear colour such as glTF's baseColorFactor.
 glm::dvec3 linearRgb(Material m);
 
+// The colours of every material, sRGB display values indexed by Material: the table's own
+// (materialPalette) or tinted for another person (face/identity.h). The renderer draws
+// with one (render::RenderOptions::palette); the rest of a look stays the table's.
+using Palette = std::array<glm::vec3, kMaterialCount>;
+Palette materialPalette();
+
+// The sRGB transfer function of IEC 61966-2-1 (above) and its inverse, per component.
+double srgbToLinear(double c);
+double linearToSrgb(double c);
+
 }  // namespace phonoscope::face
