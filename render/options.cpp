@@ -38,6 +38,28 @@ void validate(const RenderOptions& o) {
   for (int i = 0; i < 3; ++i)
     if (!(o.background[i] >= 0.f && o.background[i] <= 1.f))
       throw std::runtime_error("background colour components must be in 0..1");
+  for (const glm::vec3& c : o.palette)
+    for (int i = 0; i < 3; ++i)
+      if (!(c[i] >= 0.f && c[i] <= 1.f)) throw std::runtime_error("material colour components must be in 0..1");
+  validate(o.camera);
+  validate(o.light);
+}
+
+namespace {
+
+bool within(float value, float low, float high) { return value >= low && value <= high; }
+
+}  // namespace
+
+void validate(const CameraOffset& c) {
+  if (!within(c.azimuth_deg, -30, 30) || !within(c.elevation_deg, -30, 30) || !within(c.distance_scale, 0.5f, 2))
+    throw std::runtime_error("camera offset: turns must be within +-30 degrees and the distance scale 0.5..2");
+}
+
+void validate(const Lighting& l) {
+  bool ok = within(l.azimuth_deg, -60, 60) && within(l.elevation_deg, -60, 60);
+  for (int i = 0; i < 3; ++i) ok = ok && within(l.tint[i], 0, 2);
+  if (!ok) throw std::runtime_error("lighting: turns must be within +-60 degrees and the tint 0..2");
 }
 
 Shading parseShading(const std::string& name) {

@@ -36,6 +36,23 @@ enum class Backend { Auto, Egl, OSMesa };  // Auto: EGL surfaceless, else OSMesa
 // The largest image the renderer draws: 8192 pixels a side.
 inline constexpr int kMaxRenderSide = 8192;
 
+// Where the camera stands against each view's own: turned about the framed box's centre
+// (azimuth toward the face's left, elevation up; each within +-30 degrees) and at this
+// times the view's distance (0.5..2; the field of view stays, so the face is seen
+// 1/distance_scale as large). render/variation.h draws one.
+struct CameraOffset {
+  float azimuth_deg = 0, elevation_deg = 0, distance_scale = 1;
+};
+
+// The renderer's lights (render/renderer.cpp) turned together about the camera's vertical
+// axis (azimuth, toward the image's right) and horizontal axis (elevation, up), each within
+// +-60 degrees, and their colour multiplied by `tint` (each component 0..2; the ambient
+// stays). render/variation.h draws one.
+struct Lighting {
+  float azimuth_deg = 0, elevation_deg = 0;
+  glm::vec3 tint{1.f, 1.f, 1.f};
+};
+
 struct RenderOptions {
   int width = 640, height = 480;              // pixels, 1..kMaxRenderSide each
   View view = View::Front;
@@ -43,6 +60,9 @@ struct RenderOptions {
   int samples = 4;                            // multisample anti-aliasing: 1 (off), 2, 4 or 8
   glm::vec3 background{0.78f, 0.80f, 0.83f};  // RGB in 0..1
   Backend backend = Backend::Auto;
+  face::Palette palette = face::materialPalette();  // each material's colour (face/identity.h tints it)
+  CameraOffset camera;
+  Lighting light;
   int threads = 2;  // GL contexts drawing frames in parallel, each on a thread of its own
                     // (llvmpipe waits for each frame's resolve; a second context keeps the
                     // rasterizer busy meanwhile); 1..8
@@ -55,8 +75,10 @@ glm::ivec2 parseSize(const std::string& text, const std::string& where = "size")
 glm::vec3 parseColour(const std::string& text);
 
 // Throws std::runtime_error naming the bad field (size zero or too big, bad sample count,
-// background outside 0..1).
+// background or a palette colour outside 0..1, a camera or light offset out of range).
 void validate(const RenderOptions& options);
+void validate(const CameraOffset& camera);
+void validate(const Lighting& light);
 
 // Frames are 8-bit RGB images (image/image.h).
 using image::Image;

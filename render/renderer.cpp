@@ -19,6 +19,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace phonoscope::render {
 namespace {
@@ -34,22 +35,24 @@ using face::Material;
 // moves by under 8 degrees across the head). Colours are shaded in linear light and
 // written with gamma 2 (close to sRGB; a square root). These keep the per-fragment cost
 // low on llvmpipe.
+// The lights' directions and colour tint are uniforms (lightUniforms: RenderOptions::light
+// turns and tints them).
 const char* kLighting = R"(
-const vec3 kKey = vec3(-0.451, 0.551, 0.702), kFill = vec3(0.599, 0.050, 0.799),
-           kRim = vec3(0.252, 0.453, -0.855);  // unit directions toward the lights
-const vec3 kHalf = vec3(-0.244, 0.299, 0.922);  // normalize(kKey + viewer)
+uniform vec3 uKey, uFill, uRim;  // unit directions toward the lights
+uniform vec3 uHalf;              // normalize(uKey + viewer)
+uniform vec3 uLightTint;
 const mat3 kLightColour = mat3(vec3(0.95, 0.90, 0.84), vec3(0.30, 0.32, 0.36), vec3(0.40, 0.40, 0.40));
 const vec3 kSky = vec3(0.20, 0.21, 0.23), kGround = vec3(0.10, 0.09, 0.08);
 const float kWrap = 0.25;
 
 // n: unit normal facing the viewer, albedo: linear colour, specular: (strength, shininess).
 vec3 shade(vec3 n, vec3 albedo, vec2 specular) {
-  vec3 nl = vec3(dot(n, kKey), dot(n, kFill), dot(n, kRim));
+  vec3 nl = vec3(dot(n, uKey), dot(n, uFill), dot(n, uRim));
   vec3 diffuse = max((nl + kWrap) * (1.0 / (1.0 + kWrap)), 0.0);
-  vec3 light = mix(kGround, kSky, 0.5 + 0.5 * n.y) + kLightColour * diffuse;
-  float t = max(dot(n, kHalf), 0.0);
+  vec3 light = mix(kGround, kSky, 0.5 + 0.5 * n.y) + uLightTint * (kLightColour * diffuse);
+  float t = max(dot(n, uHalf), 0.0);
   float highlight = t / (specular.y - specular.y * t + t);
-  return albedo * light + kLightColour[0] * (step(0.0, nl.x) * specular.x * highlight);
+  return albedo * light + uLightTint * kLightColour[0] * (step(0.0, nl.x) * specular.x * highlight);
 }
 vec3 toDisplay(vec3 c) { return sqrt(clamp(c, 0.0, 1.0)); }
 )";
@@ -101,6 +104,25 @@ in vec3 vColour;
 out vec4 fragColour;
 void main() { fragColour = vec4(vColour, 1.0); }
 )";
+
+// The lights in the camera's frame: key, fill, rim (unit directions toward them) and the
+// key's half vector with the viewer (+z), as authored.
+constexpr glm::vec3 kKey{-0.451f, 0.551f, 0.702f}, kFill{0.599f, 0.050f, 0.799f}, kRim{0.252f, 0.453f, -0.855f};
+constexpr glm::vec3 kHalf{-0.244f, 0.299f, 0.922f};
+
+// The lights turned by `light` (about the camera's vertical axis, then its horizontal one)
+// into uKey, uFill, uRim, uHalf (normalize(key + viewer) once turned) and uLightTint.
+void setLightUniforms(const gl::Functions& gl, GLuint program, const Lighting& light) {
+  const glm::mat4 turn = glm::rotate(glm::rotate(glm::mat4(1.f), glm::radians(light.azimuth_deg), {0.f, 1.f, 0.f}),
+                                     -glm::radians(light.elevation_deg), {1.f, 0.f, 0.f});
+  const bool turned = light.azimuth_deg != 0 || light.elevation_deg != 0;
+  const auto turnedBy = [&](const glm::vec3& d) { return turned ? glm::vec3(turn * glm::vec4(d, 0.f)) : d; };
+  const glm::vec3 key = turnedBy(kKey);
+  const glm::vec3 half = turned ? glm::normalize(key + glm::vec3(0.f, 0.f, 1.f)) : kHalf;
+  const std::pair<const char*, glm::vec3> uniforms[] = {
+      {"uKey", key}, {"uFill", turnedBy(kFill)}, {"uRim", turnedBy(kRim)}, {"uHalf", half}, {"uLightTint", light.tint}};
+  for (const auto& [name, value] : uniforms) gl.Uniform3fv(gl.GetUniformLocation(program, name), 1, glm::value_ptr(value));
+}
 
 // Closed surfaces seen from outside are drawn with back faces culled (half the work for
 // the head); the two-sided materials (the mouth cavity and the teeth, seen from within or
@@ -304,14 +326,15 @@ class Canvas {
     std::array<float, face::kMaterialCount> shininess;
     for (int i = 0; i < face::kMaterialCount; ++i) {
       const face::MaterialLook& look = face::materialLook(static_cast<Material>(i));
-      material[i] = {undoDisplayGamma(look.srgb.r), undoDisplayGamma(look.srgb.g),
-                     undoDisplayGamma(look.srgb.b), look.specular};
+      const glm::vec3& colour = options_.palette[i];
+      material[i] = {undoDisplayGamma(colour.r), undoDisplayGamma(colour.g), undoDisplayGamma(colour.b), look.specular};
       shininess[i] = look.shininess;
     }
     gl_->Uniform4fv(gl_->GetUniformLocation(program_, "uMaterial"), face::kMaterialCount,
                     glm::value_ptr(material[0]));
     gl_->Uniform1fv(gl_->GetUniformLocation(program_, "uShininess"), face::kMaterialCount,
                     shininess.data());
+    setLightUniforms(*gl_, program_, options_.light);
   }
 
   GLuint renderbuffer(GLenum format, int samples) {

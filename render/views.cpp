@@ -1,5 +1,7 @@
 // The views' cameras: perspective at a long (1 m) distance, each framing a fixed box of
-// the face frame so that the framing does not jitter as the face moves.
+// the face frame so that the framing does not jitter as the face moves; a camera offset
+// (RenderOptions::camera) turns each about its box's centre and moves it nearer or
+// farther with the field of view kept.
 #include "render/render.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -29,16 +31,17 @@ constexpr Framing kSide{90.f, 0.f, {0.f, 52.f, -85.f}, 125.f, 138.f};
 constexpr Framing kThreeQuarter{35.f, 8.f, {0.f, 52.f, -50.f}, 115.f, 138.f};
 constexpr Framing kMouth{0.f, 0.f, {0.f, -9.f, 0.f}, 44.f, 30.f};
 
-ViewCamera frame(const Framing& f, int x, int y, int width, int height) {
+ViewCamera frame(const Framing& f, const CameraOffset& offset, int x, int y, int width, int height) {
   ViewCamera c;
   c.x = x, c.y = y, c.width = width, c.height = height;
-  float az = glm::radians(f.azimuth_deg), el = glm::radians(f.elevation_deg);
+  float az = glm::radians(f.azimuth_deg + offset.azimuth_deg), el = glm::radians(f.elevation_deg + offset.elevation_deg);
   glm::vec3 toEye(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
-  c.view = glm::lookAt(f.centre + kDistance_mm * toEye, f.centre, glm::vec3(0.f, 1.f, 0.f));
+  const float distance = kDistance_mm * offset.distance_scale;
+  c.view = glm::lookAt(f.centre + distance * toEye, f.centre, glm::vec3(0.f, 1.f, 0.f));
   float aspect = float(width) / float(height);
   float halfHeight = std::max(f.half_height, f.half_width / aspect);
   float fovy = 2.f * std::atan(halfHeight / kDistance_mm);
-  c.projection = glm::perspective(fovy, aspect, kDistance_mm - 400.f, kDistance_mm + 400.f);
+  c.projection = glm::perspective(fovy, aspect, distance - 400.f, distance + 400.f);
   return c;
 }
 
@@ -46,15 +49,16 @@ ViewCamera frame(const Framing& f, int x, int y, int width, int height) {
 
 std::vector<ViewCamera> viewCameras(const RenderOptions& o) {
   validate(o);
+  const CameraOffset& c = o.camera;
   switch (o.view) {
-    case View::Front: return {frame(kFront, 0, 0, o.width, o.height)};
-    case View::Side: return {frame(kSide, 0, 0, o.width, o.height)};
-    case View::ThreeQuarter: return {frame(kThreeQuarter, 0, 0, o.width, o.height)};
-    case View::Mouth: return {frame(kMouth, 0, 0, o.width, o.height)};
+    case View::Front: return {frame(kFront, c, 0, 0, o.width, o.height)};
+    case View::Side: return {frame(kSide, c, 0, 0, o.width, o.height)};
+    case View::ThreeQuarter: return {frame(kThreeQuarter, c, 0, 0, o.width, o.height)};
+    case View::Mouth: return {frame(kMouth, c, 0, 0, o.width, o.height)};
     case View::Split: {
       int left = o.width / 2;
-      return {frame(kFront, 0, 0, left, o.height),
-              frame(kSide, left, 0, o.width - left, o.height)};
+      return {frame(kFront, c, 0, 0, left, o.height),
+              frame(kSide, c, left, 0, o.width - left, o.height)};
     }
   }
   throw std::logic_error("unhandled view");

@@ -62,6 +62,7 @@ namespace phonoscope::render::gl {
   X(UNIFORMMATRIX4FV, UniformMatrix4fv)                                               \
   X(UNIFORM4FV, Uniform4fv)                                                           \
   X(UNIFORM1FV, Uniform1fv)                                                           \
+  X(UNIFORM3FV, Uniform3fv)                                                           \
   X(DRAWELEMENTS, DrawElements)
 
 struct Functions {
