@@ -91,14 +91,17 @@ std::map<std::string, Vec3> thickenedTarget(std::map<std::string, Vec3> target, 
 
 double unitDraw(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
 
+Identity::Identity() {
+  const Palette table = materialPalette();
+  skin = table[int(Material::Skin)], lip = table[int(Material::Lip)];
+  iris = table[int(Material::Iris)], hair = table[int(Material::Brow)];
+}
+
 Identity identityFromSeed(std::uint64_t seed) {
   if (seed > kMaxSeed) throw std::runtime_error("identity " + std::to_string(seed) + " is past the largest seed, " +
                                                 std::to_string(kMaxSeed));
-  const Palette table = materialPalette();
   Identity id;
   id.seed = seed;
-  id.skin = table[int(Material::Skin)], id.lip = table[int(Material::Lip)];
-  id.iris = table[int(Material::Iris)], id.hair = table[int(Material::Brow)];
   if (seed == 0) return id;
   std::mt19937_64 rng(seed);
   id.proportions.face_width = 0.90 + 0.20 * unitDraw(rng);

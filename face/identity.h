@@ -45,6 +45,8 @@ namespace phonoscope::face {
 inline constexpr std::uint64_t kMaxSeed = 999999999999999999ull;
 
 struct Identity {
+  Identity();  // seed 0: the default face, its colours the material table's
+
   std::uint64_t seed = 0;       // 0: the default face
   HeadProportions proportions;  // face_width, face_length, nose_size (ranges above)
   double lip_thickness = 1.0;   // scale of the lips' red heights about the lip line

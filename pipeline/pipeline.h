@@ -15,10 +15,12 @@
 
 #include "audio/audio.h"
 #include "face/face_model.h"
+#include "face/identity.h"
 #include "fitting/fit.h"
 #include "keys/keys.h"
 #include "recognition/align.h"
 #include "render/render.h"
+#include "render/variation.h"
 #include "speechmap/learn.h"
 #include "speechmap/speechmap.h"
 #include "trace/trace.h"
@@ -119,12 +121,17 @@ std::vector<speechmap::FittedKey> fittedKeys(const fitting::FitResult& fit);
 struct RenderRequest {
   render::ClipOptions clip;          // fps and frame_count: set by renderTracks when 0
   face::PoseOptions pose;
+  face::Identity identity;           // whose face (face/identity.h); seed 0: the default face
+  render::Variation variation;       // light, camera, head motion, blinks; seed 0: none
 };
 
-// Renders `tracks` on the default face to `path` (a video file, or a folder of PNGs):
+// Renders `tracks` on the identity's face to `path` (a video file, or a folder of PNGs):
 // at clip.fps (default the tracks' rate) over the sound's frames when clip.audio is set
 // (its duration decided by audio::readSoundTrack, as the syncs decide it), else the
-// tracks' duration. Poses are interpolated in time; a held pose is posed once.
+// tracks' duration. Poses are interpolated in time; a held pose is posed once. With a
+// variation, source frame i is seen with its camera and light, the head moved by
+// render::headMotionAt(i / fps) and the lids closed by its blinks (the larger of the
+// tracks' blink and the variation's).
 void renderTracks(const speechmap::FrameTracks& tracks, RenderRequest request, const std::string& path);
 
 // Throws "origin: frame N: problem" for a track that is not a parameter of the rig.

@@ -1,9 +1,12 @@
-// The render stage: tension tracks posed on the default face, frame by frame, and written
-// as a clip with the sound (render/).
+// The render stage: tension tracks posed on the identity's face, frame by frame, seen with
+// the variation's camera, light, head motion and blinks, and written as a clip with the
+// sound (render/).
 #include "pipeline/pipeline.h"
 
 #include "common/frames.h"
 #include "face/face_model.h"
+
+#include <algorithm>
 
 namespace phonoscope::pipeline {
 
@@ -16,24 +19,51 @@ void requireRigParameters(const speechmap::FrameTracks& tracks, const face::Rig&
   }
 }
 
+namespace {
+
+// The identity's face: the default one built once, another each time (a tenth of a second).
+face::FaceModel faceOf(const face::Identity& identity) {
+  static const face::FaceModel standard = face::defaultFace();
+  return identity.seed == 0 ? standard : face::identityFace(identity);
+}
+
+// The pose of source frame `frame`: the tracks' at its time, the variation's blink on top.
+face::Pose framePose(const speechmap::FrameTracks& tracks, const RenderRequest& request,
+                     const std::vector<double>& blinks, int frame) {
+  const double time = frame / request.clip.fps;
+  face::Pose pose = speechmap::poseAt(tracks, time);
+  const double blink = render::blinkAt(request.variation, blinks, time);
+  if (blink > 0) pose["blink"] = std::max(blink, pose.count("blink") ? pose.at("blink") : 0.0);
+  return pose;
+}
+
+}  // namespace
+
 void renderTracks(const speechmap::FrameTracks& tracks, RenderRequest request, const std::string& path) {
   render::ClipOptions& clip = request.clip;
   if (!(clip.fps > 0)) clip.fps = tracks.fps;
   if (clip.frame_count <= 0)
     clip.frame_count = clip.audio.empty() ? common::frameCount(tracks.duration_s(), clip.fps)
                                           : soundFrames(audio::readSoundTrack(clip.audio), clip.fps);
-  static const face::FaceModel model = face::defaultFace();
+  const face::FaceModel model = faceOf(request.identity);
+  clip.render.palette = face::identityPalette(request.identity);
+  render::applyVariation(request.variation, clip.render);
+  const std::vector<double> blinks = render::blinkStarts(request.variation, clip.frame_count / clip.fps);
+  const bool moving = request.variation.seed != 0;
   face::Pose lastPose;
   face::TriangleMesh lastMesh;
   bool posed = false;
   render::writeClip(
       [&](int frame) {
-        face::Pose pose = speechmap::poseAt(tracks, frame / clip.fps);
+        face::Pose pose = framePose(tracks, request, blinks, frame);
         if (!posed || pose != lastPose) {  // held poses are posed once
           lastMesh = face::poseMesh(model, pose, request.pose);
           lastPose = std::move(pose), posed = true;
         }
-        return lastMesh;
+        if (!moving) return lastMesh;
+        face::TriangleMesh moved = lastMesh;
+        render::moveRigidly(moved, render::headMotionAt(request.variation, frame / clip.fps));
+        return moved;
       },
       clip, path);
 }

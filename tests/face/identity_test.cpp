@@ -35,6 +35,8 @@ TEST(Identity, SeedZeroIsTheDefaultFaceAndTheMaterialTable) {
   EXPECT_EQ(a.positions, b.positions);
   EXPECT_EQ(a.triangles, b.triangles);
   EXPECT_EQ(identityPalette(id), materialPalette());
+  EXPECT_EQ(identityPalette(Identity{}), materialPalette());  // a request's default
+  EXPECT_EQ(identityJson(Identity{}), identityJson(id));
 }
 
 TEST(Identity, TheSameSeedDrawsTheSamePersonAndOthersDiffer) {

@@ -2,5 +2,5 @@
 # tessellations, no self-intersection at the mouth, mesh files, a second head topology,
 # eyes, lids and teeth.
 phonoscope_test(face_mesh_tests
-  SOURCES mesh_checks.cpp seam_test.cpp parts_test.cpp topology_test.cpp
+  SOURCES mesh_checks.cpp seam_test.cpp parts_test.cpp topology_test.cpp identity_mesh_test.cpp
   LIBS phonoscope_face)

@@ -1,8 +1,8 @@
 // Variations from seeds (render/variation.h) and the looks they and identities give the
 // renderer: seed 0 changes nothing, draws stay in their documented ranges, the head motion
-// is rigid, small and smooth, blinks come at a natural rate and shut the lids at their
-// times, and the varied camera, light and palette change the picture while the face stays
-// in frame.
+// is rigid, small and smooth, blinks come at a natural rate with the lids shut at their
+// peaks, and the varied camera, light and palette change the picture while the face stays
+// in frame (tests/pipeline/varied_render_test.cpp: the blinks in rendered clips).
 #include "face/face_model.h"
 #include "face/identity.h"
 #include "render/render.h"
@@ -49,20 +49,8 @@ glm::ivec4 subjectBox(const Image& im, const glm::vec3& background) {
 
 double meanDifference(const Image& a, const Image& b) {
   double sum = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) sum += std::abs(int(a.pixels[i]) - int(b.pixels[i]));
-  return sum / a.pixels.size();
-}
-
-// Dark pupil and iris pixels (every channel below 70) inside the eyes' box of `camera`.
-int darkEyePixels(const Image& im, const ViewCamera& camera) {
-  const glm::vec2 a = projectToImage(camera, {-50.f, 78.f, 0.f}), b = projectToImage(camera, {50.f, 54.f, 0.f});
-  int n = 0;
-  for (int y = int(a.y); y <= int(b.y); ++y)
-    for (int x = int(a.x); x <= int(b.x); ++x) {
-      const std::uint8_t* p = im.pixel(x, y);
-      n += p[0] < 70 && p[1] < 70 && p[2] < 70;
-    }
-  return n;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) sum += std::abs(int(a.rgb[i]) - int(b.rgb[i]));
+  return sum / a.rgb.size();
 }
 
 }  // namespace
@@ -138,22 +126,12 @@ TEST(Variation, BlinksComeAtANaturalRateAndShutTheLidsAtTheirTimes) {
   }
 }
 
-TEST(Variation, ABlinkHidesTheEyesInThePicture) {
-  RenderOptions o = small();
-  Renderer renderer(o);
-  const ViewCamera camera = viewCameras(o).front();
-  const int open = darkEyePixels(renderer.render(face::poseMesh(model(), {})), camera);
-  const int shut = darkEyePixels(renderer.render(face::poseMesh(model(), {{"blink", 1.0}})), camera);
-  EXPECT_GT(open, 40);
-  EXPECT_LT(shut, open / 4);
-}
-
 TEST(Variation, CameraLightAndPaletteChangeThePictureWithTheFaceInFrame) {
   const face::TriangleMesh mesh = face::poseMesh(model(), {{"jaw", 0.3}});
   const RenderOptions plain = small();
   Renderer base(plain);
   const Image reference = base.render(mesh);
-  EXPECT_EQ(reference.pixels, base.render(mesh).pixels);  // the same options, the same pixels
+  EXPECT_EQ(reference.rgb, base.render(mesh).rgb);  // the same options, the same pixels
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     RenderOptions o = plain;
     applyVariation(variationFromSeed(seed), o);
@@ -167,7 +145,7 @@ TEST(Variation, CameraLightAndPaletteChangeThePictureWithTheFaceInFrame) {
     EXPECT_LT(box.z, o.width - 10) << seed;
     EXPECT_GT(box.y, 0) << seed;
     Renderer again(o);
-    EXPECT_EQ(again.render(mesh).pixels, image.pixels) << seed;
+    EXPECT_EQ(again.render(mesh).rgb, image.rgb) << seed;
   }
 }
 
