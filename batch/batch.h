@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -25,6 +26,8 @@ struct ManifestOptions {
   std::string size = "640x480";  // WIDTHxHEIGHT, even numbers (H.264)
   double fps = 25;               // frames per second, (0, 1000]
   std::string mouth_crop;        // WIDTHxHEIGHT of a mouth-centred crop clip; empty: none
+  std::string shading = "phong"; // phong or gouraud
+  std::string background;        // #RRGGBB or R,G,B in 0..1; empty: the renderer's
   std::filesystem::path folder;  // relative paths start here; empty: the manifest's folder
   // Folders a row's files may be in besides that one (--allow-inputs-under).
   std::vector<std::filesystem::path> input_folders;
@@ -43,6 +46,9 @@ struct ClipRequest {
   std::string caption;      // burned-in text; empty: none
   double speed = 1;         // playback speed, < 1 slow motion
   std::string mouth_crop;   // WIDTHxHEIGHT of the mouth clip <id>.mouth.mp4; empty: none
+  std::string shading = "phong", background;  // as the render options; background empty: the renderer's
+  std::uint64_t identity = 0;   // face/identity.h seed; 0: the default face
+  std::uint64_t variation = 0;  // render/variation.h seed; 0: none
   std::filesystem::path audio_path, video_path;  // absolute
 };
 
@@ -54,7 +60,8 @@ struct ManifestRow {
 };
 
 // Columns (CSV header) or keys (JSON lines): id, audio, transcript, video, view, size, fps,
-// silent, caption, speed. CSV: RFC 4180 (quoted fields, "" for a quote, CRLF or LF, a
+// silent, caption, speed, mouth_crop, shading, background, identity, variation (seeds: whole
+// numbers 0..face::kMaxSeed). CSV: RFC 4180 (quoted fields, "" for a quote, CRLF or LF, a
 // UTF-8 BOM); JSON lines: one object per line, values strings, numbers, booleans or null.
 // Every field is UTF-8 text. The files a row names (audio, video, a transcript .txt file)
 // must be, once links are resolved, inside the manifest's folder or one of
@@ -97,7 +104,8 @@ void clearRow(const std::filesystem::path& folder, const std::string& id);
 
 // Makes one clip in `folder`: aligns the transcript (PocketSphinx), makes the phonetic
 // tracks and renders them (a video row: trace, fit, sync and render), then writes the
-// metadata: request, duration, words and phone timings, tension tracks. The metadata is
+// metadata: request, duration, words and phone timings, tension tracks, the identity and
+// the variation with their drawn parameters, the per-frame mouth labels. The metadata is
 // committed last, right after the clip, as the sign that the row is done; a failure before
 // it is in place leaves neither at its final name. Throws "what: problem".
 void makeClip(const ClipRequest& clip, const std::filesystem::path& folder);

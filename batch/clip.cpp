@@ -38,6 +38,10 @@ pipeline::RenderRequest renderRequest(const ClipRequest& clip) {
   r.clip.silent = clip.silent;
   r.clip.caption = clip.caption;
   r.clip.audio = clip.audio_path.string();
+  r.clip.render.shading = render::parseShading(clip.shading);
+  if (!clip.background.empty()) r.clip.render.background = render::parseColour(clip.background);
+  r.identity = face::identityFromSeed(clip.identity);
+  r.variation = render::variationFromSeed(clip.variation);
   return r;
 }
 
@@ -141,7 +145,9 @@ void makeClip(const ClipRequest& clip, const fs::path& folder) {
   meta["tracks"] = nlohmann::json::parse(sm::formatFrameTracks(tracks));
   pipeline::RenderRequest render = renderRequest(clip);
   render.clip.frame_count = tracks.frame_count;
-  meta["frames"] = detail::mouthLabels(tracks, render.clip);
+  meta["identity"] = face::identityJson(render.identity);
+  meta["variation"] = render::variationJson(render.variation);
+  meta["frames"] = detail::mouthLabels(tracks, render);
   meta["program"] = std::string("phonoscope ") + PHONOSCOPE_VERSION;
   std::optional<common::AtomicOutput> mouth;
   if (!clip.mouth_crop.empty()) {

@@ -3,9 +3,11 @@
 
 #include "common/frames.h"
 #include "common/subprocess.h"
+#include "face/identity.h"
 #include "face/measurements.h"
 #include "face/mouth_model.h"
 #include "face/rig.h"
+#include "render/variation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,13 +31,15 @@ std::vector<std::string> mouthPointNames() {
   return names;
 }
 
-nlohmann::json frameLabel(int frame, const face::MouthMeasures& mouth, const render::ViewCamera& camera) {
+nlohmann::json frameLabel(int frame, const face::MouthMeasures& mouth, const render::ViewCamera& camera,
+                          const glm::mat4& motion) {
   static const std::vector<std::string> names = mouthPointNames();
   nlohmann::json points = nlohmann::json::array();
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (const std::string& name : names) {
     const face::Vec3& p = mouth.points.at(name);
-    const glm::vec2 q = render::projectToImage(camera, glm::vec3(float(p.x()), float(p.y()), float(p.z())));
+    const glm::vec4 moved = motion * glm::vec4(float(p.x()), float(p.y()), float(p.z()), 1.f);
+    const glm::vec2 q = render::projectToImage(camera, glm::vec3(moved));
     points.push_back({hundredths(q.x), hundredths(q.y)});
     x0 = std::min(x0, double(q.x)), y0 = std::min(y0, double(q.y));
     x1 = std::max(x1, double(q.x)), y1 = std::max(y1, double(q.y));
@@ -58,14 +62,18 @@ nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps) {
   return {{"words", words}, {"phones", phones}};
 }
 
-nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::ClipOptions& clip) {
-  static const face::MouthModel model(face::defaultRig());
-  const render::ViewCamera camera = render::viewCameras(clip.render).front();
+nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const pipeline::RenderRequest& request) {
+  const render::ClipOptions& clip = request.clip;
+  const face::MouthModel model(face::identityRig(request.identity));
+  render::RenderOptions options = clip.render;
+  render::applyVariation(request.variation, options);
+  const render::ViewCamera camera = render::viewCameras(options).front();
   const render::ClipFrames frames = render::clipFrames(clip);
   nlohmann::json labels = nlohmann::json::array();
   for (int j = 0; j < frames.output; ++j) {
     const int source = std::min(frames.source - 1, int(std::floor(j * clip.speed + 1e-9)));
-    labels.push_back(frameLabel(j, face::measureMouth(model, speechmap::snapshot(tracks, source)), camera));
+    const glm::mat4 motion = render::headMotionAt(request.variation, source / clip.fps);
+    labels.push_back(frameLabel(j, face::measureMouth(model, speechmap::snapshot(tracks, source)), camera, motion));
   }
   return labels;
 }

@@ -3,6 +3,7 @@
 
 #include "common/csv.h"
 #include "common/text.h"
+#include "face/identity.h"
 #include "image/image.h"
 #include "recognition/align.h"
 #include "render/render.h"
@@ -22,8 +23,9 @@ namespace phonoscope::batch {
 namespace {
 
 const std::vector<std::string>& columnNames() {
-  static const std::vector<std::string> names{"id",  "audio",  "transcript", "video",   "view",      "size",
-                                              "fps", "silent", "caption",    "speed",   "mouth_crop"};
+  static const std::vector<std::string> names{"id",      "audio",   "transcript", "video",      "view",
+                                              "size",    "fps",     "silent",     "caption",    "speed",
+                                              "mouth_crop", "shading", "background", "identity", "variation"};
   return names;
 }
 
@@ -143,6 +145,11 @@ double numberIn(const std::string& column, const std::string& text, double low, 
   return x;
 }
 
+// A seed column: empty is 0; "identity 'x' is not a whole number in 0..N" otherwise.
+std::uint64_t seedIn(const std::string& column, const std::string& text) {
+  return text.empty() ? 0 : std::uint64_t(common::parseWhole(text, column, 0, face::kMaxSeed));
+}
+
 bool yesNo(const std::string& column, const std::string& text) {
   const std::string t = lower(text);
   if (t.empty() || t == "false" || t == "no" || t == "0") return false;
@@ -215,6 +222,16 @@ void checkRenderOptions(const ClipRequest& clip) {
   o.view = render::parseView(clip.view);
   const glm::ivec2 size = render::parseSize(clip.size, "size");
   o.width = size.x, o.height = size.y;
+  try {
+    o.shading = render::parseShading(clip.shading);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("shading: " + std::string(e.what()));
+  }
+  try {
+    if (!clip.background.empty()) o.background = render::parseColour(clip.background);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("background: " + std::string(e.what()));
+  }
   render::validate(o);
   if (size.x % 2 || size.y % 2)
     throw std::runtime_error("size " + clip.size + ": video needs an even width and height");
@@ -263,7 +280,11 @@ ClipRequest clipRequest(int number, const Fields& fields, const InputFolders& fo
   clip.view = fieldOf(fields, "view").empty() ? options.view : fieldOf(fields, "view");
   clip.size = fieldOf(fields, "size").empty() ? options.size : fieldOf(fields, "size");
   clip.mouth_crop = fieldOf(fields, "mouth_crop").empty() ? options.mouth_crop : fieldOf(fields, "mouth_crop");
+  clip.shading = fieldOf(fields, "shading").empty() ? options.shading : fieldOf(fields, "shading");
+  clip.background = fieldOf(fields, "background").empty() ? options.background : fieldOf(fields, "background");
   checkRenderOptions(clip);
+  clip.identity = seedIn("identity", fieldOf(fields, "identity"));
+  clip.variation = seedIn("variation", fieldOf(fields, "variation"));
   const std::string fps = fieldOf(fields, "fps"), speed = fieldOf(fields, "speed");
   clip.fps = fps.empty() ? options.fps : numberIn("fps", fps, 0, 1000, true, "(0, 1000]");
   clip.speed = speed.empty() ? 1.0 : numberIn("speed", speed, 0.05, 20, false, "0.05..20");
@@ -310,7 +331,12 @@ nlohmann::json requestJson(const ClipRequest& clip) {
   nlohmann::json request = {{"audio", clip.audio}, {"transcript", clip.transcript}, {"video", clip.video},
                             {"view", clip.view},   {"size", clip.size},             {"fps", clip.fps},
                             {"silent", clip.silent}, {"caption", clip.caption},     {"speed", clip.speed}};
-  if (!clip.mouth_crop.empty()) request["mouth_crop"] = clip.mouth_crop;  // rows made without one stay done
+  // Rows made before these columns, or without them, stay done: each only when it is set.
+  if (!clip.mouth_crop.empty()) request["mouth_crop"] = clip.mouth_crop;
+  if (clip.shading != "phong") request["shading"] = clip.shading;
+  if (!clip.background.empty()) request["background"] = clip.background;
+  if (clip.identity) request["identity"] = clip.identity;
+  if (clip.variation) request["variation"] = clip.variation;
   return request;
 }
 

@@ -43,6 +43,16 @@ batch::BatchRequest request(const BatchArgs& args) {
   } catch (const std::runtime_error& e) {
     throw UsageError("--view: " + std::string(e.what()));
   }
+  try {
+    render::parseShading(args.defaults.shading);
+  } catch (const std::runtime_error& e) {
+    throw UsageError("--shading: " + std::string(e.what()));
+  }
+  try {
+    if (!args.defaults.background.empty()) render::parseColour(args.defaults.background);
+  } catch (const std::runtime_error& e) {
+    throw UsageError("--background: " + std::string(e.what()));
+  }
   r.manifest = inputPath(args.manifest);
   r.defaults = args.defaults;
   if (args.manifest == "-" && r.defaults.folder.empty()) r.defaults.folder = std::filesystem::current_path();
@@ -74,7 +84,8 @@ Runner setup(CLI::App& app) {
   auto args = std::make_shared<BatchArgs>();
   app.add_option("manifest", args->manifest,
                  "Clips to make: CSV with a header, or JSON lines (columns id, audio, transcript, video, view, "
-                 "size, fps, silent, caption, speed, mouth_crop; paths relative to the manifest; '-': standard input)")
+                 "size, fps, silent, caption, speed, mouth_crop, shading, background, identity, variation; paths "
+                 "relative to the manifest; '-': standard input)")
       ->required();
   app.add_option("-o,--output", args->output, "Output folder: <id>.mp4 and <id>.json per row (made if missing)")
       ->required();
@@ -86,6 +97,9 @@ Runner setup(CLI::App& app) {
   app.add_option("--fps", args->defaults.fps, "Frame rate for rows that give none")->capture_default_str();
   app.add_option("--mouth-crop", args->defaults.mouth_crop,
                  "Also a mouth-centred clip <id>.mouth.mp4 of this WIDTHxHEIGHT (e.g. 96x96), for rows that give none");
+  app.add_option("--shading", args->defaults.shading, "Shading (phong, gouraud) for rows that give none")
+      ->capture_default_str();
+  app.add_option("--background", args->defaults.background, "Background colour for rows that give none");
   app.add_option("--paths-from", args->defaults.folder,
                  "Folder the manifest's relative paths start from (default: the manifest's; for standard input, "
                  "the current folder)");

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "image/video.h"
+#include "pipeline/pipeline.h"
 #include "recognition/align.h"
 #include "render/render.h"
 #include "speechmap/tracks.h"
@@ -22,10 +23,12 @@ double microseconds(double time_s);
 // (common::frameAt), the last the final frame the interval reaches into (at least the first).
 nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps);
 
-// [{"frame":j,"mouth":[[x,y] x 20],"box":[x0,y0,x1,y1]}...] for every output frame of `clip`
-// (source frame floor(j * speed)), as the front camera of its view sees it (the split
-// view's left panel), pixels with a top-left origin, rounded to 0.01.
-nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::ClipOptions& clip);
+// [{"frame":j,"mouth":[[x,y] x 20],"box":[x0,y0,x1,y1]}...] for every output frame of
+// request.clip (source frame i = floor(j * speed)): the mouth of the request's identity (its
+// rig) moved by the variation's head motion at i / fps and seen by the front camera of its
+// view with the variation's offset (the split view's left panel), as renderTracks draws it;
+// pixels with a top-left origin, rounded to 0.01.
+nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const pipeline::RenderRequest& request);
 
 // The crop of a mouth clip: one window for the whole clip (so it is steady), centred on
 // the mouth boxes' union, 1.8 times their widest box wide (the compare video's mouth view),

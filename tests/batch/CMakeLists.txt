@@ -5,7 +5,7 @@
 # README's Slurm job array on a real Slurm (slurm_test.sh; skipped when Slurm is not
 # installed or not running).
 phonoscope_test(batch_manifest_tests
-  SOURCES manifest_test.cpp clip_test.cpp
+  SOURCES manifest_test.cpp clip_test.cpp labels_test.cpp
   LIBS phonoscope_batch nlohmann_json::nlohmann_json)
 
 phonoscope_test(batch_cli_tests

@@ -450,6 +450,48 @@ TEST_F(BatchCommand, MouthCropClipsShowTheLabelledMouthAtAFixedSize) {
   }
 }
 
+TEST_F(BatchCommand, IdentityAndVariationColumnsMakeOtherFacesAndSayWhichInTheLabels) {
+  const std::string manifest = write("faces.csv",
+                                     "id,audio,transcript,identity,variation,shading,background\n"
+                                     "plain,speech/s1.wav,bin blue at f two now,,,,\n"
+                                     "other,speech/s1.wav,bin blue at f two now,7,,,\n"
+                                     "moving,speech/s1.wav,bin blue at f two now,7,3,gouraud,#304050\n"
+                                     "bad,speech/s1.wav,bin blue at f two now,seven,,,\n"
+                                     "neg,speech/s1.wav,bin blue at f two now,,-1,,\n");
+  CliRun r = batch("faces", "--jobs 2", manifest);
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("faces.csv: row 4 (line 5): identity: 'seven' is not a whole number in 0..999999999999999999"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("faces.csv: row 5 (line 6): variation: '-1' is not a whole number"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(files(root_ / "faces"), (std::set<std::string>{"plain.mp4", "plain.json", "other.mp4", "other.json",
+                                                          "moving.mp4", "moving.json"}));
+  const json plain = json::parse(readFile(root_ / "faces" / "plain.json"));
+  const json other = json::parse(readFile(root_ / "faces" / "other.json"));
+  const json moving = json::parse(readFile(root_ / "faces" / "moving.json"));
+  EXPECT_EQ(plain["identity"]["seed"], 0);
+  EXPECT_EQ(plain["variation"]["seed"], 0);
+  EXPECT_EQ(other["identity"]["seed"], 7);
+  EXPECT_EQ(other["request"]["identity"], 7);
+  EXPECT_EQ(moving["variation"]["seed"], 3);
+  EXPECT_EQ(moving["request"]["shading"], "gouraud");
+  for (const char* key : {"face_width", "face_length", "nose_size", "lip_thickness", "skin_tone"})
+    EXPECT_TRUE(other["identity"][key].is_number()) << key;
+  EXPECT_NE(other["identity"]["face_width"], plain["identity"]["face_width"]);
+  EXPECT_TRUE(moving["variation"]["camera"]["azimuth_deg"].is_number());
+  // The same words on other faces: the same timings, other clips and other mouth points.
+  EXPECT_EQ(other["words"], plain["words"]);
+  EXPECT_NE(readFile(root_ / "faces" / "other.mp4"), readFile(root_ / "faces" / "plain.mp4"));
+  EXPECT_NE(other["frames"], plain["frames"]);
+  EXPECT_NE(moving["frames"], other["frames"]);
+  // Rerun: the rows made are done (their requests match), the bad ones fail again.
+  const FileStamp before = stamp(root_ / "faces" / "moving.mp4");
+  CliRun again = batch("faces", "--jobs 2", manifest);
+  EXPECT_EQ(again.status, 1);
+  EXPECT_NE(again.err.find("0 made, 3 already done, 2 failed"), std::string::npos) << again.err;
+  EXPECT_TRUE(stamp(root_ / "faces" / "moving.mp4") == before);
+}
+
 TEST_F(BatchCommand, BadUsage) {
   CliRun shard = batch("u", "--shard 3/2");
   EXPECT_EQ(shard.status, 2);

@@ -199,12 +199,13 @@ TEST(BatchManifest, BadHeaderOrFileStopsTheWholeManifest) {
   const std::string base = (folder() / "").string();
   EXPECT_EQ(problem("h1.csv", "audio,colour\nclips/a.wav,red\n"),
             base + "h1.csv: unknown column 'colour' (columns: id, audio, transcript, video, view, size, fps, silent, "
-                   "caption, speed, mouth_crop)");
+                   "caption, speed, mouth_crop, shading, background, identity, variation)");
   EXPECT_NE(problem("h2.csv", "transcript\nbin\n").find("h2.csv: no audio column"), std::string::npos);
   EXPECT_EQ(problem("h3.csv", "audio,audio\na,b\n"), base + "h3.csv: column 'audio' given twice");
   EXPECT_EQ(problem("h4.csv", "audio,transcript\nclips/a.wav,\"bin\nblue\n"), base + "h4.csv:2: quote never closed");
   EXPECT_EQ(problem("h5.csv", ""), base + "h5.csv: no header line (columns: id, audio, transcript, video, view, "
-                                          "size, fps, silent, caption, speed, mouth_crop)");
+                                          "size, fps, silent, caption, speed, mouth_crop, shading, background, "
+                                          "identity, variation)");
   EXPECT_THROW(readManifest((folder() / "none.csv").string(), {}), std::runtime_error);
 }
 
@@ -298,4 +299,53 @@ TEST(BatchManifest, FileNamesWithANulByteAreBadRows) {
                                                     "video: the name holds a NUL byte"}));
   rows = read("nul.jsonl", R"({"audio":"clips/a.wav\u0000x","transcript":"bin"})" "\n");
   EXPECT_EQ(errors(rows), std::vector<std::string>{"audio: the name holds a NUL byte"});
+}
+
+TEST(BatchManifest, LookColumnsAreReadAndBadOnesAreBadRows) {
+  auto rows = read("looks.csv",
+                   "audio,transcript,identity,variation,shading,background\n"
+                   "clips/a.wav,bin,17,999999999999999999,gouraud,#204060\n"  // 1
+                   "clips/a.wav,bin,,,,\n"                                     // 2: the defaults
+                   "clips/a.wav,bin,x,,,\n"                                    // 3
+                   "clips/a.wav,bin,-2,,,\n"                                   // 4
+                   "clips/a.wav,bin,,1.5,,\n"                                  // 5
+                   "clips/a.wav,bin,,1000000000000000000,,\n"                  // 6
+                   "clips/a.wav,bin,,,flat,\n"                                 // 7
+                   "clips/a.wav,bin,,,,red\n");                                // 8
+  ASSERT_EQ(rows.size(), 8u);
+  const std::vector<std::string> e = errors(rows);
+  ASSERT_EQ(e[0], "");
+  EXPECT_EQ(rows[0].clip->identity, 17u);
+  EXPECT_EQ(rows[0].clip->variation, 999999999999999999u);
+  EXPECT_EQ(rows[0].clip->shading, "gouraud");
+  EXPECT_EQ(rows[0].clip->background, "#204060");
+  const nlohmann::json request = requestJson(*rows[0].clip);
+  EXPECT_EQ(request["identity"], 17);
+  EXPECT_EQ(request["variation"], 999999999999999999u);
+  EXPECT_EQ(request["shading"], "gouraud");
+  ASSERT_EQ(e[1], "");
+  EXPECT_EQ(rows[1].clip->identity, 0u);
+  EXPECT_EQ(rows[1].clip->variation, 0u);
+  // A row without the new columns asks for what it asked before they existed.
+  for (const char* key : {"identity", "variation", "shading", "background"})
+    EXPECT_FALSE(requestJson(*rows[1].clip).contains(key)) << key;
+  EXPECT_EQ(e[2], "identity: 'x' is not a whole number in 0..999999999999999999");
+  EXPECT_EQ(e[3], "identity: '-2' is not a whole number in 0..999999999999999999");
+  EXPECT_EQ(e[4], "variation: '1.5' is not a whole number in 0..999999999999999999");
+  EXPECT_EQ(e[5], "variation: '1000000000000000000' is not a whole number in 0..999999999999999999");
+  EXPECT_EQ(e[6], "shading: unknown shading 'flat' (phong, gouraud)");
+  EXPECT_EQ(e[7], "background: colour 'red' is not #RRGGBB or R,G,B in 0..1");
+}
+
+TEST(BatchManifest, JsonLinesSeedsAreWholeNumbers) {
+  auto rows = read("looks.jsonl",
+                   "{\"audio\":\"clips/a.wav\",\"transcript\":\"bin\",\"identity\":42,\"variation\":\"7\"}\n"
+                   "{\"audio\":\"clips/a.wav\",\"transcript\":\"bin\",\"identity\":4.2}\n"
+                   "{\"audio\":\"clips/a.wav\",\"transcript\":\"bin\",\"variation\":true}\n");
+  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_TRUE(rows[0].clip) << rows[0].error;
+  EXPECT_EQ(rows[0].clip->identity, 42u);
+  EXPECT_EQ(rows[0].clip->variation, 7u);
+  EXPECT_EQ(rows[1].error, "identity: '4.2' is not a whole number in 0..999999999999999999");
+  EXPECT_EQ(rows[2].error, "variation: 'true' is not a whole number in 0..999999999999999999");
 }

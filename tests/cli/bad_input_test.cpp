@@ -185,6 +185,12 @@ TEST_F(BadInput, Render) {
       {render({"--speed", "1e999"}), 2, "--speed"},
       {render({"--shading", "flat"}), 2, "--shading"},
       {render({"--lip-samples", "0"}), 2, "--lip-samples"},
+      {render({"--identity", "abc"}), 2, "--identity: 'abc' is not a whole number in 0..999999999999999999"},
+      {render({"--identity", "-1"}), 2, "--identity: '-1' is not a whole number in 0..999999999999999999"},
+      {render({"--identity", "1.5"}), 2, "--identity: '1.5' is not a whole number"},
+      {render({"--identity", "1000000000000000000"}), 2, "--identity: '1000000000000000000' is not a whole number"},
+      {render({"--variation", "seven"}), 2, "--variation: 'seven' is not a whole number in 0..999999999999999999"},
+      {render({"--variation", "99999999999999999999999"}), 2, "--variation: '99999999999999999999999' is not"},
       {{"render", "tracks.json", "-o", "full/"}, 1, "full: output folder exists and is not empty"},
       {{"render", "tracks.json", "-o", "existing.json/"}, 1, "existing.json: exists and is not a folder"},
       {{"render", "tracks.json", "-o", "nowhere/frames/"}, 1, "folder nowhere does not exist"},
@@ -209,6 +215,10 @@ TEST_F(BadInput, Pose) {
       {{"pose", "--rig", "empty.json"}, 1, "empty.json"},
       {{"pose", "--set", "jaw=nan"}, 2, "--set jaw=nan: bad number 'nan'"},
       {{"pose", "--view", "nowhere", "-o", "new.png"}, 2, "--view"},
+      {{"pose", "--identity", "x", "-o", "new.obj"}, 2, "--identity: 'x' is not a whole number"},
+      {{"pose", "--identity", "-3"}, 2, "--identity: '-3' is not a whole number"},
+      {{"pose", "--variation", "2.5", "-o", "new.png"}, 2, "--variation: '2.5' is not a whole number"},
+      {{"pose", "--identity", "3", "--rig", "rig.json"}, 2, "--rig excludes --identity"},
   });
 }
 
@@ -362,6 +372,10 @@ TEST_F(BadInput, Run) {
       {run({"--samples", "3"}), 2, "--samples must be 1, 2, 4 or 8"},
       {run({"--lip-samples", "0"}), 2, "--lip-samples"},
       {run({"--view", "nowhere"}), 2, "--view: unknown view 'nowhere'"},
+      {run({"--identity", "0x10"}), 2, "--identity: '0x10' is not a whole number"},
+      {run({"--variation", "-5"}), 2, "--variation: '-5' is not a whole number"},
+      {run({"--shading", "flat"}), 2, "--shading"},
+      {run({"--background", "red"}), 2, "colour 'red'"},
       {{"run", "speech.wav", "--video", "folder", "-o", "new.mp4"}, 1, "folder: video is not a file"},
       {{"run", "speech.wav", "--transcript", "bin blue", "-o", "full/"}, 1, "full: output folder exists and is not empty"},
       {{"run", "speech.wav", "--transcript", "bin blue", "-o", "nowhere/frames/"}, 1, "folder nowhere does not exist"},
@@ -416,6 +430,8 @@ TEST_F(BadInput, Batch) {
       {batch({"--allow-inputs-under", "missing"}), 1, "missing: the folder --allow-inputs-under names does not exist"},
       {batch({"--allow-inputs-under", "existing.json"}), 1, "existing.json"},
       {batch({"--jobs", "-1"}), 2, "--jobs must be in 1..1024"},
+      {batch({"--shading", "flat"}), 2, "--shading: unknown shading 'flat'"},
+      {batch({"--background", "red"}), 2, "--background: colour 'red'"},
   });
 }
 

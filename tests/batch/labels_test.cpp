@@ -1,0 +1,101 @@
+// The batch's per-frame mouth labels against the frames the renderer drew: with an identity
+// and a variation (camera, light, head motion) the projected mouth box still holds the dark
+// opening of an open mouth, frame by frame, and without a variation the labels are those
+// of the default face.
+#include "batch/detail/labels.h"
+#include "image/image.h"
+#include "pipeline/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <tuple>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace phonoscope;
+
+namespace {
+
+// 2 s at 25 fps: the jaw opens wide from frame 10 to frame 40, shut otherwise.
+speechmap::FrameTracks openingTracks() {
+  speechmap::FrameTracks t;
+  t.fps = 25, t.frame_count = 50, t.method = "test";
+  std::vector<double> jaw(50, 0.0);
+  for (int f = 10; f <= 40; ++f) jaw[f] = 0.7;
+  t.tracks["jaw"] = jaw;
+  return t;
+}
+
+pipeline::RenderRequest request(std::uint64_t identity, std::uint64_t variation,
+                                render::View view = render::View::Front) {
+  pipeline::RenderRequest r;
+  r.clip.render.width = 320, r.clip.render.height = 240;
+  r.clip.render.view = view;
+  r.clip.format = render::ClipFormat::PngFrames;
+  r.clip.fps = 25;
+  r.identity = face::identityFromSeed(identity);
+  r.variation = render::variationFromSeed(variation);
+  return r;
+}
+
+struct Dark {
+  int inside = 0, outside = 0;
+};
+
+// The mouth cavity's dark pixels (every channel below 45) near the box `b` (x0, y0, x1, y1):
+// inside it (give or take a pixel), and in a band 25 pixels around it outside.
+Dark darkPixels(const image::Image& im, const nlohmann::json& b) {
+  const double x0 = b[0], y0 = b[1], x1 = b[2], y1 = b[3];
+  Dark d;
+  for (int y = std::max(0, int(y0) - 25); y < std::min(im.height, int(y1) + 25); ++y)
+    for (int x = std::max(0, int(x0) - 25); x < std::min(im.width, int(x1) + 25); ++x) {
+      const std::uint8_t* p = im.pixel(x, y);
+      if (!(p[0] < 45 && p[1] < 45 && p[2] < 45)) continue;
+      const bool in = x >= x0 - 1 && x <= x1 + 1 && y >= y0 - 1 && y <= y1 + 1;
+      (in ? d.inside : d.outside)++;
+    }
+  return d;
+}
+
+}  // namespace
+
+TEST(MouthLabels, WithIdentityAndVariationTheBoxHoldsTheRenderedOpening) {
+  const fs::path folder = fs::temp_directory_path() / ("phonoscope_labels_" + std::to_string(::getpid()) + "/");
+  // The mouth view sees the head's motion at about 4 pixels a millimetre.
+  const std::tuple<std::uint64_t, std::uint64_t, render::View> cases[] = {
+      {0, 0, render::View::Front}, {5, 9, render::View::Front}, {12, 31, render::View::Front},
+      {12, 31, render::View::Mouth}};
+  for (auto [identity, variation, view] : cases) {
+    fs::remove_all(folder);
+    fs::create_directories(folder);
+    const speechmap::FrameTracks tracks = openingTracks();
+    pipeline::RenderRequest r = request(identity, variation, view);
+    pipeline::renderTracks(tracks, r, folder.string());
+    r.clip.frame_count = tracks.frame_count;
+    const nlohmann::json labels = batch::detail::mouthLabels(tracks, r);
+    ASSERT_EQ(labels.size(), 50u);
+    for (int frame : {15, 25, 35}) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%06d.png", frame);
+      const image::Image im = image::readPng((folder / name).string());
+      const Dark d = darkPixels(im, labels[frame]["box"]);
+      const std::string what = "identity " + std::to_string(identity) + " variation " + std::to_string(variation) +
+                               " view " + render::viewName(view) + " frame " + std::to_string(frame);
+      EXPECT_GT(d.inside, 60) << what;
+      EXPECT_LT(d.outside, d.inside / 10) << what;
+    }
+  }
+  fs::remove_all(folder);
+}
+
+TEST(MouthLabels, TheHeadMotionMovesTheLabels) {
+  const speechmap::FrameTracks tracks = openingTracks();
+  pipeline::RenderRequest still = request(0, 0), moving = request(0, 9);
+  still.clip.frame_count = moving.clip.frame_count = tracks.frame_count;
+  const nlohmann::json a = batch::detail::mouthLabels(tracks, still), b = batch::detail::mouthLabels(tracks, moving);
+  // Still: the closed frames' boxes are all one; moving, they differ from frame to frame.
+  EXPECT_EQ(a[0]["box"], a[5]["box"]);
+  EXPECT_NE(b[0]["box"], b[5]["box"]);
+}
