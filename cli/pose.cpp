@@ -7,10 +7,12 @@
 #include "cli/render_options.h"
 #include "common/text.h"
 #include "face/face_model.h"
+#include "face/identity.h"
 #include "face/measurements.h"
 #include "keys/keys.h"
 #include "fitting/model_space.h"
 #include "render/render.h"
+#include "render/variation.h"
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +27,7 @@ namespace {
 struct PoseArgs {
   std::vector<std::string> sets;
   std::string expression, rig, rig_out, output, keys_out, view = "front", size = "640x480";
+  std::string identity, variation;  // seeds as given
   bool json = false;
   int lip_samples = 8;
   double pixels_per_mm = 4;
@@ -75,14 +78,22 @@ keys::KeySet syntheticKey(const face::Rig& rig, const face::MouthMeasures& m, do
   return set;
 }
 
+// The face and the look of a pose: whose face, and the still's camera and light.
+struct Look {
+  face::Identity identity;
+  render::Variation variation;
+};
+
 // The posed mesh (.obj, .ply) or a still (.png) into `out`.
-void writePose(const PoseArgs& a, const face::FaceModel& model, const face::Pose& pose, Output& out) {
+void writePose(const PoseArgs& a, const face::FaceModel& model, const Look& look, const face::Pose& pose, Output& out) {
   const std::string ext = std::filesystem::path(out.name()).extension().string();
   render::RenderOptions still;
   if (ext == ".png") {
     ClipArgs view;
     view.view = a.view, view.size = a.size;
     still = renderOptions(view);
+    still.palette = face::identityPalette(look.identity);
+    render::applyVariation(look.variation, still);
   }
   face::PoseOptions options;
   options.lip_samples = a.lip_samples;
@@ -107,7 +118,9 @@ int run(PoseArgs a) {
   if (!output.empty() && ext != ".obj" && ext != ".ply" && ext != ".png")
     throw UsageError("-o " + output + ": expected .obj, .ply or .png");
   face::Pose pose = parsePose(a);
-  face::FaceModel model = face::defaultFace();
+  const Look look{face::identityFromSeed(seedOption("--identity", a.identity)),
+                  render::variationFromSeed(seedOption("--variation", a.variation))};
+  face::FaceModel model = face::identityFace(look.identity);
   if (!a.rig.empty()) model.rig = face::readRig(inputPath(a.rig));
   face::MouthModel mouth(model.rig);
   face::MouthMeasures measures;
@@ -120,7 +133,7 @@ int run(PoseArgs a) {
   if (!output.empty()) mesh.emplace(output, "pose.obj");
   if (!keysOut.empty()) keysFile.emplace(keysOut);
   if (!rigOut.empty()) rigFile.emplace(rigOut);
-  if (mesh) writePose(a, model, pose, *mesh);
+  if (mesh) writePose(a, model, look, pose, *mesh);
   if (keysFile) {
     const keys::KeySet key = syntheticKey(model.rig, measures, a.pixels_per_mm);
     const bool csv = std::filesystem::path(keysOut).extension() == ".csv";
@@ -139,7 +152,10 @@ Runner setup(CLI::App& app) {
   auto a = std::make_shared<PoseArgs>();
   app.add_option("--set", a->sets, "Tension NAME=VALUE (0..1), repeatable")->type_name("NAME=VALUE");
   app.add_option("--expression", a->expression, "Start from an expression: happy, sad, angry, surprise, fear, disgust");
-  app.add_option("--rig", a->rig, "Rig JSON file (default: the built-in rig)");
+  auto* rig = app.add_option("--rig", a->rig, "Rig JSON file (default: the built-in rig)");
+  app.add_option("--identity", a->identity, "Whose face: a seed 0..999999999999999999 (0: the default face)")
+      ->excludes(rig);
+  app.add_option("--variation", a->variation, "Light and camera of a .png still drawn from a seed (0: none)");
   app.add_flag("--json", a->json, "Print the mouth measures and points as JSON");
   app.add_option("-o,--output", a->output,
                  "Write the posed mesh (.obj, .ply) or a rendered still (.png); '-': OBJ to standard output; "

@@ -1,6 +1,7 @@
 #include "cli/render_options.h"
 
 #include "cli/command.h"
+#include "common/text.h"
 #include "image/image.h"
 
 #include <filesystem>
@@ -19,6 +20,9 @@ void addClipOptions(CLI::App& app, ClipArgs& args) {
   app.add_option("--samples", args.samples, "Multisample anti-aliasing: 1, 2, 4 or 8")->capture_default_str();
   app.add_option("--background", args.background, "Background colour, #RRGGBB or R,G,B in 0..1");
   app.add_option("--lip-samples", args.lip_samples, "Lip patch tessellation (n x n per patch)")->capture_default_str();
+  app.add_option("--identity", args.identity, "Whose face: a seed 0..999999999999999999 (0: the default face)");
+  app.add_option("--variation", args.variation,
+                 "Light, camera, head motion and blinks drawn from a seed 0..999999999999999999 (0: none)");
   app.add_option("--backend", args.backend, "auto (EGL, else OSMesa), egl or osmesa")
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
       ->capture_default_str();
@@ -37,6 +41,11 @@ auto optionValue(const std::string& option, Parse parse) {
 }
 
 }  // namespace
+
+std::uint64_t seedOption(const std::string& option, const std::string& text) {
+  if (text.empty()) return 0;
+  return optionValue("", [&] { return std::uint64_t(common::parseWhole(text, option, 0, face::kMaxSeed)); });
+}
 
 render::RenderOptions renderOptions(const ClipArgs& args) {
   render::RenderOptions o;
@@ -77,6 +86,8 @@ pipeline::RenderRequest renderRequest(const ClipArgs& args, const std::string& o
   r.clip.speed = args.speed;
   r.clip.slowed_sound = args.slow_sound;
   r.pose.lip_samples = args.lip_samples;
+  r.identity = face::identityFromSeed(seedOption("--identity", args.identity));
+  r.variation = render::variationFromSeed(seedOption("--variation", args.variation));
   return r;
 }
 

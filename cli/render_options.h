@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <string>
 
 namespace phonoscope::cli {
@@ -17,12 +18,17 @@ struct ClipArgs {
   std::string caption;
   double speed = 1;
   int samples = 4, lip_samples = 8;
+  std::string identity, variation;  // seeds as given; empty: 0
 };
 
 void addClipOptions(CLI::App& app, ClipArgs& args);
 
 // View, size, shading, samples, background and backend, checked.
 render::RenderOptions renderOptions(const ClipArgs& args);
+
+// A seed option's value: a whole number in 0..face::kMaxSeed (empty: 0); anything else is
+// a usage error naming `option`.
+std::uint64_t seedOption(const std::string& option, const std::string& text);
 
 // Everything but the frame rate, the frame count and the sound, checked; `output` decides
 // the format (a folder ending in '/' for PNGs, else .mp4, .mov or .mkv).

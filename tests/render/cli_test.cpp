@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 using namespace phonoscope::render;
 namespace fs = std::filesystem;
@@ -103,6 +104,30 @@ TEST(RenderCommand, PngFramesFromSpeechMapTracksAtAnotherRate) {
   for (const auto& entry : fs::directory_iterator(frames)) count += entry.path().extension() == ".png";
   EXPECT_EQ(count, 10);  // 5 frames at 25 fps last 0.2 s: 10 frames at 50 fps
   EXPECT_TRUE(fs::exists(frames / "000009.png"));
+}
+
+// --identity and --variation: the same seeds give the same bytes, other seeds other
+// frames, and seed 0 is the clip without them.
+TEST(RenderCommand, IdentityAndVariationSeedsGiveTheirOwnReproducibleFrames) {
+  fs::path folder = freshFolder("seeds");
+  const std::string tracks = openingTracks(folder);
+  const auto frames = [&](const std::string& name, const std::string& seeds) {
+    fs::create_directories(folder / name);
+    CliRun r = runCli("render " + tracks + " --size 160x120 -o " + (folder / name).string() + "/ " + seeds);
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::ifstream in(folder / name / "000009.png", std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string plain = frames("plain", ""), zero = frames("zero", "--identity 0 --variation 0");
+  const std::string a = frames("a", "--identity 11 --variation 4"), again = frames("again", "--identity 11 --variation 4");
+  const std::string face = frames("face", "--identity 12"), varied = frames("varied", "--variation 5");
+  ASSERT_FALSE(plain.empty());
+  EXPECT_EQ(zero, plain);
+  EXPECT_EQ(again, a);
+  EXPECT_NE(a, plain);
+  EXPECT_NE(face, plain);
+  EXPECT_NE(varied, plain);
+  EXPECT_NE(face, a);
 }
 
 TEST(RenderCommand, FallsBackToOSMesaWhenEglCannotStart) {
