@@ -1,6 +1,7 @@
 // Batch throughput: 20 clips of three seconds each, synced from their transcripts and
 // rendered at 320x240, 25 fps, with sound; clips per minute with --jobs 1 and --jobs 2
-// (the batch's workers are processes, so two jobs on two cores should near double it).
+// (the batch's workers are processes, so two jobs on two cores should near double it), and
+// with two jobs when every row has an identity and a variation (varied:1: seeds 1..20).
 // The speech is espeak-ng's, padded with silence to exactly 3 s by ffmpeg.
 #include <benchmark/benchmark.h>
 
@@ -47,14 +48,16 @@ const fs::path& material() {
   static const Folder folder{[] {
     fs::path d = fs::temp_directory_path() / ("phonoscope_bench_batch_" + std::to_string(::getpid()));
     fs::create_directories(d);
-    std::ofstream manifest(d / "manifest.csv");
+    std::ofstream manifest(d / "manifest.csv"), varied(d / "varied.csv");
     manifest << "audio,transcript\n";
+    varied << "audio,transcript,identity,variation\n";
     for (int i = 0; i < kClips; ++i) {
       const std::string raw = (d / "raw.wav").string(), wav = "s" + std::to_string(i) + ".wav";
       run("espeak-ng -s 150 -w '" + raw + "' '" + sentence(i) + "'");
       run("ffmpeg -y -v error -i '" + raw + "' -af apad=whole_dur=" + std::to_string(kClipSeconds) + " -t " +
           std::to_string(kClipSeconds) + " '" + (d / wav).string() + "'");
       manifest << wav << "," << sentence(i) << "\n";
+      varied << wav << "," << sentence(i) << "," << i + 1 << "," << i + 1 << "\n";
     }
     return d;
   }()};
@@ -72,13 +75,14 @@ double childCpu_s() {
 void BM_BatchClipsPerMinute(benchmark::State& state) {
   const fs::path& d = material();
   const int jobs = int(state.range(0));
+  const std::string manifest = state.range(1) ? "varied.csv" : "manifest.csv";
   double wall_s = 0, cpu_s = 0;
   for (auto _ : state) {
-    const fs::path out = d / ("out" + std::to_string(jobs));
+    const fs::path out = d / ("out" + std::to_string(jobs) + manifest);
     fs::remove_all(out);
     const double cpu0 = childCpu_s();
     const auto t0 = std::chrono::steady_clock::now();
-    run(std::string("'") + PHONOSCOPE_CLI + "' --quiet batch '" + (d / "manifest.csv").string() +
+    run(std::string("'") + PHONOSCOPE_CLI + "' --quiet batch '" + (d / manifest).string() +
         "' --size 320x240 --fps 25 --jobs " + std::to_string(jobs) + " -o '" + out.string() + "'");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     state.SetIterationTime(seconds);
@@ -89,6 +93,11 @@ void BM_BatchClipsPerMinute(benchmark::State& state) {
   state.counters["cpu_s_per_clip"] = cpu_s / clips;
   state.counters["cores_busy"] = cpu_s / wall_s;
 }
-BENCHMARK(BM_BatchClipsPerMinute)->Arg(1)->Arg(2)->ArgName("jobs")->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_BatchClipsPerMinute)
+    ->ArgNames({"jobs", "varied"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 
 }  // namespace

@@ -1,9 +1,12 @@
 // Render speed on this machine (llvmpipe on the CPU): frames per second drawn and read
 // back (front view, 640x480, 4x MSAA, the default face talking, or holding a pose), with
 // and without posing the face each frame, and the wall time of a 10 s clip at 25 fps
-// encoded with its sound.
+// encoded with its sound; the same talking face of another identity with a variation (the
+// whole head moving), the variation's CPU work per frame and an identity's face built.
 #include "face/face_model.h"
+#include "face/identity.h"
 #include "render/render.h"
+#include "render/variation.h"
 
 #include <benchmark/benchmark.h>
 
@@ -89,6 +92,61 @@ BENCHMARK(BM_RenderFront640x480)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
+
+// The talking face of another identity with a variation (render/variation.h): its camera,
+// lights and palette, and every frame's mesh moved by the head motion, so the renderer
+// redraws the whole head each frame (a still head redraws only the lower face). Against
+// BM_RenderFront640x480/samples:4/held:0, the per-frame cost of the variation.
+void BM_RenderVariedFront640x480Msaa4(benchmark::State& state) {
+  static const face::Identity identity = face::identityFromSeed(5);
+  static const face::FaceModel face = face::identityFace(identity);
+  const render::Variation variation = render::variationFromSeed(9);
+  std::vector<face::TriangleMesh> meshes;
+  for (int i = 0; i < 25; ++i) {
+    meshes.push_back(face::poseMesh(face, talking(i)));
+    render::moveRigidly(meshes.back(), render::headMotionAt(variation, i / 25.0));
+  }
+  render::RenderOptions options = benchOptions();
+  options.palette = face::identityPalette(identity);
+  render::applyVariation(variation, options);
+  render::Renderer renderer(options);
+  renderer.render(meshes[0]);
+  double cpu0 = processCpu_s();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    if (renderer.pending() == renderer.capacity()) benchmark::DoNotOptimize(renderer.collect());
+    renderer.submit(meshes[i++ % meshes.size()]);
+  }
+  while (renderer.pending() > 0) renderer.collect();
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["cpu_ms_per_frame"] = 1e3 * (processCpu_s() - cpu0) / double(state.iterations());
+}
+BENCHMARK(BM_RenderVariedFront640x480Msaa4)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// The variation's work on the CPU per frame: the head motion at the frame's time, the mesh
+// copied and moved by it, and the blink looked up (what renderTracks adds to a frame).
+void BM_VariationPerFrame(benchmark::State& state) {
+  const render::Variation variation = render::variationFromSeed(9);
+  const std::vector<double> blinks = render::blinkStarts(variation, 600);
+  const face::TriangleMesh& mesh = talkingMeshes()[0];
+  int i = 0;
+  for (auto _ : state) {
+    const double t = i++ / 25.0;
+    benchmark::DoNotOptimize(render::blinkAt(variation, blinks, t));
+    face::TriangleMesh moved = mesh;
+    render::moveRigidly(moved, render::headMotionAt(variation, t));
+    benchmark::DoNotOptimize(moved.positions.data());
+  }
+}
+BENCHMARK(BM_VariationPerFrame)->Unit(benchmark::kMicrosecond);
+
+// An identity's face built (the head for its proportions and the rig placed on it): what
+// a clip of another identity pays once.
+void BM_IdentityFace(benchmark::State& state) {
+  std::uint64_t seed = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(face::identityFace(face::identityFromSeed(seed++)));
+}
+BENCHMARK(BM_IdentityFace)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 // The same with the face posed anew every frame (what a clip costs before encoding).
 void BM_PoseAndRenderFront640x480Msaa4(benchmark::State& state) {
