@@ -1,12 +1,14 @@
 // The batch's per-frame mouth labels against the frames the renderer drew: with an identity
 // and a variation (camera, light, head motion) the projected mouth box still holds the dark
-// opening of an open mouth, frame by frame, and without a variation the labels are those
-// of the default face.
+// opening of an open mouth, frame by frame, and the opening is where the head motion took
+// the labels, not where the head would be without it.
 #include "batch/detail/labels.h"
 #include "image/image.h"
 #include "pipeline/pipeline.h"
 
 #include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -87,6 +89,51 @@ TEST(MouthLabels, WithIdentityAndVariationTheBoxHoldsTheRenderedOpening) {
       EXPECT_LT(d.outside, d.inside / 10) << what;
     }
   }
+  fs::remove_all(folder);
+}
+
+// The centroid of the dark opening near the box `b`.
+glm::dvec2 openingCentre(const image::Image& im, const nlohmann::json& b) {
+  glm::dvec2 sum(0);
+  int n = 0;
+  for (int y = std::max(0, int(b[1]) - 25); y < std::min(im.height, int(b[3]) + 25); ++y)
+    for (int x = std::max(0, int(b[0]) - 25); x < std::min(im.width, int(b[2]) + 25); ++x) {
+      const std::uint8_t* p = im.pixel(x, y);
+      if (p[0] < 45 && p[1] < 45 && p[2] < 45) sum += glm::dvec2(x + 0.5, y + 0.5), ++n;
+    }
+  return sum / double(std::max(n, 1));
+}
+
+glm::dvec2 boxCentre(const nlohmann::json& b) {
+  return {0.5 * (b[0].get<double>() + b[2].get<double>()), 0.5 * (b[1].get<double>() + b[3].get<double>())};
+}
+
+// The mouth held open (frames 10-40 hold one pose) while the head moves: from frame to
+// frame the rendered opening moves as its labelled box does, within a pixel and a half.
+TEST(MouthLabels, TheLabelsFollowTheRenderedHeadMotion) {
+  const fs::path folder = fs::temp_directory_path() / ("phonoscope_motion_" + std::to_string(::getpid()) + "/");
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const speechmap::FrameTracks tracks = openingTracks();
+  pipeline::RenderRequest r = request(12, 31, render::View::Mouth);
+  pipeline::renderTracks(tracks, r, folder.string());
+  r.clip.frame_count = tracks.frame_count;
+  const nlohmann::json labels = batch::detail::mouthLabels(tracks, r);
+  const auto seen = [&](int frame) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.png", frame);
+    return openingCentre(image::readPng((folder / name).string()), labels[frame]["box"]);
+  };
+  const int first = 14;
+  const glm::dvec2 seenFirst = seen(first), labelFirst = boxCentre(labels[first]["box"]);
+  double largest = 0;
+  for (int frame = first + 2; frame <= 38; frame += 2) {
+    const glm::dvec2 moved = seen(frame) - seenFirst, labelled = boxCentre(labels[frame]["box"]) - labelFirst;
+    EXPECT_LT(glm::distance(moved, labelled), 1.5) << "frame " << frame << ": the opening moved " << moved.x << ", "
+                                                   << moved.y << " px, its label " << labelled.x << ", " << labelled.y;
+    largest = std::max(largest, glm::length(moved));
+  }
+  EXPECT_GT(largest, 4.0);  // the head did move the mouth
   fs::remove_all(folder);
 }
 
