@@ -17,6 +17,10 @@
 #include <string>
 #include <vector>
 
+namespace phonoscope::image {
+struct Image;
+}
+
 namespace phonoscope::trace {
 
 // Debian's libdlib-data installs the 68-point model here.
@@ -86,6 +90,11 @@ double videoFrameRate(const std::string& path);
 
 Trace traceVideo(const std::string& path, const LandmarkModel& model, const TraceOptions& options = {},
                  const std::function<void(double)>& progress = {});
+
+// The largest face in one still image (a photograph, a render of a head): the detector on
+// the whole image, then the 68-point predictor as traceVideo runs it on a frame (mirrored
+// and nudged predictions averaged). `frame` is 0; `found` is false when there is no face.
+TracedFrame traceImage(const image::Image& image, const LandmarkModel& model, const TraceOptions& options = {});
 
 // Smooths the points of consecutive found frames (never across a frame without a face).
 void stabilise(std::vector<TracedFrame>& frames, const StabiliserOptions& options = {});

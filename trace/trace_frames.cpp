@@ -42,6 +42,10 @@ Trace traceVideo(const std::string& path, const LandmarkModel& model, const Trac
   return trackerModule().trace(path, model.landmarks(), options, progress);
 }
 
+TracedFrame traceImage(const image::Image& image, const LandmarkModel& model, const TraceOptions& options) {
+  return trackerModule().image(image, model.landmarks(), options);
+}
+
 std::vector<int> framesWithoutFace(const Trace& trace) {
   std::vector<int> out;
   for (const TracedFrame& f : trace.frames)

@@ -17,6 +17,7 @@ struct TrackerModule {
   void (*free)(Landmarks* landmarks);
   Trace (*trace)(const std::string& path, const Landmarks& landmarks, const TraceOptions& options,
                  const std::function<void(double)>& progress);
+  TracedFrame (*image)(const image::Image& image, const Landmarks& landmarks, const TraceOptions& options);
 };
 
 }  // namespace phonoscope::trace::detail

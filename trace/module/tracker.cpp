@@ -5,6 +5,7 @@
 
 #include "common/module.h"
 
+#include "image/image.h"
 #include "image/video.h"
 #include "trace/module/landmark_model.h"
 
@@ -282,7 +283,14 @@ Trace traceFrames(const std::string& path, const Landmarks& model, const TraceOp
   return trace;
 }
 
-const TrackerModule kModule{loadLandmarks, freeLandmarks, traceFrames};
+TracedFrame traceStill(const image::Image& image, const Landmarks& model, const TraceOptions& options) {
+  cv::Mat grey;
+  cv::cvtColor(cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data())), grey,
+               cv::COLOR_RGB2GRAY);
+  return FaceTracker(model, options).track(grey, 0);
+}
+
+const TrackerModule kModule{loadLandmarks, freeLandmarks, traceFrames, traceStill};
 
 }  // namespace
 }  // namespace phonoscope::trace::detail
