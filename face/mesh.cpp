@@ -1,5 +1,7 @@
 #include "face/mesh.h"
 
+#include "face/detail/gltf_mesh.h"
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
@@ -18,6 +20,7 @@ using OMesh = OpenMesh::TriMesh_ArrayKernelT<>;
 void silenceOpenMesh() {
   omout().disable();
   omlog().disable();
+  omerr().disable();
 }
 }  // namespace
 
@@ -67,6 +70,8 @@ void writeMesh(const TriangleMesh& mesh, const std::string& path) {
 
 TriangleMesh readMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": mesh file not found");
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".glb" || ext == ".gltf") return readGltfMesh(path);
   silenceOpenMesh();
   OMesh om;
   om.request_vertex_colors();

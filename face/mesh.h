@@ -29,9 +29,10 @@ void append(TriangleMesh& mesh, const TriangleMesh& part);
 // Axis-aligned bounds of the positions.
 void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi);
 
-// OBJ or PLY by the file's extension, through OpenMesh. Throws with the path and the
-// problem on failure. Materials are kept in PLY (as vertex colours, materialLook's
-// ply_colour), not in OBJ.
+// OBJ or PLY by the file's extension, through OpenMesh (reading also .glb and .gltf,
+// through TinyGLTF: face/detail/gltf_mesh.h). Throws with the path and the problem on
+// failure. Materials are kept in PLY (as vertex colours, materialLook's ply_colour), not
+// in OBJ or glTF.
 void writeMesh(const TriangleMesh& mesh, const std::string& path);
 TriangleMesh readMesh(const std::string& path);
 

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git python3
-  libeigen3-dev libceres-dev libglm-dev libopenmesh-dev
+  libeigen3-dev libceres-dev libglm-dev libopenmesh-dev libtinygltf-dev
   libsndfile1-dev libfftw3-dev libsoxr-dev
   libopencv-dev libdlib-dev libdlib-data
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev

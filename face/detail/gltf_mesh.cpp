@@ -1,0 +1,122 @@
+#include "face/detail/gltf_mesh.h"
+
+#include <tiny_gltf.h>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+namespace phonoscope::face {
+
+namespace {
+
+constexpr int kTriangles = 4;  // glTF primitive mode
+
+// A node's local transform: its matrix, or translation * rotation * scale.
+glm::dmat4 localTransform(const tinygltf::Node& node) {
+  if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());
+  glm::dmat4 m(1.0);
+  if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+  if (node.rotation.size() == 4)
+    m *= glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
+  if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
+  return m;
+}
+
+// The nodes that use a mesh, with their world transforms.
+void meshNodes(const tinygltf::Model& model, int node, const glm::dmat4& parent,
+               std::vector<std::pair<int, glm::dmat4>>& out) {
+  const tinygltf::Node& n = model.nodes.at(node);
+  const glm::dmat4 world = parent * localTransform(n);
+  if (n.mesh >= 0) out.emplace_back(n.mesh, world);
+  for (int child : n.children) meshNodes(model, child, world, out);
+}
+
+// Element i of an accessor as `count` floats or one index.
+const unsigned char* element(const tinygltf::Model& model, const tinygltf::Accessor& a, size_t i) {
+  const tinygltf::BufferView& view = model.bufferViews.at(a.bufferView);
+  const size_t stride = a.ByteStride(view);
+  const tinygltf::Buffer& buffer = model.buffers.at(view.buffer);
+  const size_t at = view.byteOffset + a.byteOffset + i * stride;
+  if (at + tinygltf::GetComponentSizeInBytes(a.componentType) > buffer.data.size())
+    throw std::runtime_error("an accessor runs past its buffer");
+  return buffer.data.data() + at;
+}
+
+unsigned indexAt(const tinygltf::Model& model, const tinygltf::Accessor& a, size_t i) {
+  const unsigned char* p = element(model, a, i);
+  switch (a.componentType) {
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return *reinterpret_cast<const std::uint16_t*>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return *reinterpret_cast<const std::uint32_t*>(p);
+    default: throw std::runtime_error("indices of an unknown component type");
+  }
+}
+
+// Appends a primitive's triangles, its vertices welded by position (`welded`).
+void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive, const glm::dmat4& world,
+                  std::map<std::tuple<float, float, float>, unsigned>& welded, TriangleMesh& mesh) {
+  if (primitive.mode != kTriangles) throw std::runtime_error("a primitive is not triangles");
+  auto position = primitive.attributes.find("POSITION");
+  if (position == primitive.attributes.end()) throw std::runtime_error("a primitive has no positions");
+  const tinygltf::Accessor& a = model.accessors.at(position->second);
+  if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.bufferView < 0)
+    throw std::runtime_error("positions must be float VEC3");
+  std::vector<unsigned> vertex(a.count);
+  for (size_t i = 0; i < a.count; ++i) {
+    const float* f = reinterpret_cast<const float*>(element(model, a, i));
+    const glm::dvec4 p = world * glm::dvec4(f[0], f[1], f[2], 1.0);
+    const glm::vec3 q(p.x, p.y, p.z);
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) throw std::runtime_error("a position is not finite");
+    auto [it, fresh] = welded.emplace(std::make_tuple(q.x, q.y, q.z), unsigned(mesh.positions.size()));
+    if (fresh) mesh.positions.push_back(q), mesh.materials.push_back(Material::Skin);
+    vertex[i] = it->second;
+  }
+  const size_t corners = primitive.indices >= 0 ? model.accessors.at(primitive.indices).count : a.count;
+  for (size_t k = 0; k + 2 < corners; k += 3) {
+    glm::uvec3 t;
+    for (int c = 0; c < 3; ++c) {
+      const size_t i = primitive.indices >= 0 ? indexAt(model, model.accessors.at(primitive.indices), k + c) : k + c;
+      if (i >= vertex.size()) throw std::runtime_error("an index is past the positions");
+      t[c] = vertex[i];
+    }
+    if (t.x != t.y && t.y != t.z && t.x != t.z) mesh.triangles.push_back(t);
+  }
+}
+
+}  // namespace
+
+TriangleMesh readGltfMesh(const std::string& path) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string error, warning;
+  const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
+  const bool read = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
+                           : loader.LoadASCIIFromFile(&model, &error, &warning, path);
+  if (!read) throw std::runtime_error(path + ": not a readable glTF file (" + error.substr(0, error.find('\n')) + ")");
+  std::vector<std::pair<int, glm::dmat4>> nodes;
+  const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
+  if (scene < int(model.scenes.size()))
+    for (int root : model.scenes[scene].nodes) meshNodes(model, root, glm::dmat4(1.0), nodes);
+  if (nodes.empty()) throw std::runtime_error(path + ": no mesh in the scene");
+  if (nodes.size() > 1)
+    throw std::runtime_error(path + ": several meshes (" + std::to_string(nodes.size()) + " nodes); rig one head per file");
+  TriangleMesh mesh;
+  std::map<std::tuple<float, float, float>, unsigned> welded;
+  try {
+    for (const tinygltf::Primitive& p : model.meshes.at(nodes[0].first).primitives)
+      addPrimitive(model, p, nodes[0].second, welded, mesh);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  computeNormals(mesh);
+  return mesh;
+}
+
+}  // namespace phonoscope::face

@@ -1,0 +1,18 @@
+// Internal to the face library (face/detail/). Reads the one mesh of a glTF 2.0 file (.glb,
+// or .gltf with its buffers) through TinyGLTF: every triangle primitive of the mesh, its
+// positions carried by the node's transform into the scene's frame (glTF's: metres, +y up,
+// +z toward the viewer), merged, and vertices at the same position welded (glTF splits
+// them at UV and normal seams, which would cut the surface into pieces).
+#pragma once
+
+#include "face/mesh.h"
+
+#include <string>
+
+namespace phonoscope::face {
+
+// Throws "path: problem": not glTF, no mesh or several (meshes or nodes using them), a
+// primitive that is not triangles, positions that are not finite.
+TriangleMesh readGltfMesh(const std::string& path);
+
+}  // namespace phonoscope::face
