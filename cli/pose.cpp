@@ -6,6 +6,7 @@
 #include "cli/output.h"
 #include "cli/render_options.h"
 #include "common/text.h"
+#include "face/character.h"
 #include "face/face_model.h"
 #include "face/measurements.h"
 #include "keys/keys.h"
@@ -24,7 +25,7 @@ namespace {
 
 struct PoseArgs {
   std::vector<std::string> sets;
-  std::string expression, rig, rig_out, output, keys_out, view = "front", size = "640x480";
+  std::string expression, rig, character, rig_out, output, keys_out, view = "front", size = "640x480";
   bool json = false;
   int lip_samples = 8;
   double pixels_per_mm = 4;
@@ -76,7 +77,7 @@ keys::KeySet syntheticKey(const face::Rig& rig, const face::MouthMeasures& m, do
 }
 
 // The posed mesh (.obj, .ply) or a still (.png) into `out`.
-void writePose(const PoseArgs& a, const face::FaceModel& model, const face::Pose& pose, Output& out) {
+void writePose(const PoseArgs& a, const face::Character& model, const face::Pose& pose, Output& out) {
   const std::string ext = std::filesystem::path(out.name()).extension().string();
   render::RenderOptions still;
   if (ext == ".png") {
@@ -86,7 +87,7 @@ void writePose(const PoseArgs& a, const face::FaceModel& model, const face::Pose
   }
   face::PoseOptions options;
   options.lip_samples = a.lip_samples;
-  face::TriangleMesh mesh = face::poseMesh(model, pose, options);
+  face::TriangleMesh mesh = face::poseCharacter(model, pose, options);
   if (ext == ".png")
     render::renderStill(mesh, still, out.path());
   else
@@ -107,8 +108,9 @@ int run(PoseArgs a) {
   if (!output.empty() && ext != ".obj" && ext != ".ply" && ext != ".png")
     throw UsageError("-o " + output + ": expected .obj, .ply or .png");
   face::Pose pose = parsePose(a);
-  face::FaceModel model = face::defaultFace();
-  if (!a.rig.empty()) model.rig = face::readRig(inputPath(a.rig));
+  if (!a.rig.empty() && !a.character.empty()) throw UsageError("--rig and --character: give one");
+  face::Character model = a.character.empty() ? face::defaultCharacter() : face::readCharacter(inputPath(a.character));
+  if (!a.rig.empty()) model.builtin->rig = model.rig = face::readRig(inputPath(a.rig));
   face::MouthModel mouth(model.rig);
   face::MouthMeasures measures;
   try {
@@ -140,6 +142,7 @@ Runner setup(CLI::App& app) {
   app.add_option("--set", a->sets, "Tension NAME=VALUE (0..1), repeatable")->type_name("NAME=VALUE");
   app.add_option("--expression", a->expression, "Start from an expression: happy, sad, angry, surprise, fear, disgust");
   app.add_option("--rig", a->rig, "Rig JSON file (default: the built-in rig)");
+  app.add_option("--character", a->character, "Character file of `phonoscope rig`: pose that head");
   app.add_flag("--json", a->json, "Print the mouth measures and points as JSON");
   app.add_option("-o,--output", a->output,
                  "Write the posed mesh (.obj, .ply) or a rendered still (.png); '-': OBJ to standard output; "

@@ -33,7 +33,7 @@ int run(RenderArgs args) {
 
   const speechmap::FrameTracks tracks = speechmap::readFrameTracks(args.tracks);
   if (tracks.frame_count == 0) throw std::runtime_error(args.tracks + ": no frames");
-  pipeline::requireRigParameters(tracks, face::defaultRig(), args.tracks);
+  pipeline::requireRigParameters(tracks, request.character ? request.character->rig : face::defaultRig(), args.tracks);
   request.clip.fps = args.fps.value_or(tracks.fps);
   request.clip.audio = args.audio;
   try {  // without sound, the clip is as long as the tracks: checked against the limit now

@@ -1,6 +1,7 @@
 #include "cli/render_options.h"
 
 #include "cli/command.h"
+#include "cli/input.h"
 #include "image/image.h"
 
 #include <filesystem>
@@ -19,6 +20,7 @@ void addClipOptions(CLI::App& app, ClipArgs& args) {
   app.add_option("--samples", args.samples, "Multisample anti-aliasing: 1, 2, 4 or 8")->capture_default_str();
   app.add_option("--background", args.background, "Background colour, #RRGGBB or R,G,B in 0..1");
   app.add_option("--lip-samples", args.lip_samples, "Lip patch tessellation (n x n per patch)")->capture_default_str();
+  app.add_option("--character", args.character, "Character file of `phonoscope rig` (default: the built-in face)");
   app.add_option("--backend", args.backend, "auto (EGL, else OSMesa), egl or osmesa")
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
       ->capture_default_str();
@@ -77,6 +79,8 @@ pipeline::RenderRequest renderRequest(const ClipArgs& args, const std::string& o
   r.clip.speed = args.speed;
   r.clip.slowed_sound = args.slow_sound;
   r.pose.lip_samples = args.lip_samples;
+  if (!args.character.empty())
+    r.character = std::make_shared<const face::Character>(face::readCharacter(inputPath(args.character)));
   return r;
 }
 

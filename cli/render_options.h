@@ -14,7 +14,7 @@ namespace phonoscope::cli {
 struct ClipArgs {
   std::string view = "front", size = "640x480", shading = "phong", background, backend = "auto";
   bool silent = false, slow_sound = false;
-  std::string caption;
+  std::string caption, character;
   double speed = 1;
   int samples = 4, lip_samples = 8;
 };

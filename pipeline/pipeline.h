@@ -14,6 +14,7 @@
 #pragma once
 
 #include "audio/audio.h"
+#include "face/character.h"
 #include "face/face_model.h"
 #include "fitting/fit.h"
 #include "keys/keys.h"
@@ -24,6 +25,7 @@
 #include "trace/trace.h"
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -119,9 +121,10 @@ std::vector<speechmap::FittedKey> fittedKeys(const fitting::FitResult& fit);
 struct RenderRequest {
   render::ClipOptions clip;          // fps and frame_count: set by renderTracks when 0
   face::PoseOptions pose;
+  std::shared_ptr<const face::Character> character;  // none: the default face
 };
 
-// Renders `tracks` on the default face to `path` (a video file, or a folder of PNGs):
+// Renders `tracks` on the default face (or request.character) to `path` (a video file, or a folder of PNGs):
 // at clip.fps (default the tracks' rate) over the sound's frames when clip.audio is set
 // (its duration decided by audio::readSoundTrack, as the syncs decide it), else the
 // tracks' duration. Poses are interpolated in time; a held pose is posed once.

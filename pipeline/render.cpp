@@ -30,7 +30,8 @@ void renderTracks(const speechmap::FrameTracks& tracks, RenderRequest request, c
       [&](int frame) {
         face::Pose pose = speechmap::poseAt(tracks, frame / clip.fps);
         if (!posed || pose != lastPose) {  // held poses are posed once
-          lastMesh = face::poseMesh(model, pose, request.pose);
+          lastMesh = request.character ? face::poseCharacter(*request.character, pose, request.pose)
+                                       : face::poseMesh(model, pose, request.pose);
           lastPose = std::move(pose), posed = true;
         }
         return lastMesh;
