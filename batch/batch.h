@@ -43,7 +43,8 @@ struct ClipRequest {
   std::string caption;      // burned-in text; empty: none
   double speed = 1;         // playback speed, < 1 slow motion
   std::string mouth_crop;   // WIDTHxHEIGHT of the mouth clip <id>.mouth.mp4; empty: none
-  std::filesystem::path audio_path, video_path;  // absolute
+  std::string character;    // as written: the character file (phonoscope rig); empty: the default face
+  std::filesystem::path audio_path, video_path, character_path;  // absolute
 };
 
 struct ManifestRow {

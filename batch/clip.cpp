@@ -38,6 +38,8 @@ pipeline::RenderRequest renderRequest(const ClipRequest& clip) {
   r.clip.silent = clip.silent;
   r.clip.caption = clip.caption;
   r.clip.audio = clip.audio_path.string();
+  if (!clip.character.empty())
+    r.character = std::make_shared<const face::Character>(face::readCharacter(clip.character_path.string()));
   return r;
 }
 
@@ -141,7 +143,7 @@ void makeClip(const ClipRequest& clip, const fs::path& folder) {
   meta["tracks"] = nlohmann::json::parse(sm::formatFrameTracks(tracks));
   pipeline::RenderRequest render = renderRequest(clip);
   render.clip.frame_count = tracks.frame_count;
-  meta["frames"] = detail::mouthLabels(tracks, render.clip);
+  meta["frames"] = detail::mouthLabels(tracks, render.clip, render.character ? render.character->rig : face::defaultRig());
   meta["program"] = std::string("phonoscope ") + PHONOSCOPE_VERSION;
   std::optional<common::AtomicOutput> mouth;
   if (!clip.mouth_crop.empty()) {

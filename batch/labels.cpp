@@ -58,8 +58,8 @@ nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps) {
   return {{"words", words}, {"phones", phones}};
 }
 
-nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::ClipOptions& clip) {
-  static const face::MouthModel model(face::defaultRig());
+nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::ClipOptions& clip, const face::Rig& rig) {
+  const face::MouthModel model(rig);
   const render::ViewCamera camera = render::viewCameras(clip.render).front();
   const render::ClipFrames frames = render::clipFrames(clip);
   nlohmann::json labels = nlohmann::json::array();

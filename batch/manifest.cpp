@@ -23,7 +23,8 @@ namespace {
 
 const std::vector<std::string>& columnNames() {
   static const std::vector<std::string> names{"id",  "audio",  "transcript", "video",   "view",      "size",
-                                              "fps", "silent", "caption",    "speed",   "mouth_crop"};
+                                              "fps", "silent", "caption",    "speed",   "mouth_crop",
+                                              "character"};
   return names;
 }
 
@@ -252,6 +253,8 @@ void readSources(const Fields& fields, const InputFolders& folders, ClipRequest&
       throw std::runtime_error("transcript '" + transcript + "' has no words");
   }
   if (!clip.video.empty()) clip.video_path = inputFile(folders, clip.video, "video");
+  clip.character = fieldOf(fields, "character");
+  if (!clip.character.empty()) clip.character_path = inputFile(folders, clip.character, "character");
 }
 
 ClipRequest clipRequest(int number, const Fields& fields, const InputFolders& folders, const ManifestOptions& options) {
@@ -311,6 +314,7 @@ nlohmann::json requestJson(const ClipRequest& clip) {
                             {"view", clip.view},   {"size", clip.size},             {"fps", clip.fps},
                             {"silent", clip.silent}, {"caption", clip.caption},     {"speed", clip.speed}};
   if (!clip.mouth_crop.empty()) request["mouth_crop"] = clip.mouth_crop;  // rows made without one stay done
+  if (!clip.character.empty()) request["character"] = clip.character;
   return request;
 }
 

@@ -25,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct CompareArgs {
-  std::string reference, phonemes, transcript, audio, report, plot, video, source, view = "front";
+  std::string reference, phonemes, transcript, audio, report, plot, video, source, view = "front", character;
   std::vector<std::string> tracks, names;
 };
 
@@ -97,6 +97,7 @@ render::View checkArgs(const CompareArgs& a) {
                      " tracks files");
   if (!a.transcript.empty() && a.audio.empty()) throw UsageError("--transcript needs --audio");
   if (a.video.empty() != a.source.empty()) throw UsageError("--video and --source go together");
+  if (!a.character.empty() && a.video.empty()) throw UsageError("--character applies to --video");
   render::View view;
   try {
     view = render::parseView(a.view);
@@ -111,11 +112,12 @@ render::View checkArgs(const CompareArgs& a) {
 }
 
 void writeVideo(const CompareArgs& a, const compare::Comparison& c, const keys::KeySet& reference, render::View view,
-                const std::string& path) {
+                const std::shared_ptr<const face::Character>& character, const std::string& path) {
   compare::SideBySideOptions options;
   options.source = a.source;
   options.audio = a.audio;
   options.view = view;
+  options.character = character;
   if (view == render::View::Mouth) options.source_crop = compare::mouthCrop(reference);
   Progress progress("side by side");
   options.progress = [&](double f) { progress.update(f); };
@@ -130,9 +132,9 @@ void writeVideo(const CompareArgs& a, const compare::Comparison& c, const keys::
 void readInputs(CompareArgs& a) {
   const bool ownSound = a.source == a.audio;  // --audio clip.mpg --source clip.mpg
   std::vector<std::string> inputs = a.tracks;
-  inputs.insert(inputs.end(), {a.reference, a.phonemes, a.audio, ownSound ? "" : a.source, a.transcript});
+  inputs.insert(inputs.end(), {a.reference, a.phonemes, a.audio, ownSound ? "" : a.source, a.transcript, a.character});
   requireOneStandardInput(inputs);
-  for (std::string* input : {&a.reference, &a.phonemes, &a.audio, &a.source})
+  for (std::string* input : {&a.reference, &a.phonemes, &a.audio, &a.source, &a.character})
     if (!input->empty() && !(input == &a.source && ownSound)) *input = inputPath(*input);
   if (ownSound) a.source = a.audio;
   if (a.transcript == "-") a.transcript = inputPath(a.transcript);
@@ -154,6 +156,8 @@ int run(CompareArgs a) {
   if (!a.audio.empty()) common::requireReadableFile(a.audio, "audio");
   if (!a.phonemes.empty()) common::requireReadableFile(a.phonemes, "phoneme file");
   const std::string transcript = a.transcript.empty() ? "" : transcriptArgument(a.transcript);
+  std::shared_ptr<const face::Character> character;
+  if (!a.character.empty()) character = std::make_shared<const face::Character>(face::readCharacter(a.character));
   const face::MouthModel model(face::defaultRig());
   const keys::KeySet referenceKeys = keys::readKeysFile(a.reference);
   const compare::MouthSeries reference = compare::referenceSeries(referenceKeys, model, a.reference);
@@ -173,7 +177,7 @@ int run(CompareArgs a) {
     for (const compare::Candidate& c : comparison.candidates) names.push_back(c.name);
     compare::writeOpeningPlot(plot->path(), reference, comparison.series, names, accents);
   }
-  if (video) writeVideo(a, comparison, referenceKeys, view, video->path());
+  if (video) writeVideo(a, comparison, referenceKeys, view, character, video->path());
   if (report) report->write(compare::reportJson(comparison, referenceName).dump(1) + "\n");
   for (auto* out : {&report, &plot, &video})
     if (*out) (*out)->commit();
@@ -198,6 +202,7 @@ Runner setup(CLI::App& app) {
   app.add_option("--video", a->video,
                  "Side-by-side video: --source next to each sync rendered, with the sound (DIR/: DIR/comparison.mp4)");
   app.add_option("--source", a->source, "The actor's video for --video");
+  app.add_option("--character", a->character, "--video: render the syncs on this character of `phonoscope rig`");
   app.add_option("--view", a->view, "View of the rendered panels (front, side, three-quarter, mouth)")
       ->capture_default_str();
   return [a]() { return run(*a); };

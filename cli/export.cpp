@@ -10,6 +10,7 @@
 #include "cli/progress.h"
 #include "common/text.h"
 #include "exporters/exporter.h"
+#include "face/character.h"
 
 #include <optional>
 #include <sstream>
@@ -22,7 +23,7 @@ struct ExportArgs {
   std::optional<double> fps;  // set: resample to this frame rate first
   std::string sound_file;
   exporters::ExportOptions options;
-  std::string shape_names = "rhubarb", target_names = "parameters";
+  std::string shape_names = "rhubarb", target_names = "parameters", character;
 };
 
 // The --format given, or the one -o's extension names.
@@ -42,6 +43,7 @@ void checkOptions(const ExportArgs& args, const std::string& format) {
   if (args.shape_names != "rhubarb" && format != "moho") throw UsageError("--shape-names applies to --format moho only");
   if (args.target_names != "parameters" && format != "gltf") throw UsageError("--names applies to --format gltf only");
   if (args.target_names == "arkit" && k > 1) throw UsageError("--in-betweens applies to --names parameters only");
+  if (!args.character.empty() && format != "gltf") throw UsageError("--character applies to --format gltf only");
   requireUtf8Argument(args.sound_file, "--sound-file");
 }
 
@@ -52,6 +54,9 @@ int run(ExportArgs args) {
   Output output(args.output);
   args.tracks = inputPath(args.tracks);
   common::requireReadableFile(args.tracks, "tracks file");
+  std::shared_ptr<const face::Character> character;
+  if (!args.character.empty())
+    character = std::make_shared<const face::Character>(face::readCharacter(inputPath(args.character)));
 
   speechmap::FrameTracks tracks = speechmap::readFrameTracks(args.tracks);
   try {
@@ -66,6 +71,7 @@ int run(ExportArgs args) {
       args.shape_names == "preston-blair" ? exporters::ShapeNames::PrestonBlair : exporters::ShapeNames::Rhubarb;
   options.morph_targets =
       args.target_names == "arkit" ? exporters::MorphTargets::Arkit : exporters::MorphTargets::Parameters;
+  options.character = character;
   Progress progress("export " + exporter.name());
   options.progress = [&progress](double f) { progress.update(f); };
   std::ostringstream bytes;
@@ -109,6 +115,7 @@ Runner setup(CLI::App& app) {
                  "glTF: K morph targets (in-betweens at tension 1/K, 2/K, .., 1) for each parameter "
                  "the face does not follow linearly (jaw, blink, brows); 1: one target per parameter")
       ->capture_default_str();
+  app.add_option("--character", args->character, "glTF: the character of `phonoscope rig` to export (default: the built-in face)");
   return [args] { return run(*args); };
 }
 

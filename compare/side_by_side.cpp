@@ -95,7 +95,7 @@ void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std
   panel.height = source.height();
   panel.view = options.view;
   render::Renderer renderer(panel);
-  const face::FaceModel model = face::defaultFace();
+  const face::Character model = options.character ? *options.character : face::defaultCharacter();
 
   render::ClipOptions clip;
   clip.fps = syncs.front().fps;
@@ -113,7 +113,7 @@ void writeSideBySide(const std::vector<speechmap::FrameTracks>& syncs, const std
         std::vector<render::Image> panels = {source.at(frame / clip.fps)};
         for (const auto& sync : syncs) {
           if (renderer.pending() == renderer.capacity()) panels.push_back(renderer.collect());
-          renderer.submit(face::poseMesh(model, speechmap::snapshot(sync, frame)));
+          renderer.submit(face::poseCharacter(model, speechmap::snapshot(sync, frame)));
         }
         while (renderer.pending() > 0) panels.push_back(renderer.collect());
         return row.compose(panels);

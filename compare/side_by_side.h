@@ -3,9 +3,11 @@
 #pragma once
 
 #include "compare/reference.h"
+#include "face/character.h"
 #include "render/render.h"
 #include "speechmap/tracks.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +22,7 @@ struct SideBySideOptions {
   std::optional<PixelBox> source_crop;  // the part of the source frame shown (pixels;
                                         // e.g. the actor's mouth for the mouth view)
   std::function<void(double)> progress;
+  std::shared_ptr<const face::Character> character;  // the face the syncs speak on (none: the default face)
 };
 
 // Writes `path` (a video file, or a folder of PNGs ending in '/'): the source, then one

@@ -12,6 +12,10 @@
 #include <string>
 #include <vector>
 
+namespace phonoscope::face {
+struct Character;
+}
+
 namespace phonoscope::exporters {
 
 // How mouth shapes are named in Moho switch data.
@@ -37,6 +41,7 @@ struct ExportOptions {
   int in_betweens = 1;                   // glTF: morph targets per parameter that is not linear
                                          // in its tension (1: one target per parameter)
   std::function<void(double)> progress;  // 0..1 during long exports; may be empty
+  std::shared_ptr<const face::Character> character;  // glTF: the head to export (none: the default face)
 };
 
 class Exporter {

@@ -1,7 +1,7 @@
 // The animated face for 3D tools as binary glTF 2.0 (.glb): the face model's mesh at rest
 // (metres, +y up, +z toward the viewer, as glTF wants), one morph target per tension
 // track named after it (the face at that tension 1 minus the rest face, positions and
-// normals, baked from face::poseMesh), one primitive per material with a PBR base colour,
+// normals, baked from face::poseCharacter: the default face or options.character), one primitive per material with a PBR base colour,
 // and an animation whose weights channel holds every frame's tensions (LINEAR, at the
 // tracks' frame rate). With MorphTargets::Arkit the targets are ARKit's 52 instead
 // (gltf_arkit.cpp) and the weights those solved per frame. The morph blend rest + sum(w_p * target_p) linearises the muscle
@@ -9,7 +9,7 @@
 // protrude with the narrowing, muscles act on the rotated jaw). With in_betweens K > 1 a
 // parameter the face does not follow linearly becomes a chain of K targets "p@k/K" (the
 // face at k/K minus at (k-1)/K) whose weights ramp one after the other, exact at the knots.
-// The largest deviation from face::poseMesh over the frames is measured and written to
+// The largest deviation from face::poseCharacter over the frames is measured and written to
 // asset.extras.phonoscope, so the file says how far its blend is from the model.
 #include "exporters/detail/formats.h"
 #include "exporters/detail/gltf_bake.h"
@@ -159,7 +159,7 @@ struct Ramp {
 
 // One target per parameter (the face at tension 1 minus rest), or with in-betweens K a
 // chain "p@k/K" of the face at k/K minus at (k-1)/K for a parameter that bends.
-GltfBake parameterBake(const face::FaceModel& face, const speechmap::FrameTracks& input, const ExportOptions& options) {
+GltfBake parameterBake(const face::Character& face, const speechmap::FrameTracks& input, const ExportOptions& options) {
   const std::vector<std::string> parameters = speechmap::parameterOrder(input);
   face::TriangleMesh rest;
   GltfBake b = restBake(face, rest);
@@ -191,16 +191,16 @@ GltfBake parameterBake(const face::FaceModel& face, const speechmap::FrameTracks
   return b;
 }
 
-// Largest distance (mm) between the morph blend and face::poseMesh over (up to
+// Largest distance (mm) between the morph blend and face::poseCharacter over (up to
 // kMaxCheckedFrames evenly spaced) frames; `checked` receives how many frames.
-double linearisationError_mm(const face::FaceModel& face, const speechmap::FrameTracks& input,
+double linearisationError_mm(const face::Character& face, const speechmap::FrameTracks& input,
                              const ExportOptions& options,
                              const GltfBake& b, int& checked) {
   const int step = std::max(1, (input.frame_count + kMaxCheckedFrames - 1) / kMaxCheckedFrames);
   double worst = 0;
   checked = 0;
   for (int f = 0; f < input.frame_count; f += step, ++checked) {
-    face::TriangleMesh exact = face::poseMesh(face, speechmap::snapshot(input, f));
+    face::TriangleMesh exact = face::poseCharacter(face, speechmap::snapshot(input, f));
     std::vector<glm::vec3> blend = b.positions;
     const std::vector<float>& weights = b.weights[f];
     for (std::size_t t = 0; t < b.targets.size(); ++t)
@@ -260,7 +260,8 @@ class GltfExporter : public Exporter {
  protected:
   void writeTracks(const speechmap::FrameTracks& input, const ExportOptions& options,
                    std::ostream& out) const override {
-    static const face::FaceModel face = face::defaultFace();
+    static const face::Character standard = face::defaultCharacter();
+    const face::Character& face = options.character ? *options.character : standard;
     requireRigParameters(input, options);
     GltfBake b = options.morph_targets == MorphTargets::Arkit ? arkitBake(face, input, options)
                                                               : parameterBake(face, input, options);
@@ -339,8 +340,8 @@ class GltfExporter : public Exporter {
 
 }  // namespace
 
-GltfBake restBake(const face::FaceModel& face, face::TriangleMesh& rest) {
-  rest = face::poseMesh(face, {});
+GltfBake restBake(const face::Character& face, face::TriangleMesh& rest) {
+  rest = face::poseCharacter(face, {});
   GltfBake b;
   b.positions = toMetres(rest.positions);
   b.normals = unitNormals(rest.normals);
@@ -349,8 +350,8 @@ GltfBake restBake(const face::FaceModel& face, face::TriangleMesh& rest) {
   return b;
 }
 
-face::TriangleMesh posedMesh(const face::FaceModel& face, const face::TriangleMesh& rest, const face::Pose& pose) {
-  face::TriangleMesh m = face::poseMesh(face, pose);
+face::TriangleMesh posedMesh(const face::Character& face, const face::TriangleMesh& rest, const face::Pose& pose) {
+  face::TriangleMesh m = face::poseCharacter(face, pose);
   if (m.positions.size() != rest.positions.size() || m.triangles != rest.triangles) {
     std::string names;
     for (const auto& [name, value] : pose) names += (names.empty() ? "" : ", ") + name;

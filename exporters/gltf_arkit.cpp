@@ -72,7 +72,7 @@ GltfTarget sided(GltfTarget t, const std::string& name, const face::TriangleMesh
   return t;
 }
 
-GltfTarget shapeTarget(const std::string& name, const face::FaceModel& face, const face::TriangleMesh& rest,
+GltfTarget shapeTarget(const std::string& name, const face::Character& face, const face::TriangleMesh& rest,
                        const ArkitSolver& solver) {
   for (const ArkitShape& s : solver.basis()) {
     if (s.name != name) continue;
@@ -89,7 +89,7 @@ GltfTarget shapeTarget(const std::string& name, const face::FaceModel& face, con
 
 }  // namespace
 
-GltfBake arkitBake(const face::FaceModel& face, const speechmap::FrameTracks& input, const ExportOptions& options) {
+GltfBake arkitBake(const face::Character& face, const speechmap::FrameTracks& input, const ExportOptions& options) {
   face::TriangleMesh rest;
   GltfBake b = restBake(face, rest);
   const face::MouthModel model(face.rig);

@@ -5,6 +5,7 @@
 // the renderer's own camera (render::projectToImage), not detected, and their box.
 #pragma once
 
+#include "face/rig.h"
 #include "image/video.h"
 #include "recognition/align.h"
 #include "render/render.h"
@@ -25,7 +26,8 @@ nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps);
 // [{"frame":j,"mouth":[[x,y] x 20],"box":[x0,y0,x1,y1]}...] for every output frame of `clip`
 // (source frame floor(j * speed)), as the front camera of its view sees it (the split
 // view's left panel), pixels with a top-left origin, rounded to 0.01.
-nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::ClipOptions& clip);
+// The mouth is `rig`'s (a character's placed rig, whose Bezier lips its own lips follow).
+nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const render::ClipOptions& clip, const face::Rig& rig);
 
 // The crop of a mouth clip: one window for the whole clip (so it is steady), centred on
 // the mouth boxes' union, 1.8 times their widest box wide (the compare video's mouth view),

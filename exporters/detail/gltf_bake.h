@@ -4,7 +4,7 @@
 #pragma once
 
 #include "exporters/exporter.h"
-#include "face/face_model.h"
+#include "face/character.h"
 
 #include <glm/vec3.hpp>
 
@@ -30,13 +30,13 @@ struct GltfBake {
 };
 
 // The rest face of `face` (no targets yet).
-GltfBake restBake(const face::FaceModel& face, face::TriangleMesh& rest);
+GltfBake restBake(const face::Character& face, face::TriangleMesh& rest);
 // The face at `pose`, checked to keep the rest topology.
-face::TriangleMesh posedMesh(const face::FaceModel& face, const face::TriangleMesh& rest, const face::Pose& pose);
+face::TriangleMesh posedMesh(const face::Character& face, const face::TriangleMesh& rest, const face::Pose& pose);
 // The target from the face `a` to the face `b`; tiny deltas are zeroed.
 GltfTarget meshTarget(const std::string& name, const face::TriangleMesh& a, const face::TriangleMesh& b);
 
 // ARKit's 52 as targets (exporters/blendshapes.h), the weights solved per frame.
-GltfBake arkitBake(const face::FaceModel& face, const speechmap::FrameTracks& input, const ExportOptions& options);
+GltfBake arkitBake(const face::Character& face, const speechmap::FrameTracks& input, const ExportOptions& options);
 
 }  // namespace phonoscope::exporters::detail

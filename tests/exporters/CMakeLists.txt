@@ -17,8 +17,9 @@ phonoscope_test(test_blendshapes
 
 # `phonoscope export` run as a program, its outputs read back by the readers.
 phonoscope_test(test_export_cli
-  SOURCES test_export_cli.cpp
+  SOURCES test_export_cli.cpp ${CMAKE_SOURCE_DIR}/tests/character/test_head.cpp
   LIBS phonoscope_face phonoscope_speechmap nlohmann_json::nlohmann_json)
+target_include_directories(test_export_cli PRIVATE ${CMAKE_SOURCE_DIR}/tests/character)
 add_dependencies(test_export_cli phonoscope)
 target_compile_definitions(test_export_cli PRIVATE
   PHONOSCOPE_PYTHON3="${PHONOSCOPE_PYTHON3}"

@@ -3,7 +3,9 @@
 // Moho re-import (read_rhubarb.py), the Khronos glTF validator (npm gltf-validator) and a
 // GLB reader (read_glb.py). Rhubarb cues go through the speech map and come back out;
 // the glTF morph blend is compared with the face model itself.
+#include "face/character.h"
 #include "face/face_model.h"
+#include "test_head.h"
 #include "common/frames.h"
 #include "speechmap/speechmap.h"
 
@@ -455,6 +457,56 @@ TEST_F(ExportCli, GltfWithArkitNamedTargetsValidatesAndFollowsTheFaceModel) {
   EXPECT_NEAR(reported, worst, 0.002) << "the file's figure is the measured one";
   EXPECT_EQ(exportTo(path("tracks.json"), "gltf", path("x.glb"), "--names arkit --in-betweens 2").status, 2);
   EXPECT_EQ(exportTo(path("tracks.json"), "csv", path("x.csv"), "--names arkit").status, 2);
+}
+
+// A character (a head at another density and shape, without teeth or cavity, rigged from its
+// landmarks by `phonoscope rig`) exported: the file validates, carries the character's mesh
+// (its own vertices first, then the added teeth and cavity) and its blend follows
+// face::poseCharacter within the figure the file reports.
+TEST_F(ExportCli, GltfOfACharacterValidatesAndFollowsTheCharacter) {
+  std::string problem;
+  std::string validator = validatorDir(problem);
+  ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
+  face::HeadOptions options;
+  options.mouth_ring_samples = 6;
+  options.proportions.face_width = 1.1;
+  const test::TestHead head = test::headWithoutMouthInterior(options, 6);
+  face::writeMesh(head.mesh, path("head.obj").string());
+  json landmarks = json::object();
+  for (const auto& [name, p] : head.landmarks) landmarks["landmarks"][name] = {p.x(), p.y(), p.z()};
+  writeFile(path("landmarks.json"), landmarks.dump());
+  Result rigged = run(std::string(PHONOSCOPE_CLI) + " --quiet rig " + quote(path("head.obj")) + " --landmarks " +
+                      quote(path("landmarks.json")) + " -o " + quote(path("head.character.json")));
+  ASSERT_EQ(rigged.status, 0) << rigged.output;
+  const face::Character character = face::readCharacter(path("head.character.json").string());
+
+  const std::vector<face::Pose> poses = {{}, {{"jaw", 1.0}}, {{"jaw", 0.4}, {"orbicularis_oris", 0.5}}, {}};
+  speechmap::FrameTracks tracks{25, int(poses.size()), "fitted", {}, {}, {}, {}};
+  for (const char* name : {"jaw", "orbicularis_oris"})
+    for (const face::Pose& p : poses) tracks.tracks[name].push_back(p.count(name) ? p.at(name) : 0.0);
+  writeFile(path("tracks.json"), tracksText(tracks));
+  ASSERT_EQ(exportTo(path("tracks.json"), "gltf", path("character.glb"),
+                     "--character " + quote(path("head.character.json"))).status, 0);
+  expectValid(path("character.glb"), validator);
+  Result g = run(script("read_glb.py") + " " + quote(path("character.glb")) + " " + quote(path("tracks.json")) + " " +
+                 quote(path("glb.json")) + " 0 1 2 3");
+  ASSERT_EQ(g.status, 0) << g.output;
+  const json back = json::parse(readFile(path("glb.json")));
+  const face::TriangleMesh rest = face::poseCharacter(character, {});
+  EXPECT_EQ(back["vertices"].get<size_t>(), rest.positions.size());
+  EXPECT_GT(rest.positions.size(), head.mesh.positions.size()) << "teeth and cavity added";
+  const double reported = back["extras"]["phonoscope"]["linearisation_max_mm"].get<double>();
+  for (int f = 0; f < tracks.frame_count; ++f) {
+    const double d = maxDistance_mm(back["blend_mm"][std::to_string(f)], face::poseCharacter(character, poses[f]));
+    if (f < 2) {
+      EXPECT_LT(d, 0.005) << "rest and jaw 1 are the face and a target";
+    } else {
+      EXPECT_LE(d, reported + 0.002) << "frame " << f;
+    }
+  }
+  EXPECT_EQ(exportTo(path("tracks.json"), "csv", path("x.csv"), "--character " + quote(path("head.character.json")))
+                .status,
+            2);
 }
 
 TEST_F(ExportCli, BadInputGetsAOneLineErrorAndWritesNothing) {
