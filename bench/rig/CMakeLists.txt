@@ -1,4 +1,4 @@
-# `phonoscope rig` of a 30k-vertex head, the whole process (target < 2 s), and the rigging
+# `phonoscope rig` of a 40.6k-vertex head, the whole process (target < 2 s), and the rigging
 # alone from given landmarks (face::rigCharacter).
 add_executable(bench_rig bench_rig.cpp ${CMAKE_SOURCE_DIR}/tests/character/test_head.cpp)
 target_include_directories(bench_rig PRIVATE ${CMAKE_SOURCE_DIR}/tests/character)

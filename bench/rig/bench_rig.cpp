@@ -1,5 +1,5 @@
-// Rigging a 30k-vertex head: the procedural head made at a finer density, without teeth or
-// cavity (tests/character/test_head.h), written as OBJ. BM_RigProcess times
+// Rigging a big head (40.6k vertices, past the 30k of the target): the procedural head made
+// at a finer density, without teeth or cavity (tests/character/test_head.h), written as OBJ. BM_RigProcess times
 // `phonoscope rig HEAD.obj` as a user waits for it (the front render, the landmark model,
 // the rigging, the character file; the model's cache made by a first, untimed run);
 // BM_RigCharacter the rigging alone from the head's own landmarks.

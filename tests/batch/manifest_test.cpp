@@ -199,12 +199,12 @@ TEST(BatchManifest, BadHeaderOrFileStopsTheWholeManifest) {
   const std::string base = (folder() / "").string();
   EXPECT_EQ(problem("h1.csv", "audio,colour\nclips/a.wav,red\n"),
             base + "h1.csv: unknown column 'colour' (columns: id, audio, transcript, video, view, size, fps, silent, "
-                   "caption, speed, mouth_crop)");
+                   "caption, speed, mouth_crop, character)");
   EXPECT_NE(problem("h2.csv", "transcript\nbin\n").find("h2.csv: no audio column"), std::string::npos);
   EXPECT_EQ(problem("h3.csv", "audio,audio\na,b\n"), base + "h3.csv: column 'audio' given twice");
   EXPECT_EQ(problem("h4.csv", "audio,transcript\nclips/a.wav,\"bin\nblue\n"), base + "h4.csv:2: quote never closed");
   EXPECT_EQ(problem("h5.csv", ""), base + "h5.csv: no header line (columns: id, audio, transcript, video, view, "
-                                          "size, fps, silent, caption, speed, mouth_crop)");
+                                          "size, fps, silent, caption, speed, mouth_crop, character)");
   EXPECT_THROW(readManifest((folder() / "none.csv").string(), {}), std::runtime_error);
 }
 
@@ -225,6 +225,26 @@ TEST(BatchManifest, ShardText) {
   EXPECT_EQ(parseShard("0/1").count, 1);
   for (const char* bad : {"16/16", "-1/4", "1/0", "1", "1/2/3", "a/b", "1/2x", ""})
     EXPECT_THROW(parseShard(bad), std::runtime_error) << bad;
+}
+
+// A row's character file (phonoscope rig) is a manifest path like the others: inside the
+// manifest's folder, and it must be there.
+TEST(BatchManifest, ACharacterColumnNamesAFileInsideTheManifestsFolder) {
+  const fs::path outside = fs::temp_directory_path() / ("phonoscope_manifest_character_" + std::to_string(::getpid()));
+  fs::create_directories(outside);
+  std::ofstream(outside / "c.json") << "{}";
+  std::ofstream(folder() / "clips" / "c.json") << "{}";
+  const std::string up = "../" + outside.filename().string() + "/c.json";
+  auto rows = read("characters.csv", "audio,transcript,character\nclips/a.wav,bin,clips/c.json\nclips/a.wav,bin," + up +
+                                         "\nclips/a.wav,bin,clips/none.json\n");
+  const std::vector<std::string> e = errors(rows);
+  ASSERT_EQ(e.size(), 3u);
+  ASSERT_EQ(e[0], "");
+  EXPECT_EQ(rows[0].clip->character, "clips/c.json");
+  EXPECT_EQ(rows[0].clip->character_path, fs::absolute(folder() / "clips" / "c.json").lexically_normal());
+  EXPECT_EQ(e[1], up + ": character outside the manifest's folder (--allow-inputs-under allows a folder)");
+  EXPECT_NE(e[2].find("clips/none.json"), std::string::npos) << e[2];
+  EXPECT_EQ(requestJson(*rows[0].clip)["character"], "clips/c.json");
 }
 
 // A manifest names inputs inside its own folder: absolute paths, ../ and links out of it
