@@ -1,5 +1,7 @@
 #include "face/detail/gltf_mesh.h"
 
+#include "face/detail/character_rigging.h"
+
 #include <tiny_gltf.h>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -59,9 +61,12 @@ unsigned indexAt(const tinygltf::Model& model, const tinygltf::Accessor& a, size
   }
 }
 
-// Appends a primitive's triangles, its vertices welded by position (`welded`).
+// A vertex's identity: its position, and unless welding, its accessor and index in it.
+using VertexKey = std::tuple<float, float, float, int, size_t>;
+
+// Appends a primitive's triangles; vertices of the same key are one (`seen`).
 void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive, const glm::dmat4& world,
-                  std::map<std::tuple<float, float, float>, unsigned>& welded, TriangleMesh& mesh) {
+                  bool weld, std::map<VertexKey, unsigned>& seen, TriangleMesh& mesh) {
   if (primitive.mode != kTriangles) throw std::runtime_error("a primitive is not triangles");
   auto position = primitive.attributes.find("POSITION");
   if (position == primitive.attributes.end()) throw std::runtime_error("a primitive has no positions");
@@ -74,7 +79,8 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
     const glm::dvec4 p = world * glm::dvec4(f[0], f[1], f[2], 1.0);
     const glm::vec3 q(p.x, p.y, p.z);
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) throw std::runtime_error("a position is not finite");
-    auto [it, fresh] = welded.emplace(std::make_tuple(q.x, q.y, q.z), unsigned(mesh.positions.size()));
+    const VertexKey key = weld ? VertexKey(q.x, q.y, q.z, -1, 0) : VertexKey(0, 0, 0, position->second, i);
+    auto [it, fresh] = seen.emplace(key, unsigned(mesh.positions.size()));
     if (fresh) mesh.positions.push_back(q), mesh.materials.push_back(Material::Skin);
     vertex[i] = it->second;
   }
@@ -107,16 +113,23 @@ TriangleMesh readGltfMesh(const std::string& path) {
   if (nodes.empty()) throw std::runtime_error(path + ": no mesh in the scene");
   if (nodes.size() > 1)
     throw std::runtime_error(path + ": several meshes (" + std::to_string(nodes.size()) + " nodes); rig one head per file");
-  TriangleMesh mesh;
-  std::map<std::tuple<float, float, float>, unsigned> welded;
-  try {
-    for (const tinygltf::Primitive& p : model.meshes.at(nodes[0].first).primitives)
-      addPrimitive(model, p, nodes[0].second, welded, mesh);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  computeNormals(mesh);
-  return mesh;
+  // Welded only when the vertices as stored leave the surface in pieces: welding would also
+  // close a slit whose two edges lie on each other.
+  auto merged = [&](bool weld) {
+    TriangleMesh mesh;
+    std::map<VertexKey, unsigned> seen;
+    try {
+      for (const tinygltf::Primitive& p : model.meshes.at(nodes[0].first).primitives)
+        addPrimitive(model, p, nodes[0].second, weld, seen, mesh);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + ": " + e.what());
+    }
+    computeNormals(mesh);
+    return mesh;
+  };
+  TriangleMesh mesh = merged(false);
+  const auto parts = connectedParts(mesh);
+  return parts.size() > 1 && parts[1].size() * 4 >= parts[0].size() ? merged(true) : mesh;
 }
 
 }  // namespace phonoscope::face

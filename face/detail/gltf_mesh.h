@@ -1,8 +1,8 @@
 // Internal to the face library (face/detail/). Reads the one mesh of a glTF 2.0 file (.glb,
 // or .gltf with its buffers) through TinyGLTF: every triangle primitive of the mesh, its
 // positions carried by the node's transform into the scene's frame (glTF's: metres, +y up,
-// +z toward the viewer), merged, and vertices at the same position welded (glTF splits
-// them at UV and normal seams, which would cut the surface into pieces).
+// +z toward the viewer), merged; when the vertices as stored leave the surface in pieces
+// (glTF splits them at UV and normal seams), those at the same position are welded.
 #pragma once
 
 #include "face/mesh.h"

@@ -507,6 +507,18 @@ TEST_F(ExportCli, GltfOfACharacterValidatesAndFollowsTheCharacter) {
   EXPECT_EQ(exportTo(path("tracks.json"), "csv", path("x.csv"), "--character " + quote(path("head.character.json")))
                 .status,
             2);
+
+  // The exported glTF is a head too: rigged again from its own front render, it keeps its
+  // vertices (one mesh, its lips still parted) and finds the mouth behind them.
+  Result again = run(std::string(PHONOSCOPE_CLI) + " --quiet rig " + quote(path("character.glb")) + " -o " +
+                     quote(path("glb.character.json")));
+  ASSERT_EQ(again.status, 0) << again.output;
+  const face::Character fromGlb = face::readCharacter(path("glb.character.json").string());
+  EXPECT_EQ(fromGlb.head.positions.size(), rest.positions.size());
+  EXPECT_FALSE(fromGlb.added_cavity) << "the glTF brings the added cavity along";
+  // The file holds the character in the face frame, in metres: 1000 but for the landmark
+  // model's error on an untextured render (its mouth and eyes sit up to a tenth inward).
+  EXPECT_NEAR(fromGlb.to_face.scale, 1000, 150) << "metres to millimetres";
 }
 
 TEST_F(ExportCli, BadInputGetsAOneLineErrorAndWritesNothing) {
