@@ -21,7 +21,7 @@ namespace {
 
 // The subcommands with a TEST_F below; the program's --help must list no other.
 const std::set<std::string> kInTheMatrix = {"analyse", "batch", "compare", "demo", "export", "fit",
-                                            "learn", "pose", "render", "run", "sync", "trace"};
+                                            "learn", "pose", "render", "rig", "run", "sync", "trace"};
 
 struct Case {
   std::vector<std::string> args;  // after "phonoscope"
@@ -209,6 +209,20 @@ TEST_F(BadInput, Pose) {
       {{"pose", "--rig", "empty.json"}, 1, "empty.json"},
       {{"pose", "--set", "jaw=nan"}, 2, "--set jaw=nan: bad number 'nan'"},
       {{"pose", "--view", "nowhere", "-o", "new.png"}, 2, "--view"},
+  });
+}
+
+TEST_F(BadInput, Rig) {
+  expectRefused(outputCases({"rig", "--default"}, "-o", ".json") + std::vector<Case>{
+      {{"rig", "-o", "new.json"}, 2, "give a HEAD mesh or --default"},
+      {{"rig", "missing.obj", "--default", "-o", "new.json"}, 2, "give a HEAD mesh or --default"},
+      {{"rig", "-", "-o", "new.json"}, 2, "HEAD must be a file"},
+      {{"rig", "--default", "--landmarks", "tracks.json", "-o", "new.json"}, 2, "--landmarks is for a HEAD mesh"},
+      {{"rig", "missing.obj", "-o", "new.json"}, 1, "missing.obj: mesh file not found"},
+      {{"rig", "folder", "-o", "new.json"}, 1, "folder: mesh file not found"},
+      {{"rig", "existing.obj", "-o", "new.json"}, 1, "existing.obj: not a readable OBJ/PLY mesh"},
+      {{"rig", "existing.obj", "--landmarks", "missing.json", "-o", "new.json"}, 1, "existing.obj"},
+      {{"rig", "--default", "--character", "x"}, 2, "--character"},
   });
 }
 
