@@ -145,7 +145,9 @@ TEST(Character, ItsRenderedMouthOpensAndClosesWithTheJawTrack) {
       }
     dark.push_back(n);
   }
-  EXPECT_GT(common::pearson(dark, jaw), 0.9);
+  const double r = common::pearson(dark, jaw);
+  std::printf("dark mouth pixels against the jaw track: r = %.3f, closed %g, at the peak %g\n", r, dark[0], dark[6]);
+  EXPECT_GT(r, 0.9);
   EXPECT_LT(dark[0], 30) << "closed at rest";
   EXPECT_GT(dark[6], 150) << "open at the track's peak";
 }
