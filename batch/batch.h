@@ -49,7 +49,8 @@ struct ClipRequest {
   std::string shading = "phong", background;  // as the render options; background empty: the renderer's
   std::uint64_t identity = 0;   // face/identity.h seed; 0: the default face
   std::uint64_t variation = 0;  // render/variation.h seed; 0: none
-  std::filesystem::path audio_path, video_path;  // absolute
+  std::string character;    // as written: the character file (phonoscope rig); empty: the default face
+  std::filesystem::path audio_path, video_path, character_path;  // absolute
 };
 
 struct ManifestRow {

@@ -42,6 +42,8 @@ pipeline::RenderRequest renderRequest(const ClipRequest& clip) {
   if (!clip.background.empty()) r.clip.render.background = render::parseColour(clip.background);
   r.identity = face::identityFromSeed(clip.identity);
   r.variation = render::variationFromSeed(clip.variation);
+  if (!clip.character.empty())
+    r.character = std::make_shared<const face::Character>(face::readCharacter(clip.character_path.string()));
   return r;
 }
 

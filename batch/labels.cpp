@@ -64,7 +64,7 @@ nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps) {
 
 nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const pipeline::RenderRequest& request) {
   const render::ClipOptions& clip = request.clip;
-  const face::MouthModel model(face::identityRig(request.identity));
+  const face::MouthModel model(request.character ? request.character->rig : face::identityRig(request.identity));
   render::RenderOptions options = clip.render;
   render::applyVariation(request.variation, options);
   const render::ViewCamera camera = render::viewCameras(options).front();

@@ -23,9 +23,9 @@ namespace phonoscope::batch {
 namespace {
 
 const std::vector<std::string>& columnNames() {
-  static const std::vector<std::string> names{"id",      "audio",   "transcript", "video",      "view",
-                                              "size",    "fps",     "silent",     "caption",    "speed",
-                                              "mouth_crop", "shading", "background", "identity", "variation"};
+  static const std::vector<std::string> names{
+      "id",  "audio",  "transcript", "video", "view",       "size",      "fps",     "silent",
+      "caption", "speed", "mouth_crop", "shading", "background", "identity", "variation", "character"};
   return names;
 }
 
@@ -269,6 +269,8 @@ void readSources(const Fields& fields, const InputFolders& folders, ClipRequest&
       throw std::runtime_error("transcript '" + transcript + "' has no words");
   }
   if (!clip.video.empty()) clip.video_path = inputFile(folders, clip.video, "video");
+  clip.character = fieldOf(fields, "character");
+  if (!clip.character.empty()) clip.character_path = inputFile(folders, clip.character, "character");
 }
 
 ClipRequest clipRequest(int number, const Fields& fields, const InputFolders& folders, const ManifestOptions& options) {
@@ -337,6 +339,7 @@ nlohmann::json requestJson(const ClipRequest& clip) {
   if (!clip.background.empty()) request["background"] = clip.background;
   if (clip.identity) request["identity"] = clip.identity;
   if (clip.variation) request["variation"] = clip.variation;
+  if (!clip.character.empty()) request["character"] = clip.character;
   return request;
 }
 

@@ -6,6 +6,7 @@
 #include "cli/output.h"
 #include "cli/render_options.h"
 #include "common/text.h"
+#include "face/character.h"
 #include "face/face_model.h"
 #include "face/identity.h"
 #include "face/measurements.h"
@@ -26,7 +27,7 @@ namespace {
 
 struct PoseArgs {
   std::vector<std::string> sets;
-  std::string expression, rig, rig_out, output, keys_out, view = "front", size = "640x480";
+  std::string expression, rig, character, rig_out, output, keys_out, view = "front", size = "640x480";
   std::string identity, variation;  // seeds as given
   bool json = false;
   int lip_samples = 8;
@@ -85,7 +86,8 @@ struct Look {
 };
 
 // The posed mesh (.obj, .ply) or a still (.png) into `out`.
-void writePose(const PoseArgs& a, const face::FaceModel& model, const Look& look, const face::Pose& pose, Output& out) {
+void writePose(const PoseArgs& a, const face::Character& model, const Look& look, const face::Pose& pose,
+               Output& out) {
   const std::string ext = std::filesystem::path(out.name()).extension().string();
   render::RenderOptions still;
   if (ext == ".png") {
@@ -97,7 +99,7 @@ void writePose(const PoseArgs& a, const face::FaceModel& model, const Look& look
   }
   face::PoseOptions options;
   options.lip_samples = a.lip_samples;
-  face::TriangleMesh mesh = face::poseMesh(model, pose, options);
+  face::TriangleMesh mesh = face::poseCharacter(model, pose, options);
   if (ext == ".png")
     render::renderStill(mesh, still, out.path());
   else
@@ -118,10 +120,12 @@ int run(PoseArgs a) {
   if (!output.empty() && ext != ".obj" && ext != ".ply" && ext != ".png")
     throw UsageError("-o " + output + ": expected .obj, .ply or .png");
   face::Pose pose = parsePose(a);
+  if (!a.rig.empty() && !a.character.empty()) throw UsageError("--rig and --character: give one");
   const Look look{face::identityFromSeed(seedOption("--identity", a.identity)),
                   render::variationFromSeed(seedOption("--variation", a.variation))};
-  face::FaceModel model = face::identityFace(look.identity);
-  if (!a.rig.empty()) model.rig = face::readRig(inputPath(a.rig));
+  face::Character model = a.character.empty() ? face::defaultCharacter() : face::readCharacter(inputPath(a.character));
+  if (model.builtin && look.identity.seed != 0) model.rig = (model.builtin = face::identityFace(look.identity))->rig;
+  if (!a.rig.empty()) model.builtin->rig = model.rig = face::readRig(inputPath(a.rig));
   face::MouthModel mouth(model.rig);
   face::MouthMeasures measures;
   try {
@@ -156,6 +160,7 @@ Runner setup(CLI::App& app) {
   app.add_option("--identity", a->identity, "Whose face: a seed 0..999999999999999999 (0: the default face)")
       ->excludes(rig);
   app.add_option("--variation", a->variation, "Light and camera of a .png still drawn from a seed (0: none)");
+  app.add_option("--character", a->character, "Character file of `phonoscope rig`: pose that head");
   app.add_flag("--json", a->json, "Print the mouth measures and points as JSON");
   app.add_option("-o,--output", a->output,
                  "Write the posed mesh (.obj, .ply) or a rendered still (.png); '-': OBJ to standard output; "

@@ -2,6 +2,7 @@
 
 #include "cli/command.h"
 #include "common/text.h"
+#include "cli/input.h"
 #include "image/image.h"
 
 #include <filesystem>
@@ -23,6 +24,7 @@ void addClipOptions(CLI::App& app, ClipArgs& args) {
   app.add_option("--identity", args.identity, "Whose face: a seed 0..999999999999999999 (0: the default face)");
   app.add_option("--variation", args.variation,
                  "Light, camera, head motion and blinks drawn from a seed 0..999999999999999999 (0: none)");
+  app.add_option("--character", args.character, "Character file of `phonoscope rig` (default: the built-in face)");
   app.add_option("--backend", args.backend, "auto (EGL, else OSMesa), egl or osmesa")
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}))
       ->capture_default_str();
@@ -88,6 +90,8 @@ pipeline::RenderRequest renderRequest(const ClipArgs& args, const std::string& o
   r.pose.lip_samples = args.lip_samples;
   r.identity = face::identityFromSeed(seedOption("--identity", args.identity));
   r.variation = render::variationFromSeed(seedOption("--variation", args.variation));
+  if (!args.character.empty())
+    r.character = std::make_shared<const face::Character>(face::readCharacter(inputPath(args.character)));
   return r;
 }
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "audio/audio.h"
+#include "face/character.h"
 #include "face/face_model.h"
 #include "face/identity.h"
 #include "fitting/fit.h"
@@ -26,6 +27,7 @@
 #include "trace/trace.h"
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -123,9 +125,11 @@ struct RenderRequest {
   face::PoseOptions pose;
   face::Identity identity;           // whose face (face/identity.h); seed 0: the default face
   render::Variation variation;       // light, camera, head motion, blinks; seed 0: none
+  std::shared_ptr<const face::Character> character;  // a rigged head in place of the identity's
+                                                     // face (the identity's palette tints it)
 };
 
-// Renders `tracks` on the identity's face to `path` (a video file, or a folder of PNGs):
+// Renders `tracks` on the identity's face (or request.character) to `path` (a video file, or a folder of PNGs):
 // at clip.fps (default the tracks' rate) over the sound's frames when clip.audio is set
 // (its duration decided by audio::readSoundTrack, as the syncs decide it), else the
 // tracks' duration. Poses are interpolated in time; a held pose is posed once. With a

@@ -57,7 +57,8 @@ void renderTracks(const speechmap::FrameTracks& tracks, RenderRequest request, c
       [&](int frame) {
         face::Pose pose = framePose(tracks, request, blinks, frame);
         if (!posed || pose != lastPose) {  // held poses are posed once
-          lastMesh = face::poseMesh(model, pose, request.pose);
+          lastMesh = request.character ? face::poseCharacter(*request.character, pose, request.pose)
+                                       : face::poseMesh(model, pose, request.pose);
           lastPose = std::move(pose), posed = true;
         }
         if (!moving) return lastMesh;

@@ -5,6 +5,7 @@
 // the renderer's own camera (render::projectToImage), not detected, and their box.
 #pragma once
 
+#include "face/rig.h"
 #include "image/video.h"
 #include "pipeline/pipeline.h"
 #include "recognition/align.h"
@@ -24,10 +25,11 @@ double microseconds(double time_s);
 nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps);
 
 // [{"frame":j,"mouth":[[x,y] x 20],"box":[x0,y0,x1,y1]}...] for every output frame of
-// request.clip (source frame i = floor(j * speed)): the mouth of the request's identity (its
-// rig) moved by the variation's head motion at i / fps and seen by the front camera of its
-// view with the variation's offset (the split view's left panel), as renderTracks draws it;
-// pixels with a top-left origin, rounded to 0.01.
+// request.clip (source frame i = floor(j * speed)): the mouth of the request's character or
+// identity (its rig; a character's own lips follow its Bezier lips) moved by the
+// variation's head motion at i / fps and seen by the front camera of its view with the
+// variation's offset (the split view's left panel), as renderTracks draws it; pixels with a
+// top-left origin, rounded to 0.01.
 nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const pipeline::RenderRequest& request);
 
 // The crop of a mouth clip: one window for the whole clip (so it is steady), centred on

@@ -20,6 +20,7 @@ struct TrackerModule {
   // copy of the image library would probe the file again).
   Trace (*trace)(const std::string& path, const Landmarks& landmarks, const TraceOptions& options,
                  const std::function<void(double)>& progress, image::VideoProber probe);
+  TracedFrame (*image)(const image::Image& image, const Landmarks& landmarks, const TraceOptions& options);
 };
 
 }  // namespace phonoscope::trace::detail
