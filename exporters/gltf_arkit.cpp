@@ -50,7 +50,7 @@ GltfTarget pointTarget(const std::string& name, const face::TriangleMesh& rest, 
   GltfTarget t{name, std::vector<glm::vec3>(rest.positions.size(), glm::vec3(0.f)),
                std::vector<glm::vec3>(rest.positions.size(), glm::vec3(0.f)), {}};
   for (std::size_t v = 0; v < rest.positions.size(); ++v) {
-    if (rest.materials[v] != face::Material::Lip && rest.materials[v] != face::Material::Skin) continue;
+    if (!face::isFaceSurface(rest.materials[v])) continue;
     const face::Vec3 p(rest.positions[v].x, rest.positions[v].y, rest.positions[v].z);
     Eigen::RowVector3d delta = Eigen::RowVector3d::Zero();
     for (int j = 0; j < n; ++j) delta += kernel(p, points[j]) * c.row(j);

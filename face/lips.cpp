@@ -82,6 +82,18 @@ void boundaryLoops(const Grid& grid, int n, LipSurface& surface) {
   surface.inner_lower = join(row(kLowerRight, n - 1, false), row(kLowerLeft, n - 1, true));
 }
 
+// The vermilion's colour by row: the outer boundary (v = 0) is the skin's, so the
+// vermilion border is a line, not a halo; the inner lip line (v = 1, the corners included)
+// is the dark line where the lips meet.
+std::vector<Material> rowMaterials(const Grid& grid, int n, size_t vertices) {
+  std::vector<Material> materials(vertices, Material::Lip);
+  for (const auto& patch : grid)
+    for (int a = 0; a < n; ++a) materials[patch[a]] = Material::Skin;
+  for (const auto& patch : grid)
+    for (int a = 0; a < n; ++a) materials[patch[(n - 1) * n + a]] = Material::LipLine;
+  return materials;
+}
+
 }  // namespace
 
 PatchBlend patchBlend(const LipPatches& lips, int patch, double u, double v) {
@@ -98,7 +110,7 @@ LipTessellation::LipTessellation(const LipPatches& lips, int n) {
   std::vector<glm::vec3> rest;
   for (const PatchBlend& blend : blends_) rest.push_back(blendPosition(blend, lips.control));
   topology_.mesh.triangles = gridTriangles(grid, n, rest);
-  topology_.mesh.materials.assign(blends_.size(), Material::Lip);
+  topology_.mesh.materials = rowMaterials(grid, n, blends_.size());
   boundaryLoops(grid, n, topology_);
 }
 

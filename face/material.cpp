@@ -6,7 +6,9 @@ namespace phonoscope::face {
 
 namespace {
 
-// Skin; lip (redder); teeth; cavity (dark, so the opening reads); sclera; iris; pupil; brow.
+// Skin; lip (redder); teeth; cavity (dark, so the opening reads); sclera; iris; pupil; brow;
+// the lip line (the shadowed inner edge of the lips, where they meet: what a reader of
+// lips, or a landmark model, takes for the mouth's opening).
 // The PLY colours are labels read back by readMesh, not the 8-bit rounding of srgb.
 constexpr std::array<MaterialLook, kMaterialCount> kMaterialLooks{{
     {"skin", {0.87f, 0.68f, 0.58f}, 0.10f, 16.f, 0.65f, false, {224, 172, 150}},
@@ -17,6 +19,7 @@ constexpr std::array<MaterialLook, kMaterialCount> kMaterialLooks{{
     {"iris", {0.30f, 0.45f, 0.62f}, 0.50f, 64.f, 0.25f, false, {70, 110, 150}},
     {"pupil", {0.03f, 0.03f, 0.04f}, 0.60f, 96.f, 0.20f, false, {10, 10, 12}},
     {"brow", {0.30f, 0.21f, 0.15f}, 0.03f, 8.f, 0.90f, false, {90, 60, 40}},
+    {"lip_line", {0.28f, 0.09f, 0.10f}, 0.10f, 24.f, 0.50f, false, {80, 25, 28}},
 }};
 
 double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
@@ -24,6 +27,8 @@ double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 
 }  // namespace
 
 const MaterialLook& materialLook(Material m) { return kMaterialLooks[static_cast<int>(m)]; }
+
+bool isFaceSurface(Material m) { return m == Material::Skin || m == Material::Lip || m == Material::LipLine; }
 
 const char* materialName(Material m) { return materialLook(m).name; }
 

@@ -16,9 +16,13 @@
 namespace phonoscope::face {
 
 // One material per vertex: the renderer shades lips, skin, teeth, eyes and the mouth
-// cavity differently from one vertex buffer.
-enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow };
-constexpr int kMaterialCount = 8;
+// cavity differently from one vertex buffer. A triangle's colour blends its vertices'
+// materials, so a row of LipLine vertices draws the dark line where the lips meet.
+enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow, LipLine };
+constexpr int kMaterialCount = 9;
+
+// The materials of the face's outer surface, skin and lips, that facial expressions move.
+bool isFaceSurface(Material m);
 
 struct MaterialLook {
   const char* name;

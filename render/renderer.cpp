@@ -59,8 +59,8 @@ layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in uint aMaterial;
 uniform mat4 uView, uProjection;
-uniform vec4 uMaterial[8];  // linear albedo, specular strength
-uniform float uShininess[8];
+uniform vec4 uMaterial[MATERIALS];  // linear albedo, specular strength
+uniform float uShininess[MATERIALS];
 )";
 
 const char* kPhongVertex = R"(
@@ -280,7 +280,9 @@ class Canvas {
 
   void buildProgram() {
     bool phong = options_.shading == Shading::Phong;
-    std::string vertex = std::string(kVertexInputs) + kLighting + (phong ? kPhongVertex : kGouraudVertex);
+    std::string inputs = kVertexInputs;
+    inputs.replace(inputs.find('\n') + 1, 0, "#define MATERIALS " + std::to_string(face::kMaterialCount) + "\n");
+    std::string vertex = inputs + kLighting + (phong ? kPhongVertex : kGouraudVertex);
     std::string fragment = phong ? std::string("#version 330 core\n") + kLighting + kPhongFragment
                                  : std::string(kGouraudFragment);
     GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);

@@ -1,0 +1,134 @@
+// A face that reads (issue 14): the 68-point landmark model, trained on real faces, reads
+// the rendered mouth as the model shapes it. The phonetic sync of two spoken sentences
+// (closures, rounded, spread and open vowels) is rendered front view at 640x480 to an
+// H.264 clip and traced (trace::traceVideo); per frame, the
+// traced inner opening (trace::innerOpenings) correlates with the model's own inner
+// opening height (face::measureMouth) at Pearson r >= 0.9 and the traced corner-to-corner
+// width (dlib points 48, 54) with the model's width at r >= 0.95, on two identities.
+#include "common/statistics.h"
+#include "face/face_model.h"
+#include "face/measurements.h"
+#include "face/mouth_model.h"
+#include "render/render.h"
+#include "speechmap/phonetic.h"
+#include "speechmap/tracks.h"
+#include "trace/trace.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+using namespace phonoscope;
+namespace fs = std::filesystem;
+namespace sm = phonoscope::speechmap;
+
+namespace {
+
+// Two GRID-like sentences, "bin blue at f two now" and "lay white with l nine soon", as
+// an aligner would time them (ARPAbet, seconds), with pauses around and between them.
+std::vector<sm::PhoneInterval> sentences() {
+  const std::vector<std::pair<const char*, double>> timed = {
+      {"sil", 0.30}, {"B", 0.06}, {"IH1", 0.08}, {"N", 0.06}, {"B", 0.07}, {"L", 0.06}, {"UW1", 0.16},
+      {"AE1", 0.10}, {"T", 0.06}, {"EH1", 0.09}, {"F", 0.10}, {"T", 0.07}, {"UW1", 0.14}, {"N", 0.06},
+      {"AW1", 0.26}, {"sil", 0.40}, {"L", 0.07}, {"EY1", 0.14}, {"W", 0.07}, {"AY1", 0.15}, {"T", 0.06},
+      {"W", 0.06}, {"IH1", 0.07}, {"TH", 0.09}, {"EH1", 0.10}, {"L", 0.08}, {"N", 0.06}, {"AY1", 0.16},
+      {"N", 0.07}, {"S", 0.10}, {"UW1", 0.17}, {"N", 0.08}, {"sil", 0.40}};
+  std::vector<sm::PhoneInterval> phones;
+  double t = 0;
+  for (const auto& [phone, duration] : timed) {
+    if (std::string(phone) != "sil") phones.push_back({t, t + duration, phone, ""});
+    t += duration;
+  }
+  return phones;
+}
+
+// The phonetic sync of the sentences at 25 fps, with the table's own timing (as `sync`).
+const sm::FrameTracks& sync() {
+  static const sm::FrameTracks tracks = [] {
+    const std::vector<sm::PhoneInterval> phones = sentences();
+    const sm::VisemeTable& table = sm::defaultVisemeTable();
+    const int frames = int(std::ceil(phones.back().end_s * 25.0)) + 10;
+    return sm::sampleTracks(sm::phoneticTracks(phones, table, 25.0, frames, sm::timedOptions(table.timing, 25.0)),
+                            25.0, frames, "phonetic");
+  }();
+  return tracks;
+}
+
+struct Readings {
+  std::vector<double> model_opening, model_width, traced_opening, traced_width;
+  int found = 0;
+};
+
+// Renders the sequence for `face` to a clip, traces it, and pairs the measures per frame.
+Readings readFace(const face::FaceModel& face, const trace::LandmarkModel& landmarks, const std::string& name) {
+  const fs::path clip = fs::path(::testing::TempDir()) / ("phonoscope_reading_" + name + ".mp4");
+  fs::remove(clip);
+  render::ClipOptions options;  // front, 640x480, 4x MSAA
+  options.fps = 25;
+  options.frame_count = sync().frame_count;
+  render::writeClip([&](int i) { return face::poseMesh(face, sm::snapshot(sync(), i)); }, options, clip.string());
+  const trace::Trace traced = trace::traceVideo(clip.string(), landmarks);
+  fs::remove(clip);
+  const std::vector<double> openings = trace::innerOpenings(traced);
+  const face::MouthModel mouth(face.rig);
+  Readings r;
+  for (int i = 0; i < sync().frame_count && i < int(traced.frames.size()); ++i) {
+    const trace::TracedFrame& f = traced.frames[i];
+    if (!f.found) continue;
+    ++r.found;
+    const face::MouthMeasures m = face::measureMouth(mouth, sm::snapshot(sync(), i));
+    r.model_opening.push_back(m.height_mm);
+    r.model_width.push_back(m.width_mm);
+    r.traced_opening.push_back(openings[i]);
+    r.traced_width.push_back((f.points[54] - f.points[48]).norm());
+  }
+  return r;
+}
+
+void expectReads(const face::FaceModel& face, const std::string& name) {
+  if (!fs::exists(trace::kDefaultLandmarkModel)) GTEST_SKIP() << trace::kDefaultLandmarkModel << " absent (libdlib-data)";
+  static const trace::LandmarkModel landmarks;
+  const Readings r = readFace(face, landmarks, name);
+  if (std::getenv("PHONOSCOPE_READING_DUMP"))
+    for (size_t i = 0; i < r.model_opening.size(); ++i)
+      std::printf("%zu %.2f %.2f %.2f %.2f\n", i, r.model_opening[i], r.traced_opening[i], r.model_width[i], r.traced_width[i]);
+  const double opening_r = common::pearson(r.model_opening, r.traced_opening);
+  const double width_r = common::pearson(r.model_width, r.traced_width);
+  std::printf("%s: face found on %d of %d frames; opening r = %.3f, width r = %.3f\n", name.c_str(), r.found,
+              sync().frame_count, opening_r, width_r);
+  EXPECT_EQ(r.found, sync().frame_count);
+  EXPECT_GE(opening_r, 0.9);
+  EXPECT_GE(width_r, 0.95);
+}
+
+// The sync itself varies both measures, and independently enough to tell them apart: the
+// mouth closes (/b/, /m/, pauses) and opens over 8 mm, the width moves over 5 mm.
+TEST(FaceReading, TheSyncVariesOpeningAndWidth) {
+  const face::MouthModel mouth(face::defaultFace().rig);
+  std::vector<double> opening, width;
+  int closed = 0;
+  for (int i = 0; i < sync().frame_count; ++i) {
+    const face::MouthMeasures m = face::measureMouth(mouth, sm::snapshot(sync(), i));
+    opening.push_back(m.height_mm), width.push_back(m.width_mm);
+    closed += m.height_mm < 1.0;
+  }
+  EXPECT_GE(closed, sync().frame_count / 10);
+  EXPECT_GT(*std::max_element(opening.begin(), opening.end()), 8.0);
+  EXPECT_GT(*std::max_element(width.begin(), width.end()) - *std::min_element(width.begin(), width.end()), 5.0);
+  EXPECT_LT(std::abs(common::pearson(opening, width)), 0.8);
+}
+
+TEST(FaceReading, TheLandmarkModelReadsTheDefaultFace) { expectReads(face::defaultFace(), "default"); }
+
+TEST(FaceReading, TheLandmarkModelReadsANarrowLongFace) {
+  face::HeadOptions options;
+  options.proportions = {0.88, 1.12, 1.15};  // face_width, face_length, nose_size
+  expectReads(face::makeFace(options), "narrow_long");
+}
+
+}  // namespace
