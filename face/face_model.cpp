@@ -157,6 +157,30 @@ PosedFace::Part appendMoved(const TriangleMesh& rest, const Deformer* deformer, 
   return part;
 }
 
+// The tongue: its rest and target shapes turned by the jaw, blended by tongue_tip_up and
+// tongue_out (face/detail/tongue.h).
+void appendTongue(const Posing& p, PosedFace& posed) {
+  const HeadRigging& r = p.rigging;
+  const double up = p.params[r.tip_up], out = p.params[r.out];
+  std::vector<Vec3> rest(r.tongue.size()), raised(r.tongue.size()), pushed(r.tongue.size());
+  r.tongue.deform(p.params.data(), rest.data());
+  if (up > 0) r.tongue_tip_up.deform(p.params.data(), raised.data());
+  if (out > 0) r.tongue_out.deform(p.params.data(), pushed.data());
+  TriangleMesh& mesh = posed.mesh;
+  const TriangleMesh& shape = p.head.tongue.rest;
+  posed.tongue = {unsigned(mesh.positions.size()), 0, mesh.triangles.size(), 0};
+  for (size_t i = 0; i < rest.size(); ++i) {
+    Vec3 q = rest[i];
+    if (up > 0) q += up * (raised[i] - rest[i]);
+    if (out > 0) q += out * (pushed[i] - rest[i]);
+    mesh.positions.push_back(toGlm(q));
+  }
+  mesh.materials.insert(mesh.materials.end(), shape.materials.begin(), shape.materials.end());
+  for (const auto& t : shape.triangles) mesh.triangles.push_back(t + glm::uvec3(posed.tongue.first_vertex));
+  posed.tongue.end_vertex = unsigned(mesh.positions.size());
+  posed.tongue.end_triangle = mesh.triangles.size();
+}
+
 // Both eyeballs turned toward the focus, the pupils dilated.
 void appendEyeballs(const Posing& p, const glm::vec3& focus, PosedFace& posed) {
   TriangleMesh& out = posed.mesh;
@@ -218,6 +242,7 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   const TriangleMesh& upper = face.head.teeth.upper, &lower = face.head.teeth.lower;
   posed.upper_teeth = appendMoved(upper, nullptr, params.data(), posed.mesh);
   posed.lower_teeth = appendMoved(lower, &bound.lower_teeth, params.data(), posed.mesh);
+  appendTongue(posing, posed);
   posed.brows = appendMoved(face.head.brows, &bound.brows, params.data(), posed.mesh);
   appendEyeballs(posing, options.focus, posed);
   computeNormals(posed.mesh);

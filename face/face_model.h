@@ -1,5 +1,5 @@
-// The face model: a rest head (face/head.h: skin with a mouth hole, eyes, teeth, mouth
-// cavity, brows) and the rig that moves it. Posing evaluates the rig on the lip patches'
+// The face model: a rest head (face/head.h: skin with a mouth hole, eyes, teeth, tongue,
+// mouth cavity, brows) and the rig that moves it. Posing evaluates the rig on the lip patches'
 // control points and on the head's vertices (SPEC 2.5 order: jaw, muscles, protrusion),
 // then tessellates the lips and stitches them into the skin and the cavity, so both seams
 // are closed at every lip resolution.
@@ -47,7 +47,7 @@ struct PosedFace {
   };
   TriangleMesh mesh;
   // The seams are triangles only: skin to lips (seam), lips to cavity (cavity_seam).
-  Part lips, skin, seam, cavity, cavity_seam, linings, upper_teeth, lower_teeth, eyeballs, brows;
+  Part lips, skin, seam, cavity, cavity_seam, linings, upper_teeth, lower_teeth, tongue, eyeballs, brows;
   std::vector<unsigned> lip_ring;   // the lips' outer ring (LipSurface::outer_ring's order)
   std::array<unsigned, 2> pupil{};  // the pupils' centres (left, right eye)
   std::array<std::vector<unsigned>, 2> upper_margin, lower_margin;  // lid margins, per eye

@@ -16,6 +16,7 @@ Head buildHead(const HeadOptions& options, const Rig& rig) {
   head.eyes.radius = shape.eyeRadius();
   head.brows = buildBrows(head.skin.mesh, head.eyes);
   head.teeth = buildTeeth(rig);
+  head.tongue = buildTongue(rig);
   head.cavity = buildCavity(rig, head.skin.mouth.samples);
   followSkin(head.skin, head.cavity);
   head.landmarks = shape.landmarks();

@@ -1,5 +1,5 @@
 // The procedural head (SPEC 2.7, 10): skin with a mouth hole and two eye openings, the
-// teeth, the mouth cavity, the eyes and the brows, built from a sculpted shape for a rig
+// teeth, the tongue, the mouth cavity, the eyes and the brows, built from a sculpted shape for a rig
 // and bound to it. The skin's mouth ring and the cavity's front ring lie on the rig's rest
 // lip lines, so the posed lips (face/face_model.h) close both seams at any tessellation.
 #pragma once
@@ -7,6 +7,7 @@
 #include "face/detail/cavity.h"
 #include "face/detail/skin.h"
 #include "face/detail/teeth.h"
+#include "face/detail/tongue.h"
 #include "face/eyes.h"
 #include "face/mesh.h"
 #include "face/rig.h"
@@ -39,6 +40,7 @@ struct HeadRigging;  // the parts bound to a rig (face/detail/rigging.h)
 struct Head {
   Skin skin;                              // with the mouth ring and the eye openings
   Teeth teeth;                            // upper (fixed) and lower (with the jaw)
+  Tongue tongue;                          // on the floor of the mouth (with the jaw)
   Cavity cavity;                          // its front ring on the inner lip lines
   Eyes eyes;                              // the eyeballs' centres and radius
   TriangleMesh brows;                     // material Brow, on the skin above the eyes

@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -90,7 +91,8 @@ std::vector<Material> rowMaterials(const Grid& grid, int n, size_t vertices) {
   for (const auto& patch : grid)
     for (int a = 0; a < n; ++a) materials[patch[a]] = Material::Skin;
   for (const auto& patch : grid)
-    for (int a = 0; a < n; ++a) materials[patch[(n - 1) * n + a]] = Material::LipLine;
+    for (int b = std::max(1, n - 2); b < n; ++b)
+      for (int a = 0; a < n; ++a) materials[patch[b * n + a]] = Material::LipLine;
   return materials;
 }
 

@@ -18,8 +18,8 @@ namespace phonoscope::face {
 // One material per vertex: the renderer shades lips, skin, teeth, eyes and the mouth
 // cavity differently from one vertex buffer. A triangle's colour blends its vertices'
 // materials, so a row of LipLine vertices draws the dark line where the lips meet.
-enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow, LipLine };
-constexpr int kMaterialCount = 9;
+enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow, LipLine, Gum, Tongue };
+constexpr int kMaterialCount = 11;
 
 // The materials of the face's outer surface, skin and lips, that facial expressions move.
 bool isFaceSurface(Material m);
@@ -31,6 +31,7 @@ struct MaterialLook {
   float shininess;      // Blinn-Phong exponent (renderer)
   float roughness;      // PBR roughness (glTF)
   bool two_sided;       // seen from within or from both sides (cavity, teeth): no culling
+  bool in_mouth;        // inside the mouth: the renderer shades it darker the deeper it lies
   std::array<std::uint8_t, 3> ply_colour;  // the vertex colour standing for it in PLY files
 };
 

@@ -23,6 +23,8 @@ std::vector<std::string> Rig::parameters() const {
   for (const auto& m : sheets) use(m.parameter);
   use("blink");
   use("pupil");
+  use("tongue_tip_up");
+  use("tongue_out");
   return names;
 }
 

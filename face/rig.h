@@ -93,7 +93,8 @@ struct Rig {
   int corner_l = -1, corner_r = -1;           // lip control indices of the mouth corners
   std::map<std::string, Vec3> landmarks;      // named points for placing the rig
 
-  // "jaw", then every parameter the muscles name (first-use order), then "blink", "pupil".
+  // "jaw", then every parameter the muscles name (first-use order), then "blink", "pupil",
+  // "tongue_tip_up", "tongue_out".
   std::vector<std::string> parameters() const;
 };
 

@@ -61,6 +61,14 @@ layout(location = 2) in uint aMaterial;
 uniform mat4 uView, uProjection;
 uniform vec4 uMaterial[MATERIALS];  // linear albedo, specular strength
 uniform float uShininess[MATERIALS];
+uniform float uInMouth[MATERIALS];  // 1 for the parts inside the mouth, else 0
+
+// Inside the mouth the light falls off with depth behind the lip line (the face frame's
+// z = 0 plane, mm): full at the front teeth, a tenth by the molars and the throat, a
+// stand-in for the occlusion of the lips and cheeks.
+float mouthLight(uint material, float z) {
+  return mix(1.0, clamp(1.0 + z / 28.0, 0.1, 1.0), uInMouth[material]);
+}
 )";
 
 const char* kPhongVertex = R"(
@@ -68,7 +76,7 @@ out vec3 vNormal, vAlbedo;
 out vec2 vSpecular;
 void main() {
   vNormal = mat3(uView) * aNormal;
-  vAlbedo = uMaterial[aMaterial].rgb;
+  vAlbedo = uMaterial[aMaterial].rgb * mouthLight(aMaterial, aPosition.z);
   vSpecular = vec2(uMaterial[aMaterial].a, uShininess[aMaterial]);
   gl_Position = uProjection * (uView * vec4(aPosition, 1.0));
 }
@@ -91,7 +99,7 @@ void main() {
   vec3 n = normalize(mat3(uView) * aNormal);
   if (n.z < 0.0) n = -n;
   vec2 specular = vec2(uMaterial[aMaterial].a, uShininess[aMaterial]);
-  vColour = toDisplay(shade(n, uMaterial[aMaterial].rgb, specular));
+  vColour = toDisplay(shade(n, uMaterial[aMaterial].rgb * mouthLight(aMaterial, aPosition.z), specular));
   gl_Position = uProjection * (uView * vec4(aPosition, 1.0));
 }
 )";
@@ -303,17 +311,19 @@ class Canvas {
     uView_ = gl_->GetUniformLocation(program_, "uView");
     uProjection_ = gl_->GetUniformLocation(program_, "uProjection");
     std::array<glm::vec4, face::kMaterialCount> material;
-    std::array<float, face::kMaterialCount> shininess;
+    std::array<float, face::kMaterialCount> shininess, inMouth;
     for (int i = 0; i < face::kMaterialCount; ++i) {
       const face::MaterialLook& look = face::materialLook(static_cast<Material>(i));
       material[i] = {undoDisplayGamma(look.srgb.r), undoDisplayGamma(look.srgb.g),
                      undoDisplayGamma(look.srgb.b), look.specular};
       shininess[i] = look.shininess;
+      inMouth[i] = look.in_mouth ? 1.f : 0.f;
     }
     gl_->Uniform4fv(gl_->GetUniformLocation(program_, "uMaterial"), face::kMaterialCount,
                     glm::value_ptr(material[0]));
     gl_->Uniform1fv(gl_->GetUniformLocation(program_, "uShininess"), face::kMaterialCount,
                     shininess.data());
+    gl_->Uniform1fv(gl_->GetUniformLocation(program_, "uInMouth"), face::kMaterialCount, inMouth.data());
   }
 
   GLuint renderbuffer(GLenum format, int samples) {

@@ -27,9 +27,14 @@ HeadRigging::HeadRigging(const Head& head, const Rig& rig)
       cavity(rig, restPositions(head.cavity.mesh), head.cavity.weights),
       lower_teeth(oneJawShare(jawOnly(rig), head.teeth.lower, 1.0)),
       brows(oneJawShare(rig, head.brows, 0.0)),
+      tongue(oneJawShare(jawOnly(rig), head.tongue.rest, 1.0)),
+      tongue_tip_up(oneJawShare(jawOnly(rig), head.tongue.tip_up, 1.0)),
+      tongue_out(oneJawShare(jawOnly(rig), head.tongue.out, 1.0)),
       rest_width(mouthWidth(rig, rig.lips.control.data())),
       blink(parameterIndex(rig, "blink")),
       pupil(parameterIndex(rig, "pupil")),
+      tip_up(parameterIndex(rig, "tongue_tip_up")),
+      out(parameterIndex(rig, "tongue_out")),
       parameters(rig.parameters()),
       lip_patches_(rig.lips) {
   tessellation(PoseOptions{}.lip_samples);

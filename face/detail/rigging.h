@@ -2,7 +2,7 @@
 // built once and shared by every pose: the lips' control points, the skin (all muscles
 // over the face, the jaw alone toward the back), the cavity (all muscles near the lips,
 // the jaw alone deeper in), the brows and the lower teeth (the jaw, weight 1) each move by
-// a deformer; the upper teeth stay. The lips' tessellations are kept per sample rate.
+// a deformer, the tongue's rest and target shapes by the jaw (weight 1); the upper teeth stay. The lips' tessellations are kept per sample rate.
 #pragma once
 
 #include "face/detail/deformer.h"
@@ -23,8 +23,9 @@ struct HeadRigging {
   Deformer lips;
   BlendedDeformer skin, cavity;
   Deformer lower_teeth, brows;
+  Deformer tongue, tongue_tip_up, tongue_out;  // the jaw on the tongue's rest and target shapes
   double rest_width;                    // W at rest (mouthWidth)
-  int blink, pupil;                     // indices in rig.parameters()
+  int blink, pupil, tip_up, out;        // indices in rig.parameters() (tongue_tip_up, tongue_out)
   std::vector<std::string> parameters;  // the bound rig's, to catch a head posed with another
 
   // The lips' tessellation at n samples per patch side, made on first use and kept.

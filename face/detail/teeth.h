@@ -1,8 +1,9 @@
 // Internal to the face library (face/detail/). The teeth (SPEC 2.5, 2.6): an upper and a
 // lower dental arch behind the lips, each tooth a small rounded block on a horseshoe curve
-// (incisors, canine, premolars, molars). The upper incisors' edges sit 1.5 mm below the lip
-// line behind the upper lip, the lower incisors behind the upper ones, so both show when
-// the jaw opens; the upper arch is fixed to the skull, the lower turns with the jaw.
+// (incisors, canine, premolars, molars). The upper incisors' edges sit 2.5 mm below the lip
+// line behind the upper lip (the 2-3 mm an adult's show with the lips apart), the lower
+// incisors' 1.5 mm above those and behind them (the overbite), so both show as the jaw
+// opens; the upper arch is fixed to the skull, the lower turns with the jaw.
 #pragma once
 
 #include "face/mesh.h"
