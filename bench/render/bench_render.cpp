@@ -1,6 +1,6 @@
 // Render speed on this machine (llvmpipe on the CPU): frames per second drawn and read
 // back (front view, 640x480, 4x MSAA, the default face talking, or holding a pose), with
-// and without posing the face each frame, and the wall time of a 10 s clip at 25 fps
+// and without posing the face each frame, without one of the mouth's parts (its cost), and the wall time of a 10 s clip at 25 fps
 // encoded with its sound.
 #include "face/face_model.h"
 #include "render/render.h"
@@ -89,6 +89,49 @@ BENCHMARK(BM_RenderFront640x480)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
+
+// The talking face without a part's triangles (its vertices stay, unused): the part's
+// cost per frame is the difference from BM_RenderFront640x480 (samples 4, held 0).
+enum class Part { Tongue, Teeth, Cavity };
+face::TriangleMesh withoutPart(const face::PosedFace& posed, Part part) {
+  const face::PosedFace::Part& p =
+      part == Part::Tongue ? posed.tongue : part == Part::Teeth ? posed.lower_teeth : posed.cavity;
+  face::TriangleMesh mesh = posed.mesh;
+  std::size_t first = p.first_triangle, end = p.end_triangle;
+  if (part == Part::Teeth) first = posed.upper_teeth.first_triangle;  // both arches (appended in a row)
+  mesh.triangles.erase(mesh.triangles.begin() + long(first), mesh.triangles.begin() + long(end));
+  return mesh;
+}
+
+void BM_RenderFront640x480Msaa4Without(benchmark::State& state) {
+  std::vector<face::TriangleMesh> meshes;
+  for (int i = 0; i < 25; ++i) meshes.push_back(withoutPart(face::poseFace(model(), talking(i)), Part(state.range(0))));
+  render::Renderer renderer(benchOptions());
+  renderer.render(meshes[0]);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    if (renderer.pending() == renderer.capacity()) benchmark::DoNotOptimize(renderer.collect());
+    renderer.submit(meshes[i++ % meshes.size()]);
+  }
+  while (renderer.pending() > 0) renderer.collect();
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["triangles"] = double(meshes[0].triangles.size());
+}
+BENCHMARK(BM_RenderFront640x480Msaa4Without)
+    ->ArgNames({"part"})  // 0 tongue, 1 teeth, 2 cavity
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+
+// Posing one talking frame (the mesh the renderer is given), the tongue included.
+void BM_PoseFace(benchmark::State& state) {
+  int i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(face::poseFace(model(), talking(i++ % 25)));
+}
+BENCHMARK(BM_PoseFace)->Unit(benchmark::kMillisecond);
 
 // The same with the face posed anew every frame (what a clip costs before encoding).
 void BM_PoseAndRenderFront640x480Msaa4(benchmark::State& state) {

@@ -114,7 +114,7 @@ Teeth buildTeeth(const Rig& rig) {
   const double midX = 0.5 * (l.x() + r.x());
   Teeth teeth;
   teeth.upper = arch({26, 30, line.z() - 5.5, line.y() - 2.5, midX, scale, 1}, kUpper, true);
-  teeth.lower = arch({24, 29, line.z() - 8.0, line.y() - 1.0, midX, scale, 1}, kLower, false);
+  teeth.lower = arch({24, 29, line.z() - 6.8, line.y() - 2.7, midX, scale, 1}, kLower, false);
   return teeth;
 }
 

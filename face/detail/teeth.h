@@ -2,8 +2,7 @@
 // lower dental arch behind the lips, each tooth a small rounded block on a horseshoe curve
 // (incisors, canine, premolars, molars). The upper incisors' edges sit 2.5 mm below the lip
 // line behind the upper lip (the 2-3 mm an adult's show with the lips apart), the lower
-// incisors' 1.5 mm above those and behind them (the overbite), so both show as the jaw
-// opens; the upper arch is fixed to the skull, the lower turns with the jaw.
+// incisors' just below those and behind them, so both show as the jaw opens; the upper arch is fixed to the skull, the lower turns with the jaw.
 #pragma once
 
 #include "face/mesh.h"

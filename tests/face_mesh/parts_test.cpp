@@ -63,8 +63,8 @@ TEST(Teeth, UpperIncisorsJustBelowTheLipLine) {
   float lowest = 1e9f, front = -1e9f;
   for (const auto& p : face().head.teeth.upper.positions)
     if (std::abs(p.x) < 4) lowest = std::min(lowest, p.y), front = std::max(front, p.z);
-  EXPECT_GT(lowest, line.y() - 2.01);
-  EXPECT_LT(lowest, line.y() - 0.99);
+  EXPECT_GT(lowest, line.y() - 3.01);  // 2-3 mm below: they show with the lips apart
+  EXPECT_LT(lowest, line.y() - 1.99);
   EXPECT_LT(front, line.z() - 3);  // behind the lips
   float lowerTop = -1e9f;
   for (const auto& p : face().head.teeth.lower.positions)
