@@ -1,5 +1,5 @@
 // The parts of the posed head: the mouth is closed at rest and opens with the jaw; teeth,
-// eyes (gaze, pupil, blink) and mesh files.
+// tongue, eyes (gaze, pupil, blink) and mesh files.
 #include "mesh_checks.h"
 
 #include "face/eyes.h"
@@ -70,6 +70,41 @@ TEST(Teeth, UpperIncisorsJustBelowTheLipLine) {
   for (const auto& p : face().head.teeth.lower.positions)
     if (std::abs(p.x) < 4) lowerTop = std::max(lowerTop, p.y);
   EXPECT_LT(lowerTop, lowest);  // the incisors do not collide
+}
+
+// The tongue's tip (its part's first vertex, the ovoid's front pole) of a pose.
+glm::vec3 tongueTip(const Pose& pose) {
+  const PosedFace posed = poseFace(face(), pose);
+  return posed.mesh.positions[posed.tongue.first_vertex];
+}
+
+// Hidden at rest, the tip behind the lower incisors and below their edges; tongue_tip_up
+// lifts it to behind the upper incisors (/l t d n/), tongue_out brings it forward between
+// the incisal edges (/th/): face/detail/tongue.h's targets, blended linearly.
+TEST(Tongue, TipRisesAndComesForwardBetweenTheTeeth) {
+  const auto& lips = face().rig.lips;
+  const Vec3 line = lips.control[controlIndex(lips, kUpperRight, 3, 0)];
+  float upperFront = -1e9f, upperEdge = 1e9f;
+  for (const auto& p : face().head.teeth.upper.positions)
+    if (std::abs(p.x) < 4) upperFront = std::max(upperFront, p.z), upperEdge = std::min(upperEdge, p.y);
+  const glm::vec3 rest = tongueTip({}), up = tongueTip({{"tongue_tip_up", 1}});
+  const glm::vec3 out = tongueTip({{"tongue_out", 1}}), half = tongueTip({{"tongue_out", 0.5}});
+  EXPECT_LT(rest.y, line.y() - 5);
+  EXPECT_LT(rest.z, upperFront - 8);
+  EXPECT_GT(up.y, upperEdge + 3);  // up behind the upper incisors
+  EXPECT_LT(up.z, upperFront - 5);
+  EXPECT_GT(out.z, upperFront);    // in front of the incisal edges
+  EXPECT_NEAR(out.y, upperEdge, 2.5);
+  EXPECT_NEAR(glm::length(half - rest), 0.5 * glm::length(out - rest), 1e-3);
+  EXPECT_EQ(mouthView(face(), {{"tongue_tip_up", 1}})[Material::Tongue], 0);  // the lips closed
+}
+
+// The tongue turns with the jaw, as the lower incisors do (the same rotation).
+TEST(Tongue, TurnsWithTheJaw) {
+  const glm::vec3 rest = tongueTip({}), open = tongueTip({{"jaw", 0.6}});
+  const Rig& rig = face().rig;
+  const Vec3 expected = jawTurn(rig, Vec3(rest.x, rest.y, rest.z), 0.6);
+  EXPECT_NEAR((Vec3(open.x, open.y, open.z) - expected).norm(), 0, 1e-2);
 }
 
 TEST(Eyes, BothLookAtTheFocus) {
