@@ -139,6 +139,7 @@ Palette identityPalette(const Identity& identity) {
   palette[int(Material::Lip)] = identity.lip;
   palette[int(Material::Iris)] = identity.iris;
   palette[int(Material::Brow)] = identity.hair;
+  palette[int(Material::Hair)] = identity.hair;
   return palette;
 }
 

@@ -24,8 +24,8 @@
 // Skin tone runs through five authored sRGB tones, interpolated in linear light: light
 // (0.96, 0.80, 0.71), the default skin (0.87, 0.68, 0.58) at 0.25, medium (0.76, 0.55, 0.42),
 // brown (0.55, 0.37, 0.26) and deep (0.33, 0.21, 0.15). The lips keep the default's ratio of
-// lip to skin in linear light (they darken with the skin). The eyebrows take the hair colour;
-// the head has no hair geometry yet, so `hair` is where a hair style will be drawn too.
+// lip to skin in linear light (they darken with the skin). The hair on the scalp and the
+// eyebrows take the hair colour (one hair style: the head's hairline).
 #pragma once
 
 #include "face/face_model.h"
@@ -72,7 +72,7 @@ Rig identityRig(const Identity& identity);
 // does for proportions alone). Identity 0 is defaultFace().
 FaceModel identityFace(const Identity& identity);
 
-// The material table's colours with the identity's skin, lips, iris and brows (hair).
+// The material table's colours with the identity's skin, lips, iris, and hair (scalp and brows).
 Palette identityPalette(const Identity& identity);
 
 // {"seed", "face_width", "face_length", "nose_size", "lip_thickness", "skin_tone", "skin",

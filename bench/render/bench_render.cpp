@@ -1,8 +1,9 @@
 // Render speed on this machine (llvmpipe on the CPU): frames per second drawn and read
 // back (front view, 640x480, 4x MSAA, the default face talking, or holding a pose), with
-// and without posing the face each frame, and the wall time of a 10 s clip at 25 fps
-// encoded with its sound; the same talking face of another identity with a variation (the
-// whole head moving), the variation's CPU work per frame and an identity's face built.
+// and without posing the face each frame, without one of the mouth's parts (its cost), and
+// the wall time of a 10 s clip at 25 fps encoded with its sound; the same talking face of
+// another identity with a variation (the whole head moving), the variation's CPU work per
+// frame and an identity's face built.
 #include "face/face_model.h"
 #include "face/identity.h"
 #include "render/render.h"
@@ -62,18 +63,13 @@ const std::vector<face::TriangleMesh>& talkingMeshes() {
   return meshes;
 }
 
-// Frames drawn and read back, as many in flight as the renderer takes (as writeClip
-// does), at 4x MSAA (the target) and, for the ratio, with multisampling off: a talking
-// face (every frame moves the lower face), and a held pose (the renderer redraws only
-// what changed, so a held frame costs its read-out).
-void BM_RenderFront640x480(benchmark::State& state) {
-  const bool held = state.range(1) != 0;
-  const std::vector<face::TriangleMesh>& meshes = talkingMeshes();
-  render::RenderOptions options = benchOptions();
-  options.samples = int(state.range(0));
-  render::Renderer renderer(options);
+// Draws meshes[i % n] (meshes[0] throughout when `held`) once an iteration, as many frames
+// in flight as the renderer takes (as writeClip does); counts frames a second, CPU ms a
+// frame and the triangles.
+void drawFrames(benchmark::State& state, render::Renderer& renderer, const std::vector<face::TriangleMesh>& meshes,
+                bool held = false) {
   renderer.render(meshes[0]);  // shaders compiled, buffers sized
-  double cpu0 = processCpu_s();
+  const double cpu0 = processCpu_s();
   std::size_t i = 0;
   for (auto _ : state) {
     if (renderer.pending() == renderer.capacity()) benchmark::DoNotOptimize(renderer.collect());
@@ -83,6 +79,19 @@ void BM_RenderFront640x480(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["cpu_ms_per_frame"] = 1e3 * (processCpu_s() - cpu0) / double(state.iterations());
   state.counters["triangles"] = double(meshes[0].triangles.size());
+}
+
+// Frames drawn and read back at 4x MSAA (the target) and, for the ratio, with
+// multisampling off: a talking
+// face (every frame moves the lower face), and a held pose (the renderer redraws only
+// what changed, so a held frame costs its read-out).
+void BM_RenderFront640x480(benchmark::State& state) {
+  const bool held = state.range(1) != 0;
+  const std::vector<face::TriangleMesh>& meshes = talkingMeshes();
+  render::RenderOptions options = benchOptions();
+  options.samples = int(state.range(0));
+  render::Renderer renderer(options);
+  drawFrames(state, renderer, meshes, held);
 }
 BENCHMARK(BM_RenderFront640x480)
     ->ArgNames({"samples", "held"})
@@ -110,16 +119,7 @@ void BM_RenderVariedFront640x480Msaa4(benchmark::State& state) {
   options.palette = face::identityPalette(identity);
   render::applyVariation(variation, options);
   render::Renderer renderer(options);
-  renderer.render(meshes[0]);
-  double cpu0 = processCpu_s();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    if (renderer.pending() == renderer.capacity()) benchmark::DoNotOptimize(renderer.collect());
-    renderer.submit(meshes[i++ % meshes.size()]);
-  }
-  while (renderer.pending() > 0) renderer.collect();
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["cpu_ms_per_frame"] = 1e3 * (processCpu_s() - cpu0) / double(state.iterations());
+  drawFrames(state, renderer, meshes);
 }
 BENCHMARK(BM_RenderVariedFront640x480Msaa4)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
@@ -147,6 +147,41 @@ void BM_IdentityFace(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(face::identityFace(face::identityFromSeed(seed++)));
 }
 BENCHMARK(BM_IdentityFace)->Unit(benchmark::kMillisecond)->Iterations(10);
+
+// The talking face without a part's triangles (its vertices stay, unused): the part's
+// cost per frame is the difference from BM_RenderFront640x480 (samples 4, held 0).
+enum class Part { Tongue, Teeth, Cavity };
+face::TriangleMesh withoutPart(const face::PosedFace& posed, Part part) {
+  const face::PosedFace::Part& p =
+      part == Part::Tongue ? posed.tongue : part == Part::Teeth ? posed.lower_teeth : posed.cavity;
+  face::TriangleMesh mesh = posed.mesh;
+  std::size_t first = p.first_triangle, end = p.end_triangle;
+  if (part == Part::Teeth) first = posed.upper_teeth.first_triangle;  // both arches (appended in a row)
+  mesh.triangles.erase(mesh.triangles.begin() + long(first), mesh.triangles.begin() + long(end));
+  return mesh;
+}
+
+void BM_RenderFront640x480Msaa4Without(benchmark::State& state) {
+  std::vector<face::TriangleMesh> meshes;
+  for (int i = 0; i < 25; ++i) meshes.push_back(withoutPart(face::poseFace(model(), talking(i)), Part(state.range(0))));
+  render::Renderer renderer(benchOptions());
+  drawFrames(state, renderer, meshes);
+}
+BENCHMARK(BM_RenderFront640x480Msaa4Without)
+    ->ArgNames({"part"})  // 0 tongue, 1 teeth, 2 cavity
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+
+// Posing one talking frame (the mesh the renderer is given), the tongue included.
+void BM_PoseFace(benchmark::State& state) {
+  int i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(face::poseFace(model(), talking(i++ % 25)));
+}
+BENCHMARK(BM_PoseFace)->Unit(benchmark::kMillisecond);
 
 // The same with the face posed anew every frame (what a clip costs before encoding).
 void BM_PoseAndRenderFront640x480Msaa4(benchmark::State& state) {
