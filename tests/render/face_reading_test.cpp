@@ -4,11 +4,14 @@
 // H.264 clip and traced (trace::traceVideo); per frame, the
 // traced inner opening (trace::innerOpenings) correlates with the model's own inner
 // opening height (face::measureMouth) and the traced corner-to-corner width (dlib points
-// 48, 54) with the model's width, on two identities. Issue 14 asks r >= 0.9 (opening) and
-// r >= 0.95 (width); the face reaches 0.88 and 0.91 (opening), 0.99 and 0.94 (width), so
-// the test holds the floors below, well above the face before (opening r -0.23 and 0.19).
+// 48, 54) with the model's width, on two identities drawn from seeds (face/identity.h),
+// each rendered with its own palette as the render stage does (pipeline/render.cpp). Issue 14 asks r >= 0.9 (opening) and
+// r >= 0.95 (width); identities 0 and 11 reach 0.87 and 0.96 (opening), 0.99 and 0.98
+// (width), so the test holds the width to the issue's target and the opening to the floor
+// below, well above the face before (opening r -0.23 and 0.19).
 #include "common/statistics.h"
 #include "face/face_model.h"
+#include "face/identity.h"
 #include "face/measurements.h"
 #include "face/mouth_model.h"
 #include "render/render.h"
@@ -19,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <algorithm>
@@ -61,8 +65,9 @@ const sm::FrameTracks& sync() {
   return tracks;
 }
 
-// The correlations the face must keep (see the top: the issue's targets are 0.9 and 0.95).
-constexpr double kOpeningFloor = 0.85, kWidthFloor = 0.92;
+// The correlations the face must keep (see the top: the issue's targets are 0.9 and 0.95;
+// the default face's opening, 0.87, is below its target).
+constexpr double kOpeningFloor = 0.85, kWidthFloor = 0.95;
 
 struct Readings {
   std::vector<double> model_opening, model_width, traced_opening, traced_width;
@@ -70,12 +75,14 @@ struct Readings {
 };
 
 // Renders the sequence for `face` to a clip, traces it, and pairs the measures per frame.
-Readings readFace(const face::FaceModel& face, const trace::LandmarkModel& landmarks, const std::string& name) {
+Readings readFace(const face::Identity& identity, const trace::LandmarkModel& landmarks, const std::string& name) {
+  const face::FaceModel face = face::identityFace(identity);
   const fs::path clip = fs::path(::testing::TempDir()) / ("phonoscope_reading_" + name + ".mp4");
   fs::remove(clip);
   render::ClipOptions options;  // front, 640x480, 4x MSAA
   options.fps = 25;
   options.frame_count = sync().frame_count;
+  options.render.palette = face::identityPalette(identity);
   render::writeClip([&](int i) { return face::poseMesh(face, sm::snapshot(sync(), i)); }, options, clip.string());
   const trace::Trace traced = trace::traceVideo(clip.string(), landmarks);
   fs::remove(clip);
@@ -95,10 +102,10 @@ Readings readFace(const face::FaceModel& face, const trace::LandmarkModel& landm
   return r;
 }
 
-void expectReads(const face::FaceModel& face, const std::string& name) {
+void expectReads(std::uint64_t seed, const std::string& name) {
   if (!fs::exists(trace::kDefaultLandmarkModel)) GTEST_SKIP() << trace::kDefaultLandmarkModel << " absent (libdlib-data)";
   static const trace::LandmarkModel landmarks;
-  const Readings r = readFace(face, landmarks, name);
+  const Readings r = readFace(face::identityFromSeed(seed), landmarks, name);
   if (std::getenv("PHONOSCOPE_READING_DUMP"))
     for (size_t i = 0; i < r.model_opening.size(); ++i)
       std::printf("%zu %.2f %.2f %.2f %.2f\n", i, r.model_opening[i], r.traced_opening[i], r.model_width[i], r.traced_width[i]);
@@ -128,12 +135,13 @@ TEST(FaceReading, TheSyncVariesOpeningAndWidth) {
   EXPECT_LT(std::abs(common::pearson(opening, width)), 0.8);
 }
 
-TEST(FaceReading, TheLandmarkModelReadsTheDefaultFace) { expectReads(face::defaultFace(), "default"); }
+// Identity 0: the default face.
+TEST(FaceReading, TheLandmarkModelReadsTheDefaultFace) { expectReads(0, "identity_0"); }
 
-TEST(FaceReading, TheLandmarkModelReadsANarrowLongFace) {
-  face::HeadOptions options;
-  options.proportions = {0.88, 1.12, 1.15};  // face_width, face_length, nose_size
-  expectReads(face::makeFace(options), "narrow_long");
-}
+// Identity 11: among seeds 1..40 the face most elongated (7 % narrower, 5.5 % longer than
+// the default: face_width 0.933, face_length 1.055), its lips 10 % thicker (1.10), its skin
+// the lightest tone (0.06): it moves the mouth's place and size in the frame and the lips'
+// contrast with the skin, what the landmark model reads.
+TEST(FaceReading, TheLandmarkModelReadsANarrowLongFace) { expectReads(11, "identity_11"); }
 
 }  // namespace
