@@ -5,6 +5,7 @@
 #include "face/detail/stitch.h"
 #include "face/eyes.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -158,10 +159,11 @@ PosedFace::Part appendMoved(const TriangleMesh& rest, const Deformer* deformer, 
 }
 
 // The tongue: its rest and target shapes turned by the jaw, blended by tongue_tip_up and
-// tongue_out (face/detail/tongue.h).
+// tongue_out, the latter as far as the jaw lets it out (face/detail/tongue.h).
 void appendTongue(const Posing& p, PosedFace& posed) {
   const HeadRigging& r = p.rigging;
-  const double up = p.params[r.tip_up], out = p.params[r.out];
+  const double up = p.params[r.tip_up];
+  const double out = p.params[r.out] * std::clamp(p.params[r.jaw] / kTongueOutJaw, 0.0, 1.0);
   std::vector<Vec3> rest(r.tongue.size()), raised(r.tongue.size()), pushed(r.tongue.size());
   r.tongue.deform(p.params.data(), rest.data());
   if (up > 0) r.tongue_tip_up.deform(p.params.data(), raised.data());

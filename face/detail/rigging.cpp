@@ -31,6 +31,7 @@ HeadRigging::HeadRigging(const Head& head, const Rig& rig)
       tongue_tip_up(oneJawShare(jawOnly(rig), head.tongue.tip_up, 1.0)),
       tongue_out(oneJawShare(jawOnly(rig), head.tongue.out, 1.0)),
       rest_width(mouthWidth(rig, rig.lips.control.data())),
+      jaw(parameterIndex(rig, "jaw")),
       blink(parameterIndex(rig, "blink")),
       pupil(parameterIndex(rig, "pupil")),
       tip_up(parameterIndex(rig, "tongue_tip_up")),

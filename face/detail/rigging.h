@@ -25,7 +25,7 @@ struct HeadRigging {
   Deformer lower_teeth, brows;
   Deformer tongue, tongue_tip_up, tongue_out;  // the jaw on the tongue's rest and target shapes
   double rest_width;                    // W at rest (mouthWidth)
-  int blink, pupil, tip_up, out;        // indices in rig.parameters() (tongue_tip_up, tongue_out)
+  int jaw, blink, pupil, tip_up, out;   // indices in rig.parameters() (jaw, .., tongue_tip_up, tongue_out)
   std::vector<std::string> parameters;  // the bound rig's, to catch a head posed with another
 
   // The lips' tessellation at n samples per patch side, made on first use and kept.

@@ -5,8 +5,12 @@
 // incisors (/l t d n/), `tongue_out` pushes it forward between the incisal edges (/th/).
 // Each is a target shape; a pose blends them linearly,
 //
-//   p = p_rest + tip_up (p_up - p_rest) + out (p_out - p_rest),
+//   p = p_rest + tip_up (p_up - p_rest) + out' (p_out - p_rest),
+//   out' = out min(1, jaw / kTongueOutJaw),
 //
+// the tongue coming out only as far as the jaw parts the incisors (and the lips with them):
+// with the jaw closed it stays behind the teeth, whatever tongue_out says, so that a /th/
+// blended into a closure never pushes it through the closed lips;
 // the displacement of a point growing as w^2 with w its share of the length toward the
 // tip (0 behind the middle, 1 at the tip), then the jaw turns the whole.
 #pragma once
@@ -15,6 +19,10 @@
 #include "face/rig.h"
 
 namespace phonoscope::face {
+
+// The jaw opening at which tongue_out reaches its full target: 3 degrees (Jaw::max_deg, 25 per
+// unit), the incisal edges a few millimetres apart (the /th/ preset opens the jaw 0.14).
+inline constexpr double kTongueOutJaw = 0.12;
 
 struct Tongue {
   TriangleMesh rest, tip_up, out;  // material Tongue; the same topology, the target shapes

@@ -88,15 +88,39 @@ TEST(Tongue, TipRisesAndComesForwardBetweenTheTeeth) {
   for (const auto& p : face().head.teeth.upper.positions)
     if (std::abs(p.x) < 4) upperFront = std::max(upperFront, p.z), upperEdge = std::min(upperEdge, p.y);
   const glm::vec3 rest = tongueTip({}), up = tongueTip({{"tongue_tip_up", 1}});
-  const glm::vec3 out = tongueTip({{"tongue_out", 1}}), half = tongueTip({{"tongue_out", 0.5}});
+  const glm::vec3 out = tongueTip({{"jaw", kTongueOutJaw}, {"tongue_out", 1}});
+  const glm::vec3 half = tongueTip({{"jaw", kTongueOutJaw}, {"tongue_out", 0.5}});
+  const glm::vec3 parted = tongueTip({{"jaw", kTongueOutJaw}});
   EXPECT_LT(rest.y, line.y() - 5);
   EXPECT_LT(rest.z, upperFront - 8);
   EXPECT_GT(up.y, upperEdge + 3);  // up behind the upper incisors
   EXPECT_LT(up.z, upperFront - 5);
   EXPECT_GT(out.z, upperFront);    // in front of the incisal edges
-  EXPECT_NEAR(out.y, upperEdge, 2.5);
-  EXPECT_NEAR(glm::length(half - rest), 0.5 * glm::length(out - rest), 1e-3);
+  Vec3 lowerEdge{0, -1e9, 0};  // the lower incisors' edge, turned with the jaw as far as out's
+  for (const auto& p : face().head.teeth.lower.positions)
+    if (std::abs(p.x) < 4 && p.y > lowerEdge.y()) lowerEdge = Vec3(p.x, p.y, p.z);
+  lowerEdge = jawTurn(face().rig, lowerEdge, kTongueOutJaw);
+  EXPECT_LT(out.y, upperEdge);  // between the incisal edges
+  EXPECT_GT(out.y, lowerEdge.y() - 1.0) << lowerEdge.y();
+  EXPECT_NEAR(glm::length(half - parted), 0.5 * glm::length(out - parted), 1e-3);
   EXPECT_EQ(mouthView(face(), {{"tongue_tip_up", 1}})[Material::Tongue], 0);  // the lips closed
+}
+
+// With the jaw closed tongue_out cannot bring the tip past the incisors: a /th/ blended into
+// a closure (lips sealed, jaw 0) shows no tongue and keeps it behind the teeth; half the
+// jaw's kTongueOutJaw lets it half out.
+TEST(Tongue, StaysBehindTheClosedLips) {
+  float upperFront = -1e9f;
+  for (const auto& p : face().head.teeth.upper.positions)
+    if (std::abs(p.x) < 4) upperFront = std::max(upperFront, p.z);
+  const Pose closed{{"orbicularis_oris", 0.2}, {"tongue_out", 1}};
+  EXPECT_LT(tongueTip(closed).z, upperFront - 8);
+  EXPECT_EQ(mouthView(face(), closed)[Material::Tongue], 0);
+  const glm::vec3 ajar = tongueTip({{"jaw", 0.5 * kTongueOutJaw}});
+  const glm::vec3 half = tongueTip({{"jaw", 0.5 * kTongueOutJaw}, {"tongue_out", 1}});
+  const glm::vec3 parted = tongueTip({{"jaw", kTongueOutJaw}});
+  const glm::vec3 out = tongueTip({{"jaw", kTongueOutJaw}, {"tongue_out", 1}});
+  EXPECT_NEAR(glm::length(half - ajar), 0.5 * glm::length(out - parted), 1e-3);  // out' = out min(1, jaw / kTongueOutJaw)
 }
 
 // The tongue turns with the jaw, as the lower incisors do (the same rotation).

@@ -43,7 +43,7 @@ TEST(Visemes, LookupIgnoresStressAndCaseAndKnowsShapesAndClasses) {
 
 TEST(Visemes, PresetsAreTensionsWithTheShapesOfSpec6) {
   const sm::VisemeTable& t = sm::defaultVisemeTable();
-  ASSERT_EQ(t.parameters.size(), 9u);  // the jaw, seven muscles, the lower lip's tuck
+  ASSERT_EQ(t.parameters.size(), 11u);  // the jaw, seven muscles, the lower lip's tuck, the tongue's two
   for (const auto& [name, cls] : t.classes) {
     auto preset = t.preset(name);
     EXPECT_EQ(preset.size(), t.parameters.size());
@@ -64,6 +64,16 @@ TEST(Visemes, PresetsAreTensionsWithTheShapesOfSpec6) {
   EXPECT_GT(t.classes.at("closed").dominance, t.classes.at("open").dominance);
   EXPECT_GT(t.preset("fv")["lower_lip_tuck"], 0.5);  // /f v/: the lower lip to the upper teeth
   EXPECT_EQ(t.preset("open")["lower_lip_tuck"], 0.0);
+  for (const char* phone : {"L", "T", "D", "N"})  // the tip to the alveolar ridge
+    EXPECT_GT(t.preset(t.classOf(phone))["tongue_tip_up"], 0.5) << phone;
+  for (const char* phone : {"TH", "DH"}) {  // the tip between the teeth, the jaw parting them
+    EXPECT_GT(t.preset(t.classOf(phone))["tongue_out"], 0.5) << phone;
+    EXPECT_GT(t.preset(t.classOf(phone))["jaw"], 0.1) << phone;
+  }
+  for (const char* phone : {"S", "B", "AA", "UW"}) {
+    EXPECT_EQ(t.preset(t.classOf(phone))["tongue_tip_up"], 0.0) << phone;
+    EXPECT_EQ(t.preset(t.classOf(phone))["tongue_out"], 0.0) << phone;
+  }
 }
 
 TEST(Visemes, BadTablesAreRejected) {
