@@ -3,7 +3,8 @@
 // track named after it (the face at that tension 1 minus the rest face, positions and
 // normals, baked from face::poseCharacter: the default face or options.character), one primitive per material with a PBR base colour,
 // and an animation whose weights channel holds every frame's tensions (LINEAR, at the
-// tracks' frame rate). With MorphTargets::Arkit the targets are ARKit's 52 instead
+// tracks' frame rate). A character's own materials (base colour and its texture, the image
+// embedded) and TEXCOORD_0 are kept from its head's file. With MorphTargets::Arkit the targets are ARKit's 52 instead
 // (gltf_arkit.cpp) and the weights those solved per frame. The morph blend rest + sum(w_p * target_p) linearises the muscle
 // model, which is not linear in the tensions (the jaw and the lids rotate, the lips
 // protrude with the narrowing, muscles act on the rotated jaw). With in_betweens K > 1 a
@@ -226,6 +227,24 @@ ordered_json material(face::Material m) {
   return mat;
 }
 
+// A head's own material; its texture, when it has one, is texture `texture`.
+ordered_json surfaceMaterial(const face::SurfaceMaterial& s, int texture) {
+  const glm::vec4& c = s.base_colour;
+  ordered_json pbr = {{"baseColorFactor", {c.r, c.g, c.b, c.a}}, {"metallicFactor", s.metallic},
+                      {"roughnessFactor", s.roughness}};
+  if (texture >= 0) pbr["baseColorTexture"] = {{"index", texture}};
+  ordered_json mat = {{"name", s.name}, {"pbrMetallicRoughness", pbr}};
+  if (c.a < 1) mat["alphaMode"] = "BLEND";
+  return mat;
+}
+
+// The primitive a triangle goes in: its surface material's (kMaterialCount + index) when
+// it has one, else its face material's.
+int primitiveOf(const GltfBake& b, std::size_t t) {
+  if (!b.triangle_surfaces.empty() && b.triangle_surfaces[t] >= 0) return face::kMaterialCount + b.triangle_surfaces[t];
+  return int(b.triangle_materials[t]);
+}
+
 std::string glb(const ordered_json& doc, std::string bin) {
   std::string json = doc.dump();
   while (json.size() % 4) json.push_back(' ');
@@ -271,6 +290,9 @@ class GltfExporter : public Exporter {
     GltfBuilder g;
     ordered_json attributes = {{"POSITION", g.vec3(b.positions, true)},
                                {"NORMAL", g.vec3(b.normals, false)}};
+    if (!b.uvs.empty())
+      attributes["TEXCOORD_0"] = g.accessor({{"bufferView", g.view(b.uvs.data(), b.uvs.size() * sizeof(glm::vec2), kArrayBuffer)},
+                                             {"componentType", kFloat}, {"count", b.uvs.size()}, {"type", "VEC2"}});
     ordered_json targets = ordered_json::array(), names = ordered_json::array();
     for (const GltfTarget& t : b.targets) {
       int movedView = -1;  // both deltas of a target share the sparse indices
@@ -281,18 +303,29 @@ class GltfExporter : public Exporter {
     }
     const bool wide = b.positions.size() > 65535;
     ordered_json primitives = ordered_json::array(), materials = ordered_json::array();
-    for (int m = 0; m < face::kMaterialCount; ++m) {
+    ordered_json images = ordered_json::array(), textures = ordered_json::array();
+    for (int m = 0; m < face::kMaterialCount + int(b.surface_materials.size()); ++m) {
       std::vector<std::uint32_t> corners;
       for (std::size_t t = 0; t < b.triangles.size(); ++t)
-        if (b.triangle_materials[t] == face::Material(m))
-          corners.insert(corners.end(), {b.triangles[t].x, b.triangles[t].y, b.triangles[t].z});
+        if (primitiveOf(b, t) == m) corners.insert(corners.end(), {b.triangles[t].x, b.triangles[t].y, b.triangles[t].z});
       if (corners.empty()) continue;
       primitives.push_back({{"attributes", attributes},
                             {"indices", g.indices(corners, wide)},
                             {"material", materials.size()},
                             {"mode", kTriangles},
                             {"targets", targets}});
-      materials.push_back(material(face::Material(m)));
+      if (m < face::kMaterialCount) {
+        materials.push_back(material(face::Material(m)));
+        continue;
+      }
+      const face::SurfaceMaterial& s = b.surface_materials[m - face::kMaterialCount];
+      int texture = -1;
+      if (!s.image.empty() && !b.uvs.empty()) {
+        images.push_back({{"bufferView", g.view(s.image.data(), s.image.size())}, {"mimeType", s.image_mime}});
+        textures.push_back({{"source", images.size() - 1}, {"sampler", 0}});
+        texture = int(textures.size()) - 1;
+      }
+      materials.push_back(surfaceMaterial(s, texture));
     }
 
     std::vector<float> times(input.frame_count), weights;
@@ -331,6 +364,10 @@ class GltfExporter : public Exporter {
         {"accessors", std::move(g.accessors)},
         {"bufferViews", std::move(g.views)},
         {"buffers", {{{"byteLength", 0}}}}};
+    if (!textures.empty()) {
+      doc["images"] = std::move(images), doc["textures"] = std::move(textures);
+      doc["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9987}}};  // LINEAR, LINEAR_MIPMAP_LINEAR
+    }
     while (g.bin.size() % 4) g.bin.push_back('\0');
     doc["buffers"][0]["byteLength"] = g.bin.size();
     const std::string bytes = glb(doc, std::move(g.bin));
@@ -347,6 +384,9 @@ GltfBake restBake(const face::Character& face, face::TriangleMesh& rest) {
   b.normals = unitNormals(rest.normals);
   b.triangles = rest.triangles;
   for (const glm::uvec3& t : rest.triangles) b.triangle_materials.push_back(triangleMaterial(rest, t));
+  if (rest.uvs.size() == rest.positions.size()) b.uvs = rest.uvs;
+  if (rest.triangle_surfaces.size() == rest.triangles.size())
+    b.triangle_surfaces = rest.triangle_surfaces, b.surface_materials = rest.surface_materials;
   return b;
 }
 

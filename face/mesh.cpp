@@ -43,6 +43,19 @@ void append(TriangleMesh& mesh, const TriangleMesh& part) {
   mesh.normals.insert(mesh.normals.end(), part.normals.begin(), part.normals.end());
   mesh.materials.insert(mesh.materials.end(), part.materials.begin(), part.materials.end());
   for (const auto& t : part.triangles) mesh.triangles.push_back(t + glm::uvec3(offset));
+  if (!mesh.uvs.empty() || !part.uvs.empty()) {
+    mesh.uvs.resize(offset, glm::vec2(0.f));
+    if (part.uvs.empty()) mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.f));
+    else mesh.uvs.insert(mesh.uvs.end(), part.uvs.begin(), part.uvs.end());
+  }
+  if (!mesh.surface_materials.empty() || !part.surface_materials.empty()) {
+    const int shift = int(mesh.surface_materials.size());
+    mesh.triangle_surfaces.resize(mesh.triangles.size() - part.triangles.size(), -1);
+    for (size_t t = 0; t < part.triangles.size(); ++t)
+      mesh.triangle_surfaces.push_back(t < part.triangle_surfaces.size() && part.triangle_surfaces[t] >= 0
+                                           ? part.triangle_surfaces[t] + shift : -1);
+    mesh.surface_materials.insert(mesh.surface_materials.end(), part.surface_materials.begin(), part.surface_materials.end());
+  }
 }
 
 void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi) {

@@ -6,24 +6,43 @@
 
 #include "face/material.h"
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <string>
 #include <vector>
 
 namespace phonoscope::face {
 
+// A head's own surface material, as its file brings it (a glTF material): kept for the
+// exporters; the renderer shades by `Material`.
+struct SurfaceMaterial {
+  std::string name;
+  glm::vec4 base_colour{1, 1, 1, 1};  // linear RGBA (glTF's baseColorFactor)
+  float metallic = 1, roughness = 1;  // glTF's factors (and its defaults)
+  std::string image;                  // the base colour texture's encoded file (PNG or JPEG), or empty
+  std::string image_mime;             // "image/png" or "image/jpeg" when `image` is set
+};
+
 struct TriangleMesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;       // unit, per vertex (computeNormals fills them)
   std::vector<Material> materials;      // per vertex
   std::vector<glm::uvec3> triangles;    // counter-clockwise seen from outside
+  // Optional, a read head's own (empty otherwise): texture coordinates per vertex (glTF's
+  // TEXCOORD_0: u right, v down the image), and per triangle an index into
+  // `surface_materials` (-1: none, shaded by `materials`).
+  std::vector<glm::vec2> uvs;
+  std::vector<int> triangle_surfaces;
+  std::vector<SurfaceMaterial> surface_materials;
 };
 
 // Area-weighted vertex normals from the triangles.
 void computeNormals(TriangleMesh& mesh);
 
-// Appends `part` to `mesh` (indices shifted).
+// Appends `part` to `mesh` (indices shifted; when either has UVs or surface materials,
+// the other's vertices get UV (0, 0) and its triangles none).
 void append(TriangleMesh& mesh, const TriangleMesh& part);
 
 // Axis-aligned bounds of the positions.
@@ -32,7 +51,7 @@ void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi);
 // OBJ or PLY by the file's extension, through OpenMesh (reading also .glb and .gltf,
 // through TinyGLTF: face/detail/gltf_mesh.h). Throws with the path and the problem on
 // failure. Materials are kept in PLY (as vertex colours, materialLook's ply_colour), not
-// in OBJ or glTF.
+// in OBJ or glTF; glTF's TEXCOORD_0 and materials are read into uvs and surface_materials.
 void writeMesh(const TriangleMesh& mesh, const std::string& path);
 TriangleMesh readMesh(const std::string& path);
 

@@ -392,7 +392,8 @@ class Canvas {
     std::size_t n = mesh.positions.size();
     const std::vector<glm::vec3>* normals = &mesh.normals;
     if (mesh.normals.size() != n) {
-      face::TriangleMesh copy{mesh.positions, {}, {}, mesh.triangles};
+      face::TriangleMesh copy;
+      copy.positions = mesh.positions, copy.triangles = mesh.triangles;
       face::computeNormals(copy);
       normalScratch_ = std::move(copy.normals);
       normals = &normalScratch_;

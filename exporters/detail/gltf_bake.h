@@ -24,6 +24,9 @@ struct GltfBake {
   std::vector<glm::vec3> positions, normals;  // the rest face, metres
   std::vector<face::Material> triangle_materials;
   std::vector<glm::uvec3> triangles;
+  std::vector<glm::vec2> uvs;                       // the head's own, per vertex, or empty
+  std::vector<int> triangle_surfaces;               // into surface_materials, -1 none; or empty
+  std::vector<face::SurfaceMaterial> surface_materials;
   std::vector<GltfTarget> targets;
   std::vector<std::vector<float>> weights;  // per frame, per target
   std::string description;                  // what the targets are, for the file's extras

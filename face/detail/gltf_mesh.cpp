@@ -64,6 +64,69 @@ unsigned indexAt(const tinygltf::Model& model, const tinygltf::Accessor& a, size
 // A vertex's identity: its position, and unless welding, its accessor and index in it.
 using VertexKey = std::tuple<float, float, float, int, size_t>;
 
+// Keeps an image's file as it is (PNG or JPEG), undecoded, in Image::image.
+bool keepImageFile(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
+                   int size, void*) {
+  image->image.assign(bytes, bytes + size);
+  return true;
+}
+
+std::string imageMime(const std::vector<unsigned char>& file) {
+  if (file.size() > 8 && file[0] == 0x89 && file[1] == 'P' && file[2] == 'N' && file[3] == 'G') return "image/png";
+  if (file.size() > 3 && file[0] == 0xFF && file[1] == 0xD8) return "image/jpeg";
+  return "";
+}
+
+// The file's materials: base colour factor and, when PNG or JPEG, the base colour texture.
+std::vector<SurfaceMaterial> surfaceMaterials(const tinygltf::Model& model) {
+  std::vector<SurfaceMaterial> out;
+  for (const tinygltf::Material& m : model.materials) {
+    SurfaceMaterial s;
+    s.name = m.name;
+    const auto& f = m.pbrMetallicRoughness.baseColorFactor;
+    if (f.size() == 4) s.base_colour = glm::vec4(f[0], f[1], f[2], f[3]);
+    s.metallic = float(m.pbrMetallicRoughness.metallicFactor), s.roughness = float(m.pbrMetallicRoughness.roughnessFactor);
+    const int texture = m.pbrMetallicRoughness.baseColorTexture.index;
+    if (texture >= 0 && texture < int(model.textures.size())) {
+      const int source = model.textures[texture].source;
+      if (source >= 0 && source < int(model.images.size())) {
+        const std::vector<unsigned char>& file = model.images[source].image;
+        s.image_mime = imageMime(file);
+        if (!s.image_mime.empty()) s.image.assign(file.begin(), file.end());
+      }
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// TEXCOORD_0 element i: floats, or normalised unsigned bytes or shorts.
+glm::vec2 texcoordAt(const tinygltf::Model& model, const tinygltf::Accessor& a, size_t i) {
+  const unsigned char* p = element(model, a, i);
+  switch (a.componentType) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      const float* f = reinterpret_cast<const float*>(p);
+      return glm::vec2(f[0], f[1]);
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return glm::vec2(p[0], p[1]) / 255.f;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      const std::uint16_t* s = reinterpret_cast<const std::uint16_t*>(p);
+      return glm::vec2(s[0], s[1]) / 65535.f;
+    }
+    default: throw std::runtime_error("texture coordinates of an unknown component type");
+  }
+}
+
+// The primitive's TEXCOORD_0 accessor, or null.
+const tinygltf::Accessor* texcoords(const tinygltf::Model& model, const tinygltf::Primitive& primitive, size_t count) {
+  auto it = primitive.attributes.find("TEXCOORD_0");
+  if (it == primitive.attributes.end()) return nullptr;
+  const tinygltf::Accessor& a = model.accessors.at(it->second);
+  if (a.type != TINYGLTF_TYPE_VEC2 || a.bufferView < 0 || a.count != count)
+    throw std::runtime_error("TEXCOORD_0 must be VEC2, one per position");
+  return &a;
+}
+
 // Appends a primitive's triangles; vertices of the same key are one (`seen`).
 void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive, const glm::dmat4& world,
                   bool weld, std::map<VertexKey, unsigned>& seen, TriangleMesh& mesh) {
@@ -74,6 +137,7 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
   if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.bufferView < 0)
     throw std::runtime_error("positions must be float VEC3");
   std::vector<unsigned> vertex(a.count);
+  const tinygltf::Accessor* uv = texcoords(model, primitive, a.count);
   for (size_t i = 0; i < a.count; ++i) {
     const float* f = reinterpret_cast<const float*>(element(model, a, i));
     const glm::dvec4 p = world * glm::dvec4(f[0], f[1], f[2], 1.0);
@@ -81,7 +145,10 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) throw std::runtime_error("a position is not finite");
     const VertexKey key = weld ? VertexKey(q.x, q.y, q.z, -1, 0) : VertexKey(0, 0, 0, position->second, i);
     auto [it, fresh] = seen.emplace(key, unsigned(mesh.positions.size()));
-    if (fresh) mesh.positions.push_back(q), mesh.materials.push_back(Material::Skin);
+    if (fresh) {
+      mesh.positions.push_back(q), mesh.materials.push_back(Material::Skin);
+      mesh.uvs.push_back(uv ? texcoordAt(model, *uv, i) : glm::vec2(0.f));
+    }
     vertex[i] = it->second;
   }
   const size_t corners = primitive.indices >= 0 ? model.accessors.at(primitive.indices).count : a.count;
@@ -92,7 +159,7 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
       if (i >= vertex.size()) throw std::runtime_error("an index is past the positions");
       t[c] = vertex[i];
     }
-    if (t.x != t.y && t.y != t.z && t.x != t.z) mesh.triangles.push_back(t);
+    if (t.x != t.y && t.y != t.z && t.x != t.z) mesh.triangles.push_back(t), mesh.triangle_surfaces.push_back(primitive.material);
   }
 }
 
@@ -100,6 +167,7 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
 
 TriangleMesh readGltfMesh(const std::string& path) {
   tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(keepImageFile, nullptr);
   tinygltf::Model model;
   std::string error, warning;
   const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
@@ -125,6 +193,17 @@ TriangleMesh readGltfMesh(const std::string& path) {
       throw std::runtime_error(path + ": " + e.what());
     }
     computeNormals(mesh);
+    mesh.surface_materials = surfaceMaterials(model);
+    bool textured = false;
+    for (const tinygltf::Primitive& p : model.meshes.at(nodes[0].first).primitives)
+      textured = textured || p.attributes.count("TEXCOORD_0");
+    if (!textured) mesh.uvs.clear();
+    bool surfaced = false;
+    for (int& s : mesh.triangle_surfaces) {
+      if (s >= int(mesh.surface_materials.size())) s = -1;
+      surfaced = surfaced || s >= 0;
+    }
+    if (!surfaced) mesh.triangle_surfaces.clear(), mesh.surface_materials.clear();
     return mesh;
   };
   TriangleMesh mesh = merged(false);

@@ -15,10 +15,12 @@ phonoscope_test(test_blendshapes
   SOURCES test_blendshapes.cpp
   LIBS phonoscope_exporters phonoscope_face phonoscope_speechmap)
 
-# `phonoscope export` run as a program, its outputs read back by the readers.
+# `phonoscope export` run as a program, its outputs read back by the readers (and TinyGLTF,
+# which also writes the textured head).
+find_package(TinyGLTF REQUIRED)
 phonoscope_test(test_export_cli
   SOURCES test_export_cli.cpp ${CMAKE_SOURCE_DIR}/tests/character/test_head.cpp
-  LIBS phonoscope_face phonoscope_speechmap nlohmann_json::nlohmann_json)
+  LIBS phonoscope_face phonoscope_speechmap nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 target_include_directories(test_export_cli PRIVATE ${CMAKE_SOURCE_DIR}/tests/character)
 add_dependencies(test_export_cli phonoscope)
 target_compile_definitions(test_export_cli PRIVATE

@@ -9,14 +9,18 @@
 #include "common/frames.h"
 #include "speechmap/speechmap.h"
 
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -519,6 +523,155 @@ TEST_F(ExportCli, GltfOfACharacterValidatesAndFollowsTheCharacter) {
   // The file holds the character in the face frame, in metres: 1000 but for the landmark
   // model's error on an untextured render (its mouth and eyes sit up to a tenth inward).
   EXPECT_NEAR(fromGlb.to_face.scale, 1000, 150) << "metres to millimetres";
+}
+
+// A textured head (the test head given planar UVs and one material whose base colour texture
+// is a checker) read from its .glb, rigged and exported: the export validates and each of the
+// head's vertices (matched by position) keeps its UV, its material keeps the base colour and
+// the checker's pixels.
+constexpr int kChecker = 64;
+std::vector<unsigned char> checkerPixels() {
+  std::vector<unsigned char> rgba;
+  for (int y = 0; y < kChecker; ++y)
+    for (int x = 0; x < kChecker; ++x) {
+      const bool dark = ((x / 8) + (y / 8)) % 2;
+      rgba.insert(rgba.end(), {static_cast<unsigned char>(dark ? 40 : 220), static_cast<unsigned char>(dark ? 30 : 200),
+                               static_cast<unsigned char>(x * 4), 255});
+    }
+  return rgba;
+}
+
+template <typename T>
+std::vector<T> accessorData(const tinygltf::Model& m, int index) {
+  const tinygltf::Accessor& a = m.accessors.at(index);
+  const tinygltf::BufferView& v = m.bufferViews.at(a.bufferView);
+  const unsigned char* p = m.buffers.at(v.buffer).data.data() + v.byteOffset + a.byteOffset;
+  std::vector<T> out(a.count);
+  for (size_t i = 0; i < a.count; ++i) std::memcpy(&out[i], p + i * a.ByteStride(v), sizeof(T));
+  return out;
+}
+
+void writeTexturedHead(const face::TriangleMesh& head, const std::vector<glm::vec2>& uvs, const fs::path& file) {
+  tinygltf::Model m;
+  tinygltf::Buffer buffer;
+  auto view = [&](const void* data, size_t bytes) {
+    tinygltf::BufferView v;
+    v.buffer = 0, v.byteOffset = buffer.data.size(), v.byteLength = bytes;
+    buffer.data.insert(buffer.data.end(), static_cast<const unsigned char*>(data), static_cast<const unsigned char*>(data) + bytes);
+    m.bufferViews.push_back(v);
+    return int(m.bufferViews.size()) - 1;
+  };
+  auto accessor = [&](int v, int component, int type, size_t count) {
+    tinygltf::Accessor a;
+    a.bufferView = v, a.componentType = component, a.type = type, a.count = count;
+    m.accessors.push_back(a);
+    return int(m.accessors.size()) - 1;
+  };
+  glm::vec3 lo, hi;
+  face::bounds(head, lo, hi);
+  tinygltf::Primitive p;
+  p.attributes["POSITION"] = accessor(view(head.positions.data(), head.positions.size() * 12), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                      TINYGLTF_TYPE_VEC3, head.positions.size());
+  m.accessors.back().minValues = {lo.x, lo.y, lo.z}, m.accessors.back().maxValues = {hi.x, hi.y, hi.z};
+  p.attributes["TEXCOORD_0"] = accessor(view(uvs.data(), uvs.size() * 8), TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, uvs.size());
+  p.indices = accessor(view(head.triangles.data(), head.triangles.size() * 12), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                       TINYGLTF_TYPE_SCALAR, head.triangles.size() * 3);
+  p.material = 0, p.mode = TINYGLTF_MODE_TRIANGLES;
+  m.buffers.push_back(buffer);
+  tinygltf::Image image;
+  image.width = image.height = kChecker, image.component = 4, image.bits = 8, image.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+  image.image = checkerPixels(), image.mimeType = "image/png", image.name = "checker";
+  m.images.push_back(image);
+  m.textures.push_back(tinygltf::Texture());
+  m.textures[0].source = 0;
+  tinygltf::Material material;
+  material.name = "checker skin";
+  material.pbrMetallicRoughness.baseColorFactor = {0.9, 0.8, 0.7, 1.0};
+  material.pbrMetallicRoughness.baseColorTexture.index = 0;
+  material.pbrMetallicRoughness.metallicFactor = 0, material.pbrMetallicRoughness.roughnessFactor = 0.5;
+  m.materials.push_back(material);
+  m.meshes.push_back(tinygltf::Mesh());
+  m.meshes[0].primitives.push_back(p);
+  m.nodes.push_back(tinygltf::Node());
+  m.nodes[0].mesh = 0;
+  m.scenes.push_back(tinygltf::Scene());
+  m.scenes[0].nodes = {0};
+  m.defaultScene = 0;
+  m.asset.version = "2.0";
+  tinygltf::TinyGLTF writer;
+  ASSERT_TRUE(writer.WriteGltfSceneToFile(&m, file.string(), true, true, false, true));
+}
+
+TEST_F(ExportCli, GltfOfATexturedCharacterKeepsItsUvsMaterialAndImage) {
+  std::string problem;
+  std::string validator = validatorDir(problem);
+  ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
+  face::HeadOptions options;
+  options.mouth_ring_samples = 6;
+  const test::TestHead head = test::headWithoutMouthInterior(options, 6);
+  glm::vec3 lo, hi;
+  face::bounds(head.mesh, lo, hi);
+  std::vector<glm::vec2> uvs;
+  for (const glm::vec3& p : head.mesh.positions) uvs.emplace_back((p.x - lo.x) / (hi.x - lo.x), (hi.y - p.y) / (hi.y - lo.y));
+  writeTexturedHead(head.mesh, uvs, path("head.glb"));
+  json landmarks = json::object();
+  for (const auto& [name, p] : head.landmarks) landmarks["landmarks"][name] = {p.x(), p.y(), p.z()};
+  writeFile(path("landmarks.json"), landmarks.dump());
+  Result rigged = run(std::string(PHONOSCOPE_CLI) + " --quiet rig " + quote(path("head.glb")) + " --landmarks " +
+                      quote(path("landmarks.json")) + " -o " + quote(path("head.character.json")));
+  ASSERT_EQ(rigged.status, 0) << rigged.output;
+  speechmap::FrameTracks tracks{25, 3, "fitted", {}, {}, {}, {}};
+  tracks.tracks["jaw"] = {0.0, 1.0, 0.3};
+  writeFile(path("tracks.json"), tracksText(tracks));
+  Result exported = exportTo(path("tracks.json"), "gltf", path("character.glb"), "--character " + quote(path("head.character.json")));
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  expectValid(path("character.glb"), validator);
+
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model out;
+  std::string error, warning;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&out, &error, &warning, path("character.glb").string())) << error;
+  ASSERT_EQ(out.meshes.size(), 1u);
+  const tinygltf::Primitive& first = out.meshes[0].primitives.at(0);
+  ASSERT_TRUE(first.attributes.count("TEXCOORD_0"));
+  const auto positions = accessorData<glm::vec3>(out, first.attributes.at("POSITION"));
+  const auto texcoords = accessorData<glm::vec2>(out, first.attributes.at("TEXCOORD_0"));
+  ASSERT_EQ(texcoords.size(), positions.size());
+  // The character file's similarity carries the head into the face frame (mm); glTF is in metres.
+  const json character = json::parse(readFile(path("head.character.json")));
+  const double scale = character["to_face"]["scale"].get<double>();
+  const face::Vec3 shift(character["to_face"]["shift"][0].get<double>(), character["to_face"]["shift"][1].get<double>(),
+                         character["to_face"]["shift"][2].get<double>());
+  double worst_position = 0, worst_uv = 0;
+  for (size_t i = 0; i < head.mesh.positions.size(); ++i) {
+    const glm::vec3& p = head.mesh.positions[i];
+    const face::Vec3 q = (scale * face::Vec3(p.x, p.y, p.z) + shift) * 0.001;
+    size_t best = 0;
+    double d = 1e300;
+    for (size_t j = 0; j < positions.size(); ++j)
+      if (double e = (face::Vec3(positions[j].x, positions[j].y, positions[j].z) - q).squaredNorm(); e < d) d = e, best = j;
+    worst_position = std::max(worst_position, std::sqrt(d) * 1000);
+    worst_uv = std::max(worst_uv, double(glm::length(texcoords[best] - uvs[i])));
+  }
+  std::printf("textured character: %zu head vertices matched within %.4f mm, UVs within %.2g\n", head.mesh.positions.size(),
+              worst_position, worst_uv);
+  EXPECT_LT(worst_position, 0.01) << "the head's vertices at rest are where the similarity puts them";
+  EXPECT_LT(worst_uv, 1e-6);
+
+  const tinygltf::Material* skin = nullptr;
+  for (const tinygltf::Material& m : out.materials) skin = m.name == "checker skin" ? &m : skin;
+  ASSERT_NE(skin, nullptr) << "the head's material is kept";
+  const std::vector<double> colour = {0.9, 0.8, 0.7, 1.0};
+  ASSERT_EQ(skin->pbrMetallicRoughness.baseColorFactor.size(), 4u);
+  for (int c = 0; c < 4; ++c) EXPECT_NEAR(skin->pbrMetallicRoughness.baseColorFactor[c], colour[c], 1e-6);
+  EXPECT_NEAR(skin->pbrMetallicRoughness.roughnessFactor, 0.5, 1e-9);
+  const int texture = skin->pbrMetallicRoughness.baseColorTexture.index;
+  ASSERT_GE(texture, 0);
+  const tinygltf::Image& image = out.images.at(out.textures.at(texture).source);
+  EXPECT_GE(image.bufferView, 0) << "embedded in the .glb";
+  EXPECT_EQ(image.width, kChecker);
+  EXPECT_EQ(image.height, kChecker);
+  EXPECT_EQ(image.image, checkerPixels()) << "the same image";
 }
 
 TEST_F(ExportCli, BadInputGetsAOneLineErrorAndWritesNothing) {
