@@ -24,6 +24,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 namespace phonoscope::exporters::detail {
@@ -286,6 +288,7 @@ class GltfExporter : public Exporter {
                                                               : parameterBake(face, input, options);
     int checked = 0;
     double error_mm = linearisationError_mm(face, input, options, b, checked);
+    splitAtUvSeams(b);
 
     GltfBuilder g;
     ordered_json attributes = {{"POSITION", g.vec3(b.positions, true)},
@@ -384,10 +387,36 @@ GltfBake restBake(const face::Character& face, face::TriangleMesh& rest) {
   b.normals = unitNormals(rest.normals);
   b.triangles = rest.triangles;
   for (const glm::uvec3& t : rest.triangles) b.triangle_materials.push_back(triangleMaterial(rest, t));
-  if (rest.uvs.size() == rest.positions.size()) b.uvs = rest.uvs;
+  if (rest.corner_uvs.size() == 3 * rest.triangles.size()) b.corner_uvs = rest.corner_uvs;
   if (rest.triangle_surfaces.size() == rest.triangles.size())
     b.triangle_surfaces = rest.triangle_surfaces, b.surface_materials = rest.surface_materials;
   return b;
+}
+
+void splitAtUvSeams(GltfBake& b) {
+  if (b.corner_uvs.empty()) return;
+  std::map<std::pair<std::uint32_t, std::pair<float, float>>, std::uint32_t> made;
+  std::vector<std::uint32_t> from;  // the original vertex of each new one
+  for (std::size_t t = 0; t < b.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const glm::vec2 uv = b.corner_uvs[3 * t + c];
+      auto [it, fresh] = made.emplace(std::make_pair(b.triangles[t][c], std::make_pair(uv.x, uv.y)), std::uint32_t(from.size()));
+      if (fresh) from.push_back(b.triangles[t][c]), b.uvs.push_back(uv);
+      b.triangles[t][c] = it->second;
+    }
+  auto remap = [&](const std::vector<glm::vec3>& old) {
+    std::vector<glm::vec3> out(from.size());
+    for (std::size_t i = 0; i < from.size(); ++i) out[i] = old[from[i]];
+    return out;
+  };
+  b.positions = remap(b.positions), b.normals = remap(b.normals);
+  for (GltfTarget& target : b.targets) {
+    const std::set<std::uint32_t> moved(target.moved.begin(), target.moved.end());
+    target.positions = remap(target.positions), target.normals = remap(target.normals);
+    target.moved.clear();
+    for (std::size_t i = 0; i < from.size(); ++i)
+      if (moved.count(from[i])) target.moved.push_back(std::uint32_t(i));
+  }
 }
 
 face::TriangleMesh posedMesh(const face::Character& face, const face::TriangleMesh& rest, const face::Pose& pose) {

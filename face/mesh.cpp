@@ -43,10 +43,10 @@ void append(TriangleMesh& mesh, const TriangleMesh& part) {
   mesh.normals.insert(mesh.normals.end(), part.normals.begin(), part.normals.end());
   mesh.materials.insert(mesh.materials.end(), part.materials.begin(), part.materials.end());
   for (const auto& t : part.triangles) mesh.triangles.push_back(t + glm::uvec3(offset));
-  if (!mesh.uvs.empty() || !part.uvs.empty()) {
-    mesh.uvs.resize(offset, glm::vec2(0.f));
-    if (part.uvs.empty()) mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.f));
-    else mesh.uvs.insert(mesh.uvs.end(), part.uvs.begin(), part.uvs.end());
+  if (!mesh.corner_uvs.empty() || !part.corner_uvs.empty()) {
+    mesh.corner_uvs.resize(3 * (mesh.triangles.size() - part.triangles.size()), glm::vec2(0.f));
+    if (part.corner_uvs.empty()) mesh.corner_uvs.resize(3 * mesh.triangles.size(), glm::vec2(0.f));
+    else mesh.corner_uvs.insert(mesh.corner_uvs.end(), part.corner_uvs.begin(), part.corner_uvs.end());
   }
   if (!mesh.surface_materials.empty() || !part.surface_materials.empty()) {
     const int shift = int(mesh.surface_materials.size());

@@ -30,10 +30,11 @@ struct TriangleMesh {
   std::vector<glm::vec3> normals;       // unit, per vertex (computeNormals fills them)
   std::vector<Material> materials;      // per vertex
   std::vector<glm::uvec3> triangles;    // counter-clockwise seen from outside
-  // Optional, a read head's own (empty otherwise): texture coordinates per vertex (glTF's
+  // Optional, a read head's own (empty otherwise): texture coordinates per triangle corner
+  // (corner k of triangle t at 3t + k, so a vertex on a UV seam keeps each side's; glTF's
   // TEXCOORD_0: u right, v down the image), and per triangle an index into
   // `surface_materials` (-1: none, shaded by `materials`).
-  std::vector<glm::vec2> uvs;
+  std::vector<glm::vec2> corner_uvs;
   std::vector<int> triangle_surfaces;
   std::vector<SurfaceMaterial> surface_materials;
 };
@@ -42,7 +43,7 @@ struct TriangleMesh {
 void computeNormals(TriangleMesh& mesh);
 
 // Appends `part` to `mesh` (indices shifted; when either has UVs or surface materials,
-// the other's vertices get UV (0, 0) and its triangles none).
+// the other's corners get UV (0, 0) and its triangles none).
 void append(TriangleMesh& mesh, const TriangleMesh& part);
 
 // Axis-aligned bounds of the positions.
@@ -51,7 +52,7 @@ void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi);
 // OBJ or PLY by the file's extension, through OpenMesh (reading also .glb and .gltf,
 // through TinyGLTF: face/detail/gltf_mesh.h). Throws with the path and the problem on
 // failure. Materials are kept in PLY (as vertex colours, materialLook's ply_colour), not
-// in OBJ or glTF; glTF's TEXCOORD_0 and materials are read into uvs and surface_materials.
+// in OBJ or glTF; glTF's TEXCOORD_0 and materials are read into corner_uvs and surface_materials.
 void writeMesh(const TriangleMesh& mesh, const std::string& path);
 TriangleMesh readMesh(const std::string& path);
 

@@ -24,7 +24,8 @@ struct GltfBake {
   std::vector<glm::vec3> positions, normals;  // the rest face, metres
   std::vector<face::Material> triangle_materials;
   std::vector<glm::uvec3> triangles;
-  std::vector<glm::vec2> uvs;                       // the head's own, per vertex, or empty
+  std::vector<glm::vec2> corner_uvs;                // the head's own, per triangle corner, or empty
+  std::vector<glm::vec2> uvs;                       // per vertex, after splitAtUvSeams
   std::vector<int> triangle_surfaces;               // into surface_materials, -1 none; or empty
   std::vector<face::SurfaceMaterial> surface_materials;
   std::vector<GltfTarget> targets;
@@ -40,6 +41,10 @@ face::TriangleMesh posedMesh(const face::Character& face, const face::TriangleMe
 GltfTarget meshTarget(const std::string& name, const face::TriangleMesh& a, const face::TriangleMesh& b);
 
 // ARKit's 52 as targets (exporters/blendshapes.h), the weights solved per frame.
+// Gives each vertex one UV: a vertex whose corners carry different UVs becomes one vertex
+// per UV (positions, normals and target deltas copied), the triangles renumbered.
+void splitAtUvSeams(GltfBake& b);
+
 GltfBake arkitBake(const face::Character& face, const speechmap::FrameTracks& input, const ExportOptions& options);
 
 }  // namespace phonoscope::exporters::detail

@@ -145,21 +145,22 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) throw std::runtime_error("a position is not finite");
     const VertexKey key = weld ? VertexKey(q.x, q.y, q.z, -1, 0) : VertexKey(0, 0, 0, position->second, i);
     auto [it, fresh] = seen.emplace(key, unsigned(mesh.positions.size()));
-    if (fresh) {
-      mesh.positions.push_back(q), mesh.materials.push_back(Material::Skin);
-      mesh.uvs.push_back(uv ? texcoordAt(model, *uv, i) : glm::vec2(0.f));
-    }
+    if (fresh) mesh.positions.push_back(q), mesh.materials.push_back(Material::Skin);
     vertex[i] = it->second;
   }
   const size_t corners = primitive.indices >= 0 ? model.accessors.at(primitive.indices).count : a.count;
   for (size_t k = 0; k + 2 < corners; k += 3) {
     glm::uvec3 t;
+    glm::vec2 corner[3] = {};
     for (int c = 0; c < 3; ++c) {
       const size_t i = primitive.indices >= 0 ? indexAt(model, model.accessors.at(primitive.indices), k + c) : k + c;
       if (i >= vertex.size()) throw std::runtime_error("an index is past the positions");
       t[c] = vertex[i];
+      if (uv) corner[c] = texcoordAt(model, *uv, i);
     }
-    if (t.x != t.y && t.y != t.z && t.x != t.z) mesh.triangles.push_back(t), mesh.triangle_surfaces.push_back(primitive.material);
+    if (t.x == t.y || t.y == t.z || t.x == t.z) continue;
+    mesh.triangles.push_back(t), mesh.triangle_surfaces.push_back(primitive.material);
+    mesh.corner_uvs.insert(mesh.corner_uvs.end(), corner, corner + 3);
   }
 }
 
@@ -197,7 +198,7 @@ TriangleMesh readGltfMesh(const std::string& path) {
     bool textured = false;
     for (const tinygltf::Primitive& p : model.meshes.at(nodes[0].first).primitives)
       textured = textured || p.attributes.count("TEXCOORD_0");
-    if (!textured) mesh.uvs.clear();
+    if (!textured) mesh.corner_uvs.clear();
     bool surfaced = false;
     for (int& s : mesh.triangle_surfaces) {
       if (s >= int(mesh.surface_materials.size())) s = -1;

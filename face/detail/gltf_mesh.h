@@ -3,6 +3,8 @@
 // positions carried by the node's transform into the scene's frame (glTF's: metres, +y up,
 // +z toward the viewer), merged; when the vertices as stored leave the surface in pieces
 // (glTF splits them at UV and normal seams), those at the same position are welded.
+// TEXCOORD_0 is kept per triangle corner (so welded seams keep each side's UVs), and the
+// materials (base colour factor and texture, the image file undecoded) per triangle.
 #pragma once
 
 #include "face/mesh.h"

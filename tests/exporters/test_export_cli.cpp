@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -551,7 +552,21 @@ std::vector<T> accessorData(const tinygltf::Model& m, int index) {
   return out;
 }
 
-void writeTexturedHead(const face::TriangleMesh& head, const std::vector<glm::vec2>& uvs, const fs::path& file) {
+// The head as a .glb whose vertices are split where corners' UVs differ (as glTF stores them).
+void writeTexturedHead(const face::TriangleMesh& welded, const std::vector<glm::vec2>& corner_uvs, const fs::path& file) {
+  face::TriangleMesh head;
+  std::vector<glm::vec2> uvs;
+  std::map<std::pair<unsigned, std::pair<float, float>>, unsigned> split;
+  for (size_t t = 0; t < welded.triangles.size(); ++t) {
+    glm::uvec3 tri;
+    for (int c = 0; c < 3; ++c) {
+      const glm::vec2 uv = corner_uvs[3 * t + c];
+      auto [it, fresh] = split.emplace(std::make_pair(welded.triangles[t][c], std::make_pair(uv.x, uv.y)), unsigned(uvs.size()));
+      if (fresh) head.positions.push_back(welded.positions[welded.triangles[t][c]]), uvs.push_back(uv);
+      tri[c] = it->second;
+    }
+    head.triangles.push_back(tri);
+  }
   tinygltf::Model m;
   tinygltf::Buffer buffer;
   auto view = [&](const void* data, size_t bytes) {
@@ -611,8 +626,14 @@ TEST_F(ExportCli, GltfOfATexturedCharacterKeepsItsUvsMaterialAndImage) {
   const test::TestHead head = test::headWithoutMouthInterior(options, 6);
   glm::vec3 lo, hi;
   face::bounds(head.mesh, lo, hi);
+  // Planar UVs, per corner. (No seam: the reader welds a glTF head stored in pieces, and
+  // welding closes the test head's slit, whose lips touch.)
   std::vector<glm::vec2> uvs;
-  for (const glm::vec3& p : head.mesh.positions) uvs.emplace_back((p.x - lo.x) / (hi.x - lo.x), (hi.y - p.y) / (hi.y - lo.y));
+  for (const glm::uvec3& t : head.mesh.triangles)
+    for (int c = 0; c < 3; ++c) {
+      const glm::vec3& p = head.mesh.positions[t[c]];
+      uvs.emplace_back((p.x - lo.x) / (hi.x - lo.x), (hi.y - p.y) / (hi.y - lo.y));
+    }
   writeTexturedHead(head.mesh, uvs, path("head.glb"));
   json landmarks = json::object();
   for (const auto& [name, p] : head.landmarks) landmarks["landmarks"][name] = {p.x(), p.y(), p.z()};
@@ -642,21 +663,26 @@ TEST_F(ExportCli, GltfOfATexturedCharacterKeepsItsUvsMaterialAndImage) {
   const double scale = character["to_face"]["scale"].get<double>();
   const face::Vec3 shift(character["to_face"]["shift"][0].get<double>(), character["to_face"]["shift"][1].get<double>(),
                          character["to_face"]["shift"][2].get<double>());
+  // Every corner of the head: an exported vertex where the similarity puts it, with its UV.
   double worst_position = 0, worst_uv = 0;
-  for (size_t i = 0; i < head.mesh.positions.size(); ++i) {
-    const glm::vec3& p = head.mesh.positions[i];
+  std::set<std::pair<unsigned, std::pair<float, float>>> corners;
+  for (size_t t = 0; t < head.mesh.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) corners.insert({head.mesh.triangles[t][c], {uvs[3 * t + c].x, uvs[3 * t + c].y}});
+  for (const auto& [v, uv] : corners) {
+    const glm::vec3& p = head.mesh.positions[v];
     const face::Vec3 q = (scale * face::Vec3(p.x, p.y, p.z) + shift) * 0.001;
-    size_t best = 0;
-    double d = 1e300;
-    for (size_t j = 0; j < positions.size(); ++j)
-      if (double e = (face::Vec3(positions[j].x, positions[j].y, positions[j].z) - q).squaredNorm(); e < d) d = e, best = j;
-    worst_position = std::max(worst_position, std::sqrt(d) * 1000);
-    worst_uv = std::max(worst_uv, double(glm::length(texcoords[best] - uvs[i])));
+    double d = 1e300, e_uv = 1e300;
+    for (size_t j = 0; j < positions.size(); ++j) {
+      const double e = (face::Vec3(positions[j].x, positions[j].y, positions[j].z) - q).norm() * 1000;
+      d = std::min(d, e);
+      if (e < 0.01) e_uv = std::min(e_uv, double(glm::length(texcoords[j] - glm::vec2(uv.first, uv.second))));
+    }
+    worst_position = std::max(worst_position, d), worst_uv = std::max(worst_uv, e_uv);
   }
-  std::printf("textured character: %zu head vertices matched within %.4f mm, UVs within %.2g\n", head.mesh.positions.size(),
-              worst_position, worst_uv);
+  std::printf("textured character: %zu corners of %zu head vertices matched within %.4f mm, UVs within %.2g; %zu vertices exported\n",
+              corners.size(), head.mesh.positions.size(), worst_position, worst_uv, positions.size());
   EXPECT_LT(worst_position, 0.01) << "the head's vertices at rest are where the similarity puts them";
-  EXPECT_LT(worst_uv, 1e-6);
+  EXPECT_LT(worst_uv, 1e-6) << "each corner keeps its UV";
 
   const tinygltf::Material* skin = nullptr;
   for (const tinygltf::Material& m : out.materials) skin = m.name == "checker skin" ? &m : skin;
