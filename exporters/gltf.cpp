@@ -3,7 +3,8 @@
 // track named after it (the face at that tension 1 minus the rest face, positions and
 // normals, baked from face::poseCharacter: the default face or options.character), one primitive per material with a PBR base colour,
 // and an animation whose weights channel holds every frame's tensions (LINEAR, at the
-// tracks' frame rate). With MorphTargets::Arkit the targets are ARKit's 52 instead
+// tracks' frame rate). A character's own materials (base colour and its texture, the image
+// embedded) and TEXCOORD_0 are kept from its head's file. With MorphTargets::Arkit the targets are ARKit's 52 instead
 // (gltf_arkit.cpp) and the weights those solved per frame. The morph blend rest + sum(w_p * target_p) linearises the muscle
 // model, which is not linear in the tensions (the jaw and the lids rotate, the lips
 // protrude with the narrowing, muscles act on the rotated jaw). With in_betweens K > 1 a
@@ -23,6 +24,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 namespace phonoscope::exporters::detail {
@@ -226,6 +229,24 @@ ordered_json material(face::Material m) {
   return mat;
 }
 
+// A head's own material; its texture, when it has one, is texture `texture`.
+ordered_json surfaceMaterial(const face::SurfaceMaterial& s, int texture) {
+  const glm::vec4& c = s.base_colour;
+  ordered_json pbr = {{"baseColorFactor", {c.r, c.g, c.b, c.a}}, {"metallicFactor", s.metallic},
+                      {"roughnessFactor", s.roughness}};
+  if (texture >= 0) pbr["baseColorTexture"] = {{"index", texture}};
+  ordered_json mat = {{"name", s.name}, {"pbrMetallicRoughness", pbr}};
+  if (c.a < 1) mat["alphaMode"] = "BLEND";
+  return mat;
+}
+
+// The primitive a triangle goes in: its surface material's (kMaterialCount + index) when
+// it has one, else its face material's.
+int primitiveOf(const GltfBake& b, std::size_t t) {
+  if (!b.triangle_surfaces.empty() && b.triangle_surfaces[t] >= 0) return face::kMaterialCount + b.triangle_surfaces[t];
+  return int(b.triangle_materials[t]);
+}
+
 std::string glb(const ordered_json& doc, std::string bin) {
   std::string json = doc.dump();
   while (json.size() % 4) json.push_back(' ');
@@ -267,10 +288,14 @@ class GltfExporter : public Exporter {
                                                               : parameterBake(face, input, options);
     int checked = 0;
     double error_mm = linearisationError_mm(face, input, options, b, checked);
+    splitAtUvSeams(b);
 
     GltfBuilder g;
     ordered_json attributes = {{"POSITION", g.vec3(b.positions, true)},
                                {"NORMAL", g.vec3(b.normals, false)}};
+    if (!b.uvs.empty())
+      attributes["TEXCOORD_0"] = g.accessor({{"bufferView", g.view(b.uvs.data(), b.uvs.size() * sizeof(glm::vec2), kArrayBuffer)},
+                                             {"componentType", kFloat}, {"count", b.uvs.size()}, {"type", "VEC2"}});
     ordered_json targets = ordered_json::array(), names = ordered_json::array();
     for (const GltfTarget& t : b.targets) {
       int movedView = -1;  // both deltas of a target share the sparse indices
@@ -281,18 +306,29 @@ class GltfExporter : public Exporter {
     }
     const bool wide = b.positions.size() > 65535;
     ordered_json primitives = ordered_json::array(), materials = ordered_json::array();
-    for (int m = 0; m < face::kMaterialCount; ++m) {
+    ordered_json images = ordered_json::array(), textures = ordered_json::array();
+    for (int m = 0; m < face::kMaterialCount + int(b.surface_materials.size()); ++m) {
       std::vector<std::uint32_t> corners;
       for (std::size_t t = 0; t < b.triangles.size(); ++t)
-        if (b.triangle_materials[t] == face::Material(m))
-          corners.insert(corners.end(), {b.triangles[t].x, b.triangles[t].y, b.triangles[t].z});
+        if (primitiveOf(b, t) == m) corners.insert(corners.end(), {b.triangles[t].x, b.triangles[t].y, b.triangles[t].z});
       if (corners.empty()) continue;
       primitives.push_back({{"attributes", attributes},
                             {"indices", g.indices(corners, wide)},
                             {"material", materials.size()},
                             {"mode", kTriangles},
                             {"targets", targets}});
-      materials.push_back(material(face::Material(m)));
+      if (m < face::kMaterialCount) {
+        materials.push_back(material(face::Material(m)));
+        continue;
+      }
+      const face::SurfaceMaterial& s = b.surface_materials[m - face::kMaterialCount];
+      int texture = -1;
+      if (!s.image.empty() && !b.uvs.empty()) {
+        images.push_back({{"bufferView", g.view(s.image.data(), s.image.size())}, {"mimeType", s.image_mime}});
+        textures.push_back({{"source", images.size() - 1}, {"sampler", 0}});
+        texture = int(textures.size()) - 1;
+      }
+      materials.push_back(surfaceMaterial(s, texture));
     }
 
     std::vector<float> times(input.frame_count), weights;
@@ -331,6 +367,10 @@ class GltfExporter : public Exporter {
         {"accessors", std::move(g.accessors)},
         {"bufferViews", std::move(g.views)},
         {"buffers", {{{"byteLength", 0}}}}};
+    if (!textures.empty()) {
+      doc["images"] = std::move(images), doc["textures"] = std::move(textures);
+      doc["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9987}}};  // LINEAR, LINEAR_MIPMAP_LINEAR
+    }
     while (g.bin.size() % 4) g.bin.push_back('\0');
     doc["buffers"][0]["byteLength"] = g.bin.size();
     const std::string bytes = glb(doc, std::move(g.bin));
@@ -347,7 +387,36 @@ GltfBake restBake(const face::Character& face, face::TriangleMesh& rest) {
   b.normals = unitNormals(rest.normals);
   b.triangles = rest.triangles;
   for (const glm::uvec3& t : rest.triangles) b.triangle_materials.push_back(triangleMaterial(rest, t));
+  if (rest.corner_uvs.size() == 3 * rest.triangles.size()) b.corner_uvs = rest.corner_uvs;
+  if (rest.triangle_surfaces.size() == rest.triangles.size())
+    b.triangle_surfaces = rest.triangle_surfaces, b.surface_materials = rest.surface_materials;
   return b;
+}
+
+void splitAtUvSeams(GltfBake& b) {
+  if (b.corner_uvs.empty()) return;
+  std::map<std::pair<std::uint32_t, std::pair<float, float>>, std::uint32_t> made;
+  std::vector<std::uint32_t> from;  // the original vertex of each new one
+  for (std::size_t t = 0; t < b.triangles.size(); ++t)
+    for (int c = 0; c < 3; ++c) {
+      const glm::vec2 uv = b.corner_uvs[3 * t + c];
+      auto [it, fresh] = made.emplace(std::make_pair(b.triangles[t][c], std::make_pair(uv.x, uv.y)), std::uint32_t(from.size()));
+      if (fresh) from.push_back(b.triangles[t][c]), b.uvs.push_back(uv);
+      b.triangles[t][c] = it->second;
+    }
+  auto remap = [&](const std::vector<glm::vec3>& old) {
+    std::vector<glm::vec3> out(from.size());
+    for (std::size_t i = 0; i < from.size(); ++i) out[i] = old[from[i]];
+    return out;
+  };
+  b.positions = remap(b.positions), b.normals = remap(b.normals);
+  for (GltfTarget& target : b.targets) {
+    const std::set<std::uint32_t> moved(target.moved.begin(), target.moved.end());
+    target.positions = remap(target.positions), target.normals = remap(target.normals);
+    target.moved.clear();
+    for (std::size_t i = 0; i < from.size(); ++i)
+      if (moved.count(from[i])) target.moved.push_back(std::uint32_t(i));
+  }
 }
 
 face::TriangleMesh posedMesh(const face::Character& face, const face::TriangleMesh& rest, const face::Pose& pose) {
