@@ -7,6 +7,7 @@
 #include "face/identity.h"
 #include "render/render.h"
 #include "render/variation.h"
+#include "test_meshes.h"
 
 #include <gtest/gtest.h>
 
@@ -31,26 +32,14 @@ RenderOptions small() {
   return o;
 }
 
-bool isBackground(const Image& im, int x, int y, const glm::vec3& background) {
-  for (int c = 0; c < 3; ++c)
-    if (std::abs(int(im.pixel(x, y)[c]) - int(std::lround(background[c] * 255))) > 2) return false;
-  return true;
-}
-
 // The bounds of the pixels that are not the background: x0, y0, x1, y1.
-glm::ivec4 subjectBox(const Image& im, const glm::vec3& background) {
+glm::ivec4 subjectBox(const Image& im, const RenderOptions& options) {
   glm::ivec4 box(im.width, im.height, -1, -1);
   for (int y = 0; y < im.height; ++y)
     for (int x = 0; x < im.width; ++x)
-      if (!isBackground(im, x, y, background))
+      if (!test::isBackground(im, x, y, options))
         box = {std::min(box.x, x), std::min(box.y, y), std::max(box.z, x), std::max(box.w, y)};
   return box;
-}
-
-double meanDifference(const Image& a, const Image& b) {
-  double sum = 0;
-  for (std::size_t i = 0; i < a.rgb.size(); ++i) sum += std::abs(int(a.rgb[i]) - int(b.rgb[i]));
-  return sum / a.rgb.size();
 }
 
 }  // namespace
@@ -138,8 +127,8 @@ TEST(Variation, CameraLightAndPaletteChangeThePictureWithTheFaceInFrame) {
     o.palette = face::identityPalette(face::identityFromSeed(seed));
     Renderer varied(o);
     const Image image = varied.render(mesh);
-    EXPECT_GT(meanDifference(image, reference), 2.0) << seed;
-    const glm::ivec4 box = subjectBox(image, o.background);
+    EXPECT_GT(test::meanDifference(image, reference), 2.0) << seed;
+    const glm::ivec4 box = subjectBox(image, o);
     // The face is whole in the frame: background on both sides and above the crown.
     EXPECT_GT(box.x, 10) << seed;
     EXPECT_LT(box.z, o.width - 10) << seed;
