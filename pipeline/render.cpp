@@ -7,6 +7,7 @@
 #include "face/face_model.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace phonoscope::pipeline {
 
@@ -45,7 +46,8 @@ void renderTracks(const speechmap::FrameTracks& tracks, RenderRequest request, c
   if (clip.frame_count <= 0)
     clip.frame_count = clip.audio.empty() ? common::frameCount(tracks.duration_s(), clip.fps)
                                           : soundFrames(audio::readSoundTrack(clip.audio), clip.fps);
-  const face::FaceModel model = faceOf(request.identity);
+  std::optional<face::FaceModel> model;  // a character is posed on its own mesh
+  if (!request.character) model = faceOf(request.identity);
   clip.render.palette = face::identityPalette(request.identity);
   render::applyVariation(request.variation, clip.render);
   const std::vector<double> blinks = render::blinkStarts(request.variation, clip.frame_count / clip.fps);
@@ -58,7 +60,7 @@ void renderTracks(const speechmap::FrameTracks& tracks, RenderRequest request, c
         face::Pose pose = framePose(tracks, request, blinks, frame);
         if (!posed || pose != lastPose) {  // held poses are posed once
           lastMesh = request.character ? face::poseCharacter(*request.character, pose, request.pose)
-                                       : face::poseMesh(model, pose, request.pose);
+                                       : face::poseMesh(*model, pose, request.pose);
           lastPose = std::move(pose), posed = true;
         }
         if (!moving) return lastMesh;
