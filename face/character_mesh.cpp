@@ -2,6 +2,7 @@
 // parts bound to the rig (face/detail/character_rigging.h).
 #include "face/character.h"
 #include "face/detail/character_rigging.h"
+#include "face/detail/ply_header.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -22,16 +23,12 @@ bool isGltf(const std::string& path) {
   return ext == ".glb" || ext == ".gltf";
 }
 
-// The vertices a mesh file declares: PLY's header, OBJ's "v" lines.
-std::size_t declaredVertices(const std::string& path) {
+// The vertices a mesh file declares: PLY's header (checked), OBJ's "v" lines.
+std::uintmax_t declaredVertices(const std::string& path) {
+  if (std::filesystem::path(path).extension() == ".ply") return checkPlyHeader(path);
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  std::size_t count = 0;
-  if (std::filesystem::path(path).extension() == ".ply") {
-    while (std::getline(in, line) && line.rfind("end_header", 0) != 0)
-      if (line.rfind("element vertex ", 0) == 0) return std::stoull(line.substr(15));
-    return 0;
-  }
+  std::uintmax_t count = 0;
   while (std::getline(in, line))
     if (line.size() > 1 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t')) ++count;
   return count;
@@ -93,8 +90,8 @@ TriangleMesh readHeadMesh(const std::string& path) {
   if (bytes > kMaxHeadFileBytes)
     throw std::runtime_error(path + ": mesh file of " + std::to_string(bytes >> 20) + " MiB is past the limit of " +
                              std::to_string(kMaxHeadFileBytes >> 20) + " MiB");
-  const std::size_t declared = isGltf(path) ? 0 : declaredVertices(path);  // glTF: its buffers are in the size
-  auto requireWithinLimit = [&](std::size_t vertices) {
+  const std::uintmax_t declared = isGltf(path) ? 0 : declaredVertices(path);  // glTF: its buffers are in the size
+  auto requireWithinLimit = [&](std::uintmax_t vertices) {
     if (vertices > kMaxHeadVertices)
       throw std::runtime_error(path + ": " + std::to_string(vertices) + " vertices are past the limit of " +
                                std::to_string(kMaxHeadVertices));
@@ -102,7 +99,7 @@ TriangleMesh readHeadMesh(const std::string& path) {
   requireWithinLimit(declared);
   TriangleMesh mesh = readMesh(path);
   requireWithinLimit(mesh.positions.size());
-  const std::size_t wrong = isGltf(path) ? nonManifoldEdges(mesh) : mesh.positions.size() - std::min(declared, mesh.positions.size());
+  const std::size_t wrong = isGltf(path) ? nonManifoldEdges(mesh) : mesh.positions.size() - std::size_t(std::min<std::uintmax_t>(declared, mesh.positions.size()));
   if (wrong > 0)  // OpenMesh splits the vertices of faces it cannot add
     throw std::runtime_error(path + ": the mesh is not manifold (" + std::to_string(wrong) +
                              (isGltf(path) ? " edges" : " vertices of edges") +

@@ -1,6 +1,7 @@
 #include "face/mesh.h"
 
 #include "face/detail/gltf_mesh.h"
+#include "face/detail/ply_header.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -85,10 +86,14 @@ TriangleMesh readMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": mesh file not found");
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".glb" || ext == ".gltf") return readGltfMesh(path);
+  if (ext == ".ply") checkPlyHeader(path);
   silenceOpenMesh();
   OMesh om;
   om.request_vertex_colors();
-  OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexColor;
+  // Vertex colours are PLY's materials; OBJ's unofficial "v x y z r g b" colours are not
+  // read (OpenMesh casts them to bytes unchecked).
+  OpenMesh::IO::Options options;
+  if (ext == ".ply") options += OpenMesh::IO::Options::VertexColor;
   if (!OpenMesh::IO::read_mesh(om, path, options) || om.n_vertices() == 0)
     throw std::runtime_error(path + ": not a readable OBJ/PLY mesh");
   TriangleMesh mesh;

@@ -8,10 +8,13 @@
 #   scripts/fuzz.sh --run-only SECONDS [TARGET...]
 #
 # Targets (default: all, one per fuzz/*.cpp): keys_json keys_csv fit tracks phones_tsv
-# textgrid rhubarb_json visemes rig manifest_csv manifest_jsonl audio. The seeds come from
+# textgrid rhubarb_json visemes rig manifest_csv manifest_jsonl audio landmarks head_mesh
+# character. The seeds come from
 # the program (PHONOSCOPE, default build/phonoscope, built when missing): pose --keys-out
-# and --rig-out, fit, sync and export, its viseme table, espeak-ng's speech through ffmpeg;
-# the formats it reads but never writes (phone TSV, TextGrid, manifests) get small examples
+# and --rig-out, fit, sync and export, its viseme table, espeak-ng's speech through ffmpeg,
+# rig (the default head rigged from its render, and rig --default);
+# the formats it reads but never writes (phone TSV, TextGrid, manifests, landmarks, small
+# meshes) get small examples
 # written here. Everything goes into FUZZ_BUILD (default build-fuzz/): seeds/ (made afresh),
 # corpus/ (kept between runs), findings/ (inputs that failed), logs/. Prints each target's
 # executions; exits 1 when a target found a crash, a sanitizer report, a hang (-timeout)
@@ -98,6 +101,21 @@ make_seeds() {
         >"$(seed textgrid long.TextGrid)"
       printf 'File type = "ooTextFile"\nObject class = "TextGrid"\n\n0\n0.4\n<exists>\n1\n"IntervalTier"\n"phones"\n0\n0.4\n2\n0\n0.2\n"M"\n0.2\n0.4\n"AA"\n' \
         >"$(seed textgrid short.TextGrid)" ;;
+    landmarks)
+      printf '{"landmarks":{"mouth_corner_l":[25,-40,80],"mouth_corner_r":[-25,-40,80],"upper_lip":[0,-33,88],"lower_lip":[0,-47,86],"nose_tip":[0,0,105],"chin":[0,-70,80]}}\n' \
+        >"$(seed landmarks mouth.json)" ;;
+    head_mesh)
+      # The first byte picks the format (fuzz/head_mesh.cpp): 0 OBJ, 1 PLY, 3 glTF; a tetrahedron in each.
+      printf '\000v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >"$(seed head_mesh tetra.obj)"
+      printf '\001ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' \
+        >"$(seed head_mesh tetra.ply)"
+      printf '\003%s\n' '{"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],"buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAACAAEAAAABAAMAAAADAAIAAQACAAMA"}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":24}],"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},{"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}]}' >"$(seed head_mesh tetra.gltf)" ;;
+    character)
+      # Rigged from the default head at rest, which the target writes beside each input as head.obj.
+      local dir
+      dir=$(dirname "$(seed character default.json)")
+      run rig --default -o "$dir/default.json"
+      (cd "$dir" && run pose -o head.obj && run rig head.obj -o rigged.json && rm -f head.obj head.mtl) ;;
     manifest_csv)
       printf 'id,audio,transcript,video,view,size,fps,silent,caption,speed\none,clips/a.wav,bin blue,,front,320x240,25,false,"say ""bin""",1\n,clips/a.wav,clips/a.txt,clips/a.mpg,side,,30,true,,0.5\n' \
         >"$(seed manifest_csv rows.csv)" ;;

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 #include <tuple>
@@ -31,32 +32,54 @@ glm::dmat4 localTransform(const tinygltf::Node& node) {
   return m;
 }
 
-// The nodes that use a mesh, with their world transforms.
+// The nodes under `node` that use a mesh, with their world transforms. `depth` counts the
+// ancestors, to refuse a node hierarchy with a cycle (glTF requires a tree).
 void meshNodes(const tinygltf::Model& model, int node, const glm::dmat4& parent,
-               std::vector<std::pair<int, glm::dmat4>>& out) {
-  const tinygltf::Node& n = model.nodes.at(node);
+               std::vector<std::pair<int, glm::dmat4>>& out, std::size_t depth = 0) {
+  if (node < 0 || node >= int(model.nodes.size())) throw std::runtime_error("node " + std::to_string(node) + " does not exist");
+  if (depth >= model.nodes.size()) throw std::runtime_error("the nodes' children make a cycle");
+  const tinygltf::Node& n = model.nodes[node];
+  if (n.mesh >= int(model.meshes.size())) throw std::runtime_error("node " + std::to_string(node) + " names a missing mesh");
   const glm::dmat4 world = parent * localTransform(n);
   if (n.mesh >= 0) out.emplace_back(n.mesh, world);
-  for (int child : n.children) meshNodes(model, child, world, out);
+  for (int child : n.children) meshNodes(model, child, world, out, depth + 1);
 }
 
-// Element i of an accessor as `count` floats or one index.
+// Item `index` of one of the file's arrays, or "`what` INDEX does not exist".
+template <class T>
+const T& item(const std::vector<T>& items, int index, const char* what) {
+  if (index < 0 || index >= int(items.size())) throw std::runtime_error(std::string(what) + " " + std::to_string(index) + " does not exist");
+  return items[index];
+}
+
+// Element i of an accessor: its bytes, all of them within the buffer.
 const unsigned char* element(const tinygltf::Model& model, const tinygltf::Accessor& a, size_t i) {
-  const tinygltf::BufferView& view = model.bufferViews.at(a.bufferView);
-  const size_t stride = a.ByteStride(view);
-  const tinygltf::Buffer& buffer = model.buffers.at(view.buffer);
-  const size_t at = view.byteOffset + a.byteOffset + i * stride;
-  if (at + tinygltf::GetComponentSizeInBytes(a.componentType) > buffer.data.size())
-    throw std::runtime_error("an accessor runs past its buffer");
+  const tinygltf::BufferView& view = item(model.bufferViews, a.bufferView, "buffer view");
+  const int stride = a.ByteStride(view);
+  if (stride <= 0) throw std::runtime_error("an accessor has a bad byte stride");
+  const tinygltf::Buffer& buffer = item(model.buffers, view.buffer, "buffer");
+  if (i >= buffer.data.size()) throw std::runtime_error("an accessor runs past its buffer");
+  const size_t at = view.byteOffset + a.byteOffset + i * size_t(stride);
+  const int size = tinygltf::GetComponentSizeInBytes(a.componentType), components = tinygltf::GetNumComponentsInType(a.type);
+  if (size <= 0 || components <= 0) throw std::runtime_error("an accessor of an unknown type");
+  if (at + size_t(size) * size_t(components) > buffer.data.size()) throw std::runtime_error("an accessor runs past its buffer");
   return buffer.data.data() + at;
+}
+
+// Component k of an element as a T, wherever the file aligned it.
+template <class T>
+T component(const unsigned char* element, int k) {
+  T value;
+  std::memcpy(&value, element + k * sizeof(T), sizeof(T));
+  return value;
 }
 
 unsigned indexAt(const tinygltf::Model& model, const tinygltf::Accessor& a, size_t i) {
   const unsigned char* p = element(model, a, i);
   switch (a.componentType) {
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return *reinterpret_cast<const std::uint16_t*>(p);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return *reinterpret_cast<const std::uint32_t*>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return component<std::uint16_t>(p, 0);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return component<std::uint32_t>(p, 0);
     default: throw std::runtime_error("indices of an unknown component type");
   }
 }
@@ -104,15 +127,9 @@ std::vector<SurfaceMaterial> surfaceMaterials(const tinygltf::Model& model) {
 glm::vec2 texcoordAt(const tinygltf::Model& model, const tinygltf::Accessor& a, size_t i) {
   const unsigned char* p = element(model, a, i);
   switch (a.componentType) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-      const float* f = reinterpret_cast<const float*>(p);
-      return glm::vec2(f[0], f[1]);
-    }
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return glm::vec2(component<float>(p, 0), component<float>(p, 1));
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return glm::vec2(p[0], p[1]) / 255.f;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      const std::uint16_t* s = reinterpret_cast<const std::uint16_t*>(p);
-      return glm::vec2(s[0], s[1]) / 65535.f;
-    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return glm::vec2(component<std::uint16_t>(p, 0), component<std::uint16_t>(p, 1)) / 65535.f;
     default: throw std::runtime_error("texture coordinates of an unknown component type");
   }
 }
@@ -121,7 +138,7 @@ glm::vec2 texcoordAt(const tinygltf::Model& model, const tinygltf::Accessor& a, 
 const tinygltf::Accessor* texcoords(const tinygltf::Model& model, const tinygltf::Primitive& primitive, size_t count) {
   auto it = primitive.attributes.find("TEXCOORD_0");
   if (it == primitive.attributes.end()) return nullptr;
-  const tinygltf::Accessor& a = model.accessors.at(it->second);
+  const tinygltf::Accessor& a = item(model.accessors, it->second, "accessor");
   if (a.type != TINYGLTF_TYPE_VEC2 || a.bufferView < 0 || a.count != count)
     throw std::runtime_error("TEXCOORD_0 must be VEC2, one per position");
   return &a;
@@ -133,14 +150,15 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
   if (primitive.mode != kTriangles) throw std::runtime_error("a primitive is not triangles");
   auto position = primitive.attributes.find("POSITION");
   if (position == primitive.attributes.end()) throw std::runtime_error("a primitive has no positions");
-  const tinygltf::Accessor& a = model.accessors.at(position->second);
+  const tinygltf::Accessor& a = item(model.accessors, position->second, "accessor");
   if (a.type != TINYGLTF_TYPE_VEC3 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || a.bufferView < 0)
     throw std::runtime_error("positions must be float VEC3");
+  if (a.count > 0) element(model, a, a.count - 1);  // in its buffer, before allocating for it
   std::vector<unsigned> vertex(a.count);
   const tinygltf::Accessor* uv = texcoords(model, primitive, a.count);
   for (size_t i = 0; i < a.count; ++i) {
-    const float* f = reinterpret_cast<const float*>(element(model, a, i));
-    const glm::dvec4 p = world * glm::dvec4(f[0], f[1], f[2], 1.0);
+    const unsigned char* f = element(model, a, i);
+    const glm::dvec4 p = world * glm::dvec4(component<float>(f, 0), component<float>(f, 1), component<float>(f, 2), 1.0);
     const glm::vec3 q(p.x, p.y, p.z);
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) throw std::runtime_error("a position is not finite");
     const VertexKey key = weld ? VertexKey(q.x, q.y, q.z, -1, 0) : VertexKey(0, 0, 0, position->second, i);
@@ -148,12 +166,13 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
     if (fresh) mesh.positions.push_back(q), mesh.materials.push_back(Material::Skin);
     vertex[i] = it->second;
   }
-  const size_t corners = primitive.indices >= 0 ? model.accessors.at(primitive.indices).count : a.count;
+  const tinygltf::Accessor* indices = primitive.indices >= 0 ? &item(model.accessors, primitive.indices, "accessor") : nullptr;
+  const size_t corners = indices ? indices->count : a.count;
   for (size_t k = 0; k + 2 < corners; k += 3) {
     glm::uvec3 t;
     glm::vec2 corner[3] = {};
     for (int c = 0; c < 3; ++c) {
-      const size_t i = primitive.indices >= 0 ? indexAt(model, model.accessors.at(primitive.indices), k + c) : k + c;
+      const size_t i = indices ? indexAt(model, *indices, k + c) : k + c;
       if (i >= vertex.size()) throw std::runtime_error("an index is past the positions");
       t[c] = vertex[i];
       if (uv) corner[c] = texcoordAt(model, *uv, i);
@@ -177,8 +196,12 @@ TriangleMesh readGltfMesh(const std::string& path) {
   if (!read) throw std::runtime_error(path + ": not a readable glTF file (" + error.substr(0, error.find('\n')) + ")");
   std::vector<std::pair<int, glm::dmat4>> nodes;
   const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
-  if (scene < int(model.scenes.size()))
-    for (int root : model.scenes[scene].nodes) meshNodes(model, root, glm::dmat4(1.0), nodes);
+  try {
+    if (scene < int(model.scenes.size()))
+      for (int root : model.scenes[scene].nodes) meshNodes(model, root, glm::dmat4(1.0), nodes);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
   if (nodes.empty()) throw std::runtime_error(path + ": no mesh in the scene");
   if (nodes.size() > 1)
     throw std::runtime_error(path + ": several meshes (" + std::to_string(nodes.size()) + " nodes); rig one head per file");
@@ -188,7 +211,7 @@ TriangleMesh readGltfMesh(const std::string& path) {
     TriangleMesh mesh;
     std::map<VertexKey, unsigned> seen;
     try {
-      for (const tinygltf::Primitive& p : model.meshes.at(nodes[0].first).primitives)
+      for (const tinygltf::Primitive& p : model.meshes[nodes[0].first].primitives)
         addPrimitive(model, p, nodes[0].second, weld, seen, mesh);
     } catch (const std::exception& e) {
       throw std::runtime_error(path + ": " + e.what());
@@ -196,7 +219,7 @@ TriangleMesh readGltfMesh(const std::string& path) {
     computeNormals(mesh);
     mesh.surface_materials = surfaceMaterials(model);
     bool textured = false;
-    for (const tinygltf::Primitive& p : model.meshes.at(nodes[0].first).primitives)
+    for (const tinygltf::Primitive& p : model.meshes[nodes[0].first].primitives)
       textured = textured || p.attributes.count("TEXCOORD_0");
     if (!textured) mesh.corner_uvs.clear();
     bool surfaced = false;

@@ -252,5 +252,6 @@ TEST(Character, BadMeshesAreRefusedWithTheirProblem) {
   test::writeFile(folder() / "huge.ply",
                   "ply\nformat binary_little_endian 1.0\nelement vertex 2000000\nproperty float x\nproperty float y\n"
                   "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n");
+  fs::resize_file(folder() / "huge.ply", 2000000 * 12 + 4096);  // a body of that size, sparse: zero vertices
   expectRefused({"rig", "huge.ply", "-o", "refused.json"}, "huge.ply", "past the limit");
 }

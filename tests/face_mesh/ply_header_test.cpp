@@ -1,0 +1,92 @@
+// PLY files are checked before OpenMesh reads them (face/detail/ply_header.h): the header a
+// fuzzer found to hang OpenMesh's reader is refused, as are counts the body cannot hold;
+// PLY files the program writes, ASCII files with comments and binary ones read as before.
+#include "face/detail/ply_header.h"
+#include "face/mesh.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace phonoscope::face::test {
+namespace {
+
+std::string writeFile(const std::string& name, const std::string& bytes) {
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / name).string();
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+const std::string kTetraBody = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+
+std::string tetraHeader(const std::string& vertex_element) {
+  return "ply\nformat ascii 1.0\ncomment a tetrahedron\n" + vertex_element +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face 4\n"
+         "property list uchar int vertex_indices\nend_header\n";
+}
+
+std::string refusal(const std::string& path) {
+  try {
+    checkPlyHeader(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlyHeader, AGoodAsciiFileReads) {
+  const std::string path = writeFile("tetra.ply", tetraHeader("element vertex 4") + kTetraBody);
+  EXPECT_EQ(refusal(path), "");
+  EXPECT_EQ(readMesh(path).triangles.size(), 4u);
+}
+
+TEST(PlyHeader, ThePlyTheProgramWritesReads) {
+  TriangleMesh mesh = readMesh(writeFile("tetra2.ply", tetraHeader("element vertex 4") + kTetraBody));
+  mesh.materials[2] = Material::Lip;
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "written.ply").string();
+  writeMesh(mesh, path);
+  EXPECT_EQ(refusal(path), "");
+  EXPECT_EQ(readMesh(path).materials[2], Material::Lip);
+}
+
+TEST(PlyHeader, ABinaryFileReads) {
+  std::string bytes =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  auto put = [&bytes](auto value) { bytes.append(reinterpret_cast<const char*>(&value), sizeof value); };
+  for (float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f}) put(c);
+  for (const auto& f : {glm::ivec3(0, 2, 1), glm::ivec3(0, 1, 3), glm::ivec3(0, 3, 2), glm::ivec3(1, 2, 3)}) {
+    put(std::uint8_t(3));
+    put(f.x), put(f.y), put(f.z);
+  }
+  const std::string path = writeFile("binary.ply", bytes);
+  EXPECT_EQ(refusal(path), "");
+  EXPECT_EQ(readMesh(path).positions.size(), 4u);
+  EXPECT_NE(refusal(writeFile("short.ply", bytes.substr(0, bytes.size() - 60))), "");
+}
+
+TEST(PlyHeader, AnElementWithoutACountIsRefusedNotLoopedOn) {
+  const std::string path = writeFile("nocount.ply", tetraHeader("element vertevertex_indices") + kTetraBody);
+  EXPECT_EQ(refusal(path), path + ": PLY header: an element without a name and a count");
+  EXPECT_THROW(readMesh(path), std::runtime_error);
+}
+
+TEST(PlyHeader, CountsTheBodyCannotHoldAreRefusedBeforeReading) {
+  const std::string path = writeFile("huge.ply", tetraHeader("element vertex 4000000000") + kTetraBody);
+  EXPECT_EQ(refusal(path), path + ": PLY header: element vertex counts 4000000000, more than the file holds");
+}
+
+TEST(PlyHeader, OtherMalformedHeadersAreRefused) {
+  EXPECT_NE(refusal(writeFile("a.ply", "plx\n")), "");
+  EXPECT_NE(refusal(writeFile("b.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floot x\nend_header\n0\n")), "");
+  EXPECT_NE(refusal(writeFile("c.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n")), "");
+  EXPECT_NE(refusal(writeFile("d.ply", "ply\nformat ascii 2.0\nend_header\n")), "");
+  EXPECT_NE(refusal(writeFile("e.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n")), "");
+  EXPECT_NE(refusal(writeFile("f.ply", "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2 3\n")), "");
+}
+
+}  // namespace
+}  // namespace phonoscope::face::test
