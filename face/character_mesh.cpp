@@ -2,7 +2,7 @@
 // parts bound to the rig (face/detail/character_rigging.h).
 #include "face/character.h"
 #include "face/detail/character_rigging.h"
-#include "face/detail/ply_header.h"
+#include "face/detail/ply_check.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -25,7 +25,7 @@ bool isGltf(const std::string& path) {
 
 // The vertices a mesh file declares: PLY's header (checked), OBJ's "v" lines.
 std::uintmax_t declaredVertices(const std::string& path) {
-  if (std::filesystem::path(path).extension() == ".ply") return checkPlyHeader(path);
+  if (std::filesystem::path(path).extension() == ".ply") return checkPly(path);
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::uintmax_t count = 0;

@@ -1,7 +1,7 @@
 #include "face/mesh.h"
 
 #include "face/detail/gltf_mesh.h"
-#include "face/detail/ply_header.h"
+#include "face/detail/ply_check.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -86,7 +86,7 @@ TriangleMesh readMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": mesh file not found");
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".glb" || ext == ".gltf") return readGltfMesh(path);
-  if (ext == ".ply") checkPlyHeader(path);
+  if (ext == ".ply") checkPly(path);
   silenceOpenMesh();
   OMesh om;
   om.request_vertex_colors();

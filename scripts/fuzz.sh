@@ -105,10 +105,12 @@ make_seeds() {
       printf '{"landmarks":{"mouth_corner_l":[25,-40,80],"mouth_corner_r":[-25,-40,80],"upper_lip":[0,-33,88],"lower_lip":[0,-47,86],"nose_tip":[0,0,105],"chin":[0,-70,80]}}\n' \
         >"$(seed landmarks mouth.json)" ;;
     head_mesh)
-      # The first byte picks the format (fuzz/head_mesh.cpp): 0 OBJ, 1 PLY, 3 glTF; a tetrahedron in each.
+      # The first byte picks the format (fuzz/head_mesh.cpp): 0 OBJ, 1 PLY (ASCII, binary), 3 glTF;
+      # a tetrahedron in each.
       printf '\000v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >"$(seed head_mesh tetra.obj)"
       printf '\001ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' \
         >"$(seed head_mesh tetra.ply)"
+      printf '\001ply\012format binary_little_endian 1.0\012element vertex 4\012property float x\012property float y\012property float z\012element face 4\012property list uchar int vertex_indices\012end_header\012\000\000\000\000\000\000\000\000\000\000\000\000\000\000\200?\000\000\000\000\000\000\000\000\000\000\000\000\000\000\200?\000\000\000\000\000\000\000\000\000\000\000\000\000\000\200?\003\000\000\000\000\002\000\000\000\001\000\000\000\003\000\000\000\000\001\000\000\000\003\000\000\000\003\000\000\000\000\003\000\000\000\002\000\000\000\003\001\000\000\000\002\000\000\000\003\000\000\000' >"$(seed head_mesh tetra-binary.ply)"
       printf '\003%s\n' '{"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],"buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAACAAEAAAABAAMAAAADAAIAAQACAAMA"}],"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":24}],"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},{"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}]}' >"$(seed head_mesh tetra.gltf)" ;;
     character)
       # Rigged from the default head at rest, which the target writes beside each input as head.obj.

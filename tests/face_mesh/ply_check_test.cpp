@@ -1,7 +1,8 @@
-// PLY files are checked before OpenMesh reads them (face/detail/ply_header.h): the header a
-// fuzzer found to hang OpenMesh's reader is refused, as are counts the body cannot hold;
-// PLY files the program writes, ASCII files with comments and binary ones read as before.
-#include "face/detail/ply_header.h"
+// PLY files are checked before OpenMesh reads them (face/detail/ply_check.h): the files a
+// fuzzer found to hang OpenMesh's reader are refused, as are counts the body cannot hold,
+// values that are no numbers of their type and faces naming missing vertices; PLY files the
+// program writes, ASCII files with comments and binary ones read as before.
+#include "face/detail/ply_check.h"
 #include "face/mesh.h"
 
 #include <gtest/gtest.h>
@@ -30,20 +31,20 @@ std::string tetraHeader(const std::string& vertex_element) {
 
 std::string refusal(const std::string& path) {
   try {
-    checkPlyHeader(path);
+    checkPly(path);
   } catch (const std::runtime_error& e) {
     return e.what();
   }
   return "";
 }
 
-TEST(PlyHeader, AGoodAsciiFileReads) {
+TEST(PlyCheck, AGoodAsciiFileReads) {
   const std::string path = writeFile("tetra.ply", tetraHeader("element vertex 4") + kTetraBody);
   EXPECT_EQ(refusal(path), "");
   EXPECT_EQ(readMesh(path).triangles.size(), 4u);
 }
 
-TEST(PlyHeader, ThePlyTheProgramWritesReads) {
+TEST(PlyCheck, ThePlyTheProgramWritesReads) {
   TriangleMesh mesh = readMesh(writeFile("tetra2.ply", tetraHeader("element vertex 4") + kTetraBody));
   mesh.materials[2] = Material::Lip;
   const std::string path = (std::filesystem::path(::testing::TempDir()) / "written.ply").string();
@@ -52,7 +53,7 @@ TEST(PlyHeader, ThePlyTheProgramWritesReads) {
   EXPECT_EQ(readMesh(path).materials[2], Material::Lip);
 }
 
-TEST(PlyHeader, ABinaryFileReads) {
+TEST(PlyCheck, ABinaryFileReads) {
   std::string bytes =
       "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
       "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
@@ -68,18 +69,35 @@ TEST(PlyHeader, ABinaryFileReads) {
   EXPECT_NE(refusal(writeFile("short.ply", bytes.substr(0, bytes.size() - 60))), "");
 }
 
-TEST(PlyHeader, AnElementWithoutACountIsRefusedNotLoopedOn) {
+TEST(PlyCheck, AnElementWithoutACountIsRefusedNotLoopedOn) {
   const std::string path = writeFile("nocount.ply", tetraHeader("element vertevertex_indices") + kTetraBody);
-  EXPECT_EQ(refusal(path), path + ": PLY header: an element without a name and a count");
+  EXPECT_EQ(refusal(path), path + ": PLY: an element without a name and a count");
   EXPECT_THROW(readMesh(path), std::runtime_error);
 }
 
-TEST(PlyHeader, CountsTheBodyCannotHoldAreRefusedBeforeReading) {
+TEST(PlyCheck, CountsTheBodyCannotHoldAreRefusedBeforeReading) {
   const std::string path = writeFile("huge.ply", tetraHeader("element vertex 4000000000") + kTetraBody);
-  EXPECT_EQ(refusal(path), path + ": PLY header: element vertex counts 4000000000, more than the file holds");
+  EXPECT_EQ(refusal(path), path + ": PLY: element vertex counts 4000000000, more than the file holds");
 }
 
-TEST(PlyHeader, OtherMalformedHeadersAreRefused) {
+TEST(PlyCheck, ANegativeListLengthIsRefusedNotLoopedOn) {
+  const std::string path = writeFile("negative.ply", tetraHeader("element vertex 4") +
+                                                         "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1-3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(refusal(path), path + ": PLY: a value that is not a number: \"1-3\"");
+  const std::string spaced = writeFile("negative2.ply", tetraHeader("element vertex 4") +
+                                                            "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1 -3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(refusal(spaced), spaced + ": PLY: a value out of its integer type's range");
+}
+
+TEST(PlyCheck, BadBodiesAreRefused) {
+  const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  EXPECT_NE(refusal(writeFile("g.ply", tetraHeader("element vertex 4") + vertices + "3 0 2 9\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")), "");
+  EXPECT_NE(refusal(writeFile("h.ply", tetraHeader("element vertex 4") + vertices + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2\n")), "");
+  EXPECT_NE(refusal(writeFile("i.ply", tetraHeader("element vertex 4") + vertices + "3 0 2 1.5\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")), "");
+  EXPECT_NE(refusal(writeFile("j.ply", tetraHeader("element vertex 4") + "0 0 x\n" + vertices.substr(6) + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")), "");
+}
+
+TEST(PlyCheck, OtherMalformedHeadersAreRefused) {
   EXPECT_NE(refusal(writeFile("a.ply", "plx\n")), "");
   EXPECT_NE(refusal(writeFile("b.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floot x\nend_header\n0\n")), "");
   EXPECT_NE(refusal(writeFile("c.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n")), "");

@@ -1,0 +1,34 @@
+// A PLY file checked whole before OpenMesh reads it: OpenMesh's reader loops forever or
+// allocates without bound on some malformed files (an element without a count, a list of
+// negative length: found by fuzzing), and allocates what the counts ask before reading the
+// body. The file is (Turk's PLY format, as OpenMesh and Blender read it):
+//
+//   ply
+//   format ascii|binary_little_endian|binary_big_endian 1.0
+//   { comment ... | obj_info ... | element NAME COUNT | property TYPE NAME
+//     | property list COUNT_TYPE TYPE NAME }
+//   end_header
+//   BODY: each element's COUNT items in order, each item its properties' values in order, a
+//   list its length then that many values (whitespace-separated numbers in ASCII, the types'
+//   bytes in binary)
+//
+// with each property after an element. Checked: the header as above; every value in the body
+// there and a number of its type (a whole number within the type's range for integer types);
+// list lengths 0..kMaxPlyListLength; the face element's vertex indices (vertex_indices or
+// vertex_index) within the vertex count. The counts are checked against the file's size
+// before the body is walked: an item takes at least its scalar properties' and list lengths'
+// bytes in binary (lists may be empty) and 2 characters per property in ASCII ("0 ").
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace phonoscope::face {
+
+inline constexpr std::uintmax_t kMaxPlyListLength = 65536;  // corners of one face
+
+// The count of the "vertex" element (0 without one). Throws "path: PLY: problem" unless the
+// file is as above.
+std::uintmax_t checkPly(const std::string& path);
+
+}  // namespace phonoscope::face
