@@ -85,9 +85,10 @@ struct Look {
   render::Variation variation;
 };
 
-// The posed mesh (.obj, .ply) or a still (.png) into `out`.
+// The posed mesh (.obj, .ply) or a still (.png) into `out`; an OBJ's materials into `mtl`
+// (none for an OBJ to standard output).
 void writePose(const PoseArgs& a, const face::Character& model, const Look& look, const face::Pose& pose,
-               Output& out) {
+               Output& out, common::AtomicOutput* mtl) {
   const std::string ext = std::filesystem::path(out.name()).extension().string();
   render::RenderOptions still;
   if (ext == ".png") {
@@ -103,8 +104,10 @@ void writePose(const PoseArgs& a, const face::Character& model, const Look& look
   if (ext == ".png")
     render::renderStill(mesh, still, out.path());
   else
-    face::writeMesh(mesh, out.path());
+    face::writeMesh(mesh, out.path(), mtl != nullptr);
+  if (mtl) std::filesystem::rename(std::filesystem::path(out.path()).replace_extension(".mtl"), mtl->temporary());
   out.commit();
+  if (mtl) mtl->commit();
 }
 
 int run(PoseArgs a) {
@@ -134,10 +137,13 @@ int run(PoseArgs a) {
     throw UsageError(std::string("--set: ") + e.what());
   }
   std::optional<Output> mesh, keysFile, rigFile;
+  std::optional<common::AtomicOutput> mtl;  // an OBJ's MTL beside it, refused as the OBJ is when it exists
   if (!output.empty()) mesh.emplace(output, "pose.obj");
+  if (!output.empty() && ext == ".obj" && output != "-")
+    mtl.emplace(std::filesystem::path(output).replace_extension(".mtl"), commonOptions().force);
   if (!keysOut.empty()) keysFile.emplace(keysOut);
   if (!rigOut.empty()) rigFile.emplace(rigOut);
-  if (mesh) writePose(a, model, look, pose, *mesh);
+  if (mesh) writePose(a, model, look, pose, *mesh, mtl ? &*mtl : nullptr);
   if (keysFile) {
     const keys::KeySet key = syntheticKey(model.rig, measures, a.pixels_per_mm);
     const bool csv = std::filesystem::path(keysOut).extension() == ".csv";

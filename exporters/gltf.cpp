@@ -17,6 +17,7 @@
 
 #include "face/face_model.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
@@ -241,10 +242,23 @@ ordered_json surfaceMaterial(const face::SurfaceMaterial& s, int texture) {
 }
 
 // The primitive a triangle goes in: its surface material's (kMaterialCount + index) when
-// it has one, else its face material's.
+// it has one; else, when a corner has a colour of its own (COLOR_0 not white), the white
+// material of the vertex colours (kMaterialCount + surface count); else its face
+// material's.
 int primitiveOf(const GltfBake& b, std::size_t t) {
   if (!b.triangle_surfaces.empty() && b.triangle_surfaces[t] >= 0) return face::kMaterialCount + b.triangle_surfaces[t];
+  if (!b.colours.empty())
+    for (int c = 0; c < 3; ++c)
+      if (b.colours[b.triangles[t][c]] != glm::vec3(1.f)) return face::kMaterialCount + int(b.surface_materials.size());
   return int(b.triangle_materials[t]);
+}
+
+// The material of vertex-coloured skin: white, so COLOR_0 is the colour; skin's roughness.
+ordered_json vertexColourMaterial() {
+  return {{"name", "vertex_colours"},
+          {"pbrMetallicRoughness",
+           {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"metallicFactor", 0.0},
+            {"roughnessFactor", face::materialLook(face::Material::Skin).roughness}}}};
 }
 
 std::string glb(const ordered_json& doc, std::string bin) {
@@ -296,6 +310,7 @@ class GltfExporter : public Exporter {
     if (!b.uvs.empty())
       attributes["TEXCOORD_0"] = g.accessor({{"bufferView", g.view(b.uvs.data(), b.uvs.size() * sizeof(glm::vec2), kArrayBuffer)},
                                              {"componentType", kFloat}, {"count", b.uvs.size()}, {"type", "VEC2"}});
+    if (!b.colours.empty()) attributes["COLOR_0"] = g.vec3(b.colours, false);
     ordered_json targets = ordered_json::array(), names = ordered_json::array();
     for (const GltfTarget& t : b.targets) {
       int movedView = -1;  // both deltas of a target share the sparse indices
@@ -307,7 +322,8 @@ class GltfExporter : public Exporter {
     const bool wide = b.positions.size() > 65535;
     ordered_json primitives = ordered_json::array(), materials = ordered_json::array();
     ordered_json images = ordered_json::array(), textures = ordered_json::array();
-    for (int m = 0; m < face::kMaterialCount + int(b.surface_materials.size()); ++m) {
+    const int surfaces = int(b.surface_materials.size());
+    for (int m = 0; m < face::kMaterialCount + surfaces + (b.colours.empty() ? 0 : 1); ++m) {
       std::vector<std::uint32_t> corners;
       for (std::size_t t = 0; t < b.triangles.size(); ++t)
         if (primitiveOf(b, t) == m) corners.insert(corners.end(), {b.triangles[t].x, b.triangles[t].y, b.triangles[t].z});
@@ -319,6 +335,10 @@ class GltfExporter : public Exporter {
                             {"targets", targets}});
       if (m < face::kMaterialCount) {
         materials.push_back(material(face::Material(m)));
+        continue;
+      }
+      if (m == face::kMaterialCount + surfaces) {
+        materials.push_back(vertexColourMaterial());
         continue;
       }
       const face::SurfaceMaterial& s = b.surface_materials[m - face::kMaterialCount];
@@ -390,6 +410,8 @@ GltfBake restBake(const face::Character& face, face::TriangleMesh& rest) {
   if (rest.corner_uvs.size() == 3 * rest.triangles.size()) b.corner_uvs = rest.corner_uvs;
   if (rest.triangle_surfaces.size() == rest.triangles.size())
     b.triangle_surfaces = rest.triangle_surfaces, b.surface_materials = rest.surface_materials;
+  if (rest.vertex_colours.size() == rest.positions.size())
+    for (const glm::vec4& c : rest.vertex_colours) b.colours.push_back(glm::mix(glm::vec3(1.f), glm::vec3(c), c.w));
   return b;
 }
 
@@ -410,6 +432,7 @@ void splitAtUvSeams(GltfBake& b) {
     return out;
   };
   b.positions = remap(b.positions), b.normals = remap(b.normals);
+  if (!b.colours.empty()) b.colours = remap(b.colours);
   for (GltfTarget& target : b.targets) {
     const std::set<std::uint32_t> moved(target.moved.begin(), target.moved.end());
     target.positions = remap(target.positions), target.normals = remap(target.normals);

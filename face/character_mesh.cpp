@@ -102,10 +102,12 @@ TriangleMesh readHeadMesh(const std::string& path) {
   requireWithinLimit(declared);
   TriangleMesh mesh = readMesh(path);
   requireWithinLimit(mesh.positions.size());
-  const std::size_t wrong = isGltf(path) ? nonManifoldEdges(mesh) : mesh.positions.size() - std::min(declared, mesh.positions.size());
-  if (wrong > 0)  // OpenMesh splits the vertices of faces it cannot add
+  // OpenMesh (PLY) splits the vertices of faces it cannot add; glTF and OBJ keep them.
+  const bool ply = std::filesystem::path(path).extension() == ".ply";
+  const std::size_t wrong = ply ? mesh.positions.size() - std::min(declared, mesh.positions.size()) : nonManifoldEdges(mesh);
+  if (wrong > 0)
     throw std::runtime_error(path + ": the mesh is not manifold (" + std::to_string(wrong) +
-                             (isGltf(path) ? " edges" : " vertices of edges") +
+                             (ply ? " vertices of edges" : " edges") +
                              " shared by more than two faces, or wound the same way twice)");
   const auto parts = connectedParts(mesh);
   if (parts.empty()) throw std::runtime_error(path + ": the mesh has no triangles");

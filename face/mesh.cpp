@@ -1,6 +1,7 @@
 #include "face/mesh.h"
 
 #include "face/detail/gltf_mesh.h"
+#include "face/detail/obj_mesh.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
@@ -56,6 +57,17 @@ void append(TriangleMesh& mesh, const TriangleMesh& part) {
                                            ? part.triangle_surfaces[t] + shift : -1);
     mesh.surface_materials.insert(mesh.surface_materials.end(), part.surface_materials.begin(), part.surface_materials.end());
   }
+  if (!mesh.vertex_colours.empty() || !part.vertex_colours.empty()) {
+    mesh.vertex_colours.resize(offset, glm::vec4(0.f));
+    if (part.vertex_colours.empty()) mesh.vertex_colours.resize(mesh.positions.size(), glm::vec4(0.f));
+    else mesh.vertex_colours.insert(mesh.vertex_colours.end(), part.vertex_colours.begin(), part.vertex_colours.end());
+  }
+}
+
+bool materialOfLabel(const std::array<std::uint8_t, 3>& colour, Material& material) {
+  for (int k = 0; k < kMaterialCount; ++k)
+    if (materialLook(static_cast<Material>(k)).ply_colour == colour) return material = static_cast<Material>(k), true;
+  return false;
 }
 
 void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi) {
@@ -63,7 +75,10 @@ void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi) {
   for (const auto& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
 }
 
-void writeMesh(const TriangleMesh& mesh, const std::string& path) {
+void writeMesh(const TriangleMesh& mesh, const std::string& path, bool obj_materials_file) {
+  const std::filesystem::path file(path);
+  if (file.extension() == ".obj")
+    return writeObjMesh(mesh, path, obj_materials_file ? std::filesystem::path(file).replace_extension(".mtl").string() : "");
   silenceOpenMesh();
   OMesh om;
   om.request_vertex_colors();
@@ -76,15 +91,34 @@ void writeMesh(const TriangleMesh& mesh, const std::string& path) {
   }
   for (const auto& t : mesh.triangles) om.add_face(v[t.x], v[t.y], v[t.z]);
   OpenMesh::IO::Options options;
-  if (std::filesystem::path(path).extension() == ".ply") options += OpenMesh::IO::Options::VertexColor;
+  if (file.extension() == ".ply") options += OpenMesh::IO::Options::VertexColor;
   if (!OpenMesh::IO::write_mesh(om, path, options))
     throw std::runtime_error(path + ": cannot write the mesh (OBJ or PLY by extension)");
 }
+
+namespace {
+
+// A PLY's vertex colours: our material labels when every vertex has one, else its own
+// colours (sRGB bytes decoded to linear).
+void readPlyColours(const OMesh& om, TriangleMesh& mesh) {
+  std::vector<Material> labels;
+  for (auto vh : om.vertices()) {
+    const auto c = om.color(vh);
+    const std::array<std::uint8_t, 3> byte{c[0], c[1], c[2]};
+    Material m;
+    if (labels.size() == size_t(vh.idx()) && materialOfLabel(byte, m)) labels.push_back(m);
+    mesh.vertex_colours.emplace_back(srgbToLinear(c[0] / 255.0), srgbToLinear(c[1] / 255.0), srgbToLinear(c[2] / 255.0), 1.0);
+  }
+  if (labels.size() == mesh.positions.size()) mesh.vertex_colours.clear(), mesh.materials = std::move(labels);
+}
+
+}  // namespace
 
 TriangleMesh readMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": mesh file not found");
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".glb" || ext == ".gltf") return readGltfMesh(path);
+  if (ext == ".obj") return readObjMesh(path);
   silenceOpenMesh();
   OMesh om;
   om.request_vertex_colors();
@@ -98,16 +132,9 @@ TriangleMesh readMesh(const std::string& path) {
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw std::runtime_error(path + ": vertex " + std::to_string(vh.idx()) + " is not finite");
     mesh.positions.emplace_back(p[0], p[1], p[2]);
-    Material m = Material::Skin;
-    if (options.vertex_has_color()) {
-      auto c = om.color(vh);
-      for (int k = 0; k < kMaterialCount; ++k) {
-        const auto& label = materialLook(static_cast<Material>(k)).ply_colour;
-        if (c[0] == label[0] && c[1] == label[1] && c[2] == label[2]) m = static_cast<Material>(k);
-      }
-    }
-    mesh.materials.push_back(m);
   }
+  mesh.materials.assign(mesh.positions.size(), Material::Skin);
+  if (options.vertex_has_color()) readPlyColours(om, mesh);
   for (auto fh : om.faces()) {
     glm::uvec3 t;
     int k = 0;

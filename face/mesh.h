@@ -10,13 +10,16 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace phonoscope::face {
 
-// A head's own surface material, as its file brings it (a glTF material): kept for the
-// exporters; the renderer shades by `Material`.
+// A head's own surface material, as its file brings it (a glTF material, or an OBJ's MTL
+// material): the renderer draws its triangles with it, lit as skin; the glTF exporter
+// writes it.
 struct SurfaceMaterial {
   std::string name;
   glm::vec4 base_colour{1, 1, 1, 1};  // linear RGBA (glTF's baseColorFactor)
@@ -37,23 +40,37 @@ struct TriangleMesh {
   std::vector<glm::vec2> corner_uvs;
   std::vector<int> triangle_surfaces;
   std::vector<SurfaceMaterial> surface_materials;
+  // Optional, a read head's own vertex colours (a PLY's red green blue, an OBJ's "v x y z
+  // r g b"), empty otherwise: per vertex linear RGB and, in w, how much the colour stands
+  // for the vertex's look (1 its own colour; 0 none, its `materials` entry's; between, a
+  // blend): appended parts without colours get w = 0.
+  std::vector<glm::vec4> vertex_colours;
 };
 
 // Area-weighted vertex normals from the triangles.
 void computeNormals(TriangleMesh& mesh);
 
-// Appends `part` to `mesh` (indices shifted; when either has UVs or surface materials,
-// the other's corners get UV (0, 0) and its triangles none).
+// Appends `part` to `mesh` (indices shifted; when either has UVs, surface materials or
+// vertex colours, the other's corners get UV (0, 0), its triangles none, its vertices w = 0).
 void append(TriangleMesh& mesh, const TriangleMesh& part);
 
 // Axis-aligned bounds of the positions.
 void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi);
 
-// OBJ or PLY by the file's extension, through OpenMesh (reading also .glb and .gltf,
-// through TinyGLTF: face/detail/gltf_mesh.h). Throws with the path and the problem on
-// failure. Materials are kept in PLY (as vertex colours, materialLook's ply_colour), not
-// in OBJ or glTF; glTF's TEXCOORD_0 and materials are read into corner_uvs and surface_materials.
-void writeMesh(const TriangleMesh& mesh, const std::string& path);
+// OBJ or PLY by the file's extension: PLY through OpenMesh, OBJ through tinyobjloader
+// (face/detail/obj_mesh.h); reading also .glb and .gltf, through TinyGLTF
+// (face/detail/gltf_mesh.h). Throws with the path and the problem on failure.
+// Materials are kept as vertex colours, materialLook's ply_colour, in PLY and OBJ ("v x y z
+// r g b"); a file whose every vertex carries such a label reads back as those materials.
+// Other vertex colours are read into vertex_colours. An OBJ is written with its MTL beside
+// it (same stem, ".mtl": one material per Material in use, `usemtl` groups) unless
+// `obj_materials_file` is false; its vt, usemtl groups and MTL (Kd, d/Tr, map_Kd) are read
+// into corner_uvs, triangle_surfaces and surface_materials, as glTF's TEXCOORD_0 and
+// materials are.
+void writeMesh(const TriangleMesh& mesh, const std::string& path, bool obj_materials_file = true);
 TriangleMesh readMesh(const std::string& path);
+
+// The material a vertex colour labels (materialLook's ply_colour), if any.
+bool materialOfLabel(const std::array<std::uint8_t, 3>& colour, Material& material);
 
 }  // namespace phonoscope::face

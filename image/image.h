@@ -35,6 +35,21 @@ inline constexpr long long kMaxPixels = 1LL << 28;
 void writePng(const Image& image, const std::string& path);
 Image readPng(const std::string& path);
 
+// Texture files in memory (a head's base colour image, face/mesh.h), PNG or JPEG, through
+// stb_image. textureFileMime tells the format by the file's signature ("image/png",
+// "image/jpeg", or "" for anything else); textureFileSize reads the size from the header
+// alone; decodeTextureFile decodes to 8-bit RGB (alpha dropped, grey expanded). Both throw
+// "what: problem" for another format, an unreadable file, a file over kMaxTextureFileBytes
+// or an image over kMaxTextureSide a side, refused before the pixels are allocated.
+inline constexpr int kMaxTextureSide = 8192;
+inline constexpr std::size_t kMaxTextureFileBytes = std::size_t(64) << 20;
+struct TextureSize {
+  int width = 0, height = 0;
+};
+std::string textureFileMime(const std::string& file);
+TextureSize textureFileSize(const std::string& file, const std::string& what);
+Image decodeTextureFile(const std::string& file, const std::string& what);
+
 // Blends `colour` into pixel (x, y) by `coverage` in 0..1 (outside the image: nothing).
 void blend(Image& image, int x, int y, const Rgb& colour, double coverage);
 

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git python3
-  libeigen3-dev libceres-dev libglm-dev libopenmesh-dev libtinygltf-dev
+  libeigen3-dev libceres-dev libglm-dev libopenmesh-dev libtinygltf-dev libtinyobjloader-dev
   libsndfile1-dev libfftw3-dev libsoxr-dev
   libopencv-dev libdlib-dev libdlib-data
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
@@ -13,7 +13,7 @@ packages=(
   ffmpeg
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us pocketsphinx-testdata
   espeak-ng libespeak-ng-dev
-  libpng-dev libfreetype-dev fonts-dejavu-core
+  libpng-dev libstb-dev libfreetype-dev fonts-dejavu-core
   nodejs $(command -v npm >/dev/null || echo npm)  # export tests: Khronos glTF validator (npm)
   clang libclang-rt-dev  # fuzz tests: libFuzzer, AddressSanitizer, UndefinedBehaviorSanitizer
 )

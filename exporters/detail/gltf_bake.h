@@ -28,6 +28,9 @@ struct GltfBake {
   std::vector<glm::vec2> uvs;                       // per vertex, after splitAtUvSeams
   std::vector<int> triangle_surfaces;               // into surface_materials, -1 none; or empty
   std::vector<face::SurfaceMaterial> surface_materials;
+  // The head's own vertex colours as glTF's COLOR_0 (which multiplies the base colour):
+  // mix(1, rgb, w) per vertex (face/mesh.h's vertex_colours), or empty.
+  std::vector<glm::vec3> colours;
   std::vector<GltfTarget> targets;
   std::vector<std::vector<float>> weights;  // per frame, per target
   std::string description;                  // what the targets are, for the file's extras

@@ -275,9 +275,8 @@ TEST(MeshFiles, ObjAndPlyRoundTrip) {
     for (size_t i = 0; i < mesh.positions.size(); ++i)
       ASSERT_LT(glm::length(back.positions[i] - mesh.positions[i]), 1e-3f) << ext << " vertex " << i;
     for (size_t t = 0; t < mesh.triangles.size(); ++t) ASSERT_EQ(back.triangles[t], mesh.triangles[t]) << ext;
-    if (std::string(ext) == ".ply") {
-      EXPECT_EQ(back.materials, mesh.materials);
-    }
+    EXPECT_EQ(back.materials, mesh.materials) << ext;
+    EXPECT_TRUE(back.vertex_colours.empty() && back.surface_materials.empty()) << ext;
   }
   std::filesystem::remove_all(dir);
 }
