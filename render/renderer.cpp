@@ -4,6 +4,7 @@
 // GL contexts on threads of their own, one frame each at a time, so that one lane's
 // drawing fills the other's waits.
 #include "render/detail/context.h"
+#include "render/detail/own_look.h"
 #include "render/render.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -113,6 +114,42 @@ out vec4 fragColour;
 void main() { fragColour = vec4(vColour, 1.0); }
 )";
 
+// A head's own look (render/detail/own_look.h), always shaded per fragment: the albedo is
+// the palette's where the vertex colour's weight w is 0 and its colour times the surface's
+// texture (sRGB-decoded and filtered by the GL, a white texel where there is none) where w
+// is 1; lit as skin where it is its own.
+static_assert(int(Material::Skin) == 0, "kOwnLookVertex lights its own colours as uMaterial[0], skin");
+const char* kOwnLookVertex = R"(
+layout(location = 3) in vec4 aColour;
+layout(location = 4) in vec2 aUv;
+out vec3 vNormal, vAlbedo;
+out vec4 vColour;
+out vec2 vSpecular, vUv;
+void main() {
+  float light = mouthLight(aMaterial, aPosition.z);
+  vNormal = mat3(uView) * aNormal;
+  vAlbedo = uMaterial[aMaterial].rgb * light;
+  vColour = vec4(aColour.rgb * light, aColour.a);
+  vSpecular = mix(vec2(uMaterial[aMaterial].a, uShininess[aMaterial]), vec2(uMaterial[0].a, uShininess[0]), aColour.a);
+  vUv = aUv;
+  gl_Position = uProjection * (uView * vec4(aPosition, 1.0));
+}
+)";
+
+const char* kOwnLookFragment = R"(
+uniform sampler2D uTexture;
+in vec3 vNormal, vAlbedo;
+in vec4 vColour;
+in vec2 vSpecular, vUv;
+out vec4 fragColour;
+void main() {
+  vec3 n = normalize(vNormal);
+  if (n.z < 0.0) n = -n;
+  vec3 albedo = mix(vAlbedo, vColour.rgb * texture(uTexture, vUv).rgb, vColour.a);
+  fragColour = vec4(toDisplay(shade(n, albedo, vSpecular)), 1.0);
+}
+)";
+
 // The lights in the camera's frame: key, fill, rim (unit directions toward them) and the
 // key's half vector with the viewer (+z), as authored.
 constexpr glm::vec3 kKey{-0.451f, 0.551f, 0.702f}, kFill{0.599f, 0.050f, 0.799f}, kRim{0.252f, 0.453f, -0.855f};
@@ -179,6 +216,13 @@ class Canvas {
     GLuint buffers[] = {positions_, normals_, materials_, indices_};
     gl_->DeleteBuffers(4, buffers);
     gl_->DeleteVertexArrays(1, &vao_);
+    if (own_) {
+      gl_->DeleteBuffers(GLsizei(own_->buffers.size()), own_->buffers.data());
+      gl_->DeleteVertexArrays(1, &own_->vao);
+      deleteTextures();
+      gl_->DeleteTextures(1, &own_->white);
+      gl_->DeleteProgram(own_->program);
+    }
     gl_->DeleteFramebuffers(1, &drawFbo_);
     if (resolveFbo_ != drawFbo_) gl_->DeleteFramebuffers(1, &resolveFbo_);
     gl_->DeleteRenderbuffers(GLsizei(renderbuffers_.size()), renderbuffers_.data());
@@ -193,8 +237,12 @@ class Canvas {
   // and after the change (scissored: triangles outside it are rejected before set-up).
   // Outside the box the geometry is what was drawn there already, so the pixels are those
   // a full redraw gives. New triangles or materials redraw everything.
+  // A mesh with a look of its own (render/detail/own_look.h) is drawn by its own program
+  // and vertex buffers; switching between the two redraws everything.
   Image draw(const face::TriangleMesh& mesh) {
-    const bool reshaped = upload(mesh);
+    const bool own = hasOwnLook(mesh);
+    const bool reshaped = (own ? uploadOwnLook(mesh) : upload(mesh)) || own != drewOwnLook_;
+    drewOwnLook_ = own;
     const bool full = reshaped || last_.rgb.empty();
     std::vector<glm::ivec4> boxes;
     for (const ViewCamera& c : cameras_) boxes.push_back({c.x, c.y, c.width, c.height});
@@ -207,8 +255,9 @@ class Canvas {
     }
     gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     if (full) gl_->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    gl_->UseProgram(program_);
-    gl_->BindVertexArray(vao_);
+    gl_->UseProgram(own ? own_->program : program_);
+    gl_->BindVertexArray(own ? own_->vao : vao_);
+    const GLint uView = own ? own_->uView : uView_, uProjection = own ? own_->uProjection : uProjection_;
     gl_->Enable(GL_SCISSOR_TEST);
     // Rows are drawn top-down (y flipped) so the read-back image needs no flip.
     glm::mat4 flip = glm::scale(glm::mat4(1.f), glm::vec3(1.f, -1.f, 1.f));
@@ -220,8 +269,12 @@ class Canvas {
       if (!full) gl_->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       gl_->Viewport(c.x, c.y, c.width, c.height);
       glm::mat4 projection = flip * c.projection;
-      gl_->UniformMatrix4fv(uView_, 1, GL_FALSE, glm::value_ptr(c.view));
-      gl_->UniformMatrix4fv(uProjection_, 1, GL_FALSE, glm::value_ptr(projection));
+      gl_->UniformMatrix4fv(uView, 1, GL_FALSE, glm::value_ptr(c.view));
+      gl_->UniformMatrix4fv(uProjection, 1, GL_FALSE, glm::value_ptr(projection));
+      if (own) {
+        drawOwnLook();
+        continue;
+      }
       gl_->Enable(GL_CULL_FACE);
       if (oneSided_ > 0) gl_->DrawElements(GL_TRIANGLES, GLsizei(oneSided_ * 3), GL_UNSIGNED_INT, nullptr);
       gl_->Disable(GL_CULL_FACE);
@@ -260,7 +313,7 @@ class Canvas {
     for (std::size_t i = 0; i < positions.size(); ++i)
       changed[i] = positions[i] != lastPositions_[i] || normals[i] != lastNormals_[i];
     bool any = false;
-    for (const glm::uvec3& t : triangles_)
+    for (const glm::uvec3& t : drewOwnLook_ ? own_->key.triangles : triangles_)
       if (changed[t.x] || changed[t.y] || changed[t.z]) touched[t.x] = touched[t.y] = touched[t.z] = any = true;
     std::vector<glm::ivec4> boxes;
     for (const ViewCamera& c : cameras_) {
@@ -308,30 +361,45 @@ class Canvas {
     return shader;
   }
 
-  void buildProgram() {
-    bool phong = options_.shading == Shading::Phong;
+  // The vertex shader's inputs with the material count defined.
+  static std::string vertexInputs() {
     std::string inputs = kVertexInputs;
     inputs.replace(inputs.find('\n') + 1, 0, "#define MATERIALS " + std::to_string(face::kMaterialCount) + "\n");
-    std::string vertex = inputs + kLighting + (phong ? kPhongVertex : kGouraudVertex);
-    std::string fragment = phong ? std::string("#version 330 core\n") + kLighting + kPhongFragment
-                                 : std::string(kGouraudFragment);
+    return inputs;
+  }
+
+  // Compiles and links a program, and sets its material and light uniforms.
+  GLuint link(const std::string& vertex, const std::string& fragment) const {
     GLuint vs = compile(GL_VERTEX_SHADER, vertex), fs = compile(GL_FRAGMENT_SHADER, fragment);
-    program_ = gl_->CreateProgram();
-    gl_->AttachShader(program_, vs);
-    gl_->AttachShader(program_, fs);
-    gl_->LinkProgram(program_);
+    GLuint program = gl_->CreateProgram();
+    gl_->AttachShader(program, vs);
+    gl_->AttachShader(program, fs);
+    gl_->LinkProgram(program);
     gl_->DeleteShader(vs);
     gl_->DeleteShader(fs);
     GLint ok = 0;
-    gl_->GetProgramiv(program_, GL_LINK_STATUS, &ok);
+    gl_->GetProgramiv(program, GL_LINK_STATUS, &ok);
     if (!ok) {
       char log[2048] = {};
-      gl_->GetProgramInfoLog(program_, sizeof log, nullptr, log);
+      gl_->GetProgramInfoLog(program, sizeof log, nullptr, log);
       throw std::runtime_error(std::string("OpenGL: shaders do not link: ") + log);
     }
-    gl_->UseProgram(program_);
+    gl_->UseProgram(program);
+    setMaterialUniforms(program);
+    return program;
+  }
+
+  void buildProgram() {
+    bool phong = options_.shading == Shading::Phong;
+    std::string vertex = vertexInputs() + kLighting + (phong ? kPhongVertex : kGouraudVertex);
+    std::string fragment = phong ? std::string("#version 330 core\n") + kLighting + kPhongFragment
+                                 : std::string(kGouraudFragment);
+    program_ = link(vertex, fragment);
     uView_ = gl_->GetUniformLocation(program_, "uView");
     uProjection_ = gl_->GetUniformLocation(program_, "uProjection");
+  }
+
+  void setMaterialUniforms(GLuint program) const {
     std::array<glm::vec4, face::kMaterialCount> material;
     std::array<float, face::kMaterialCount> shininess, inMouth;
     for (int i = 0; i < face::kMaterialCount; ++i) {
@@ -341,12 +409,12 @@ class Canvas {
       shininess[i] = look.shininess;
       inMouth[i] = look.in_mouth ? 1.f : 0.f;
     }
-    gl_->Uniform4fv(gl_->GetUniformLocation(program_, "uMaterial"), face::kMaterialCount,
+    gl_->Uniform4fv(gl_->GetUniformLocation(program, "uMaterial"), face::kMaterialCount,
                     glm::value_ptr(material[0]));
-    gl_->Uniform1fv(gl_->GetUniformLocation(program_, "uShininess"), face::kMaterialCount,
+    gl_->Uniform1fv(gl_->GetUniformLocation(program, "uShininess"), face::kMaterialCount,
                     shininess.data());
-    setLightUniforms(*gl_, program_, options_.light);
-    gl_->Uniform1fv(gl_->GetUniformLocation(program_, "uInMouth"), face::kMaterialCount, inMouth.data());
+    setLightUniforms(*gl_, program, options_.light);
+    gl_->Uniform1fv(gl_->GetUniformLocation(program, "uInMouth"), face::kMaterialCount, inMouth.data());
   }
 
   GLuint renderbuffer(GLenum format, int samples) {
@@ -425,14 +493,7 @@ class Canvas {
   // True when those changed (or the vertex count did).
   bool upload(const face::TriangleMesh& mesh) {
     std::size_t n = mesh.positions.size();
-    const std::vector<glm::vec3>* normals = &mesh.normals;
-    if (mesh.normals.size() != n) {
-      face::TriangleMesh copy;
-      copy.positions = mesh.positions, copy.triangles = mesh.triangles;
-      face::computeNormals(copy);
-      normalScratch_ = std::move(copy.normals);
-      normals = &normalScratch_;
-    }
+    const std::vector<glm::vec3>* normals = &normalsFor(mesh);
     gl_->BindVertexArray(vao_);
     fill(GL_ARRAY_BUFFER, positions_, n * sizeof(glm::vec3), vertices_ * sizeof(glm::vec3), mesh.positions.data());
     fill(GL_ARRAY_BUFFER, normals_, n * sizeof(glm::vec3), vertices_ * sizeof(glm::vec3), normals->data());
@@ -454,9 +515,143 @@ class Canvas {
     return reshaped;
   }
 
-  // The normals uploaded for `mesh`: its own, or those computed for it.
+  // The normals uploaded for `mesh`: its own, or those computed for it (normalsFor
+  // computes them).
   const std::vector<glm::vec3>& normalsOf(const face::TriangleMesh& mesh) const {
     return mesh.normals.size() == mesh.positions.size() ? mesh.normals : normalScratch_;
+  }
+  const std::vector<glm::vec3>& normalsFor(const face::TriangleMesh& mesh) {
+    if (mesh.normals.size() != mesh.positions.size()) {
+      face::TriangleMesh copy;
+      copy.positions = mesh.positions, copy.triangles = mesh.triangles;
+      face::computeNormals(copy);
+      normalScratch_ = std::move(copy.normals);
+    }
+    return normalsOf(mesh);
+  }
+
+  // The own-look path's GL objects, made at its first mesh: its program, vertex array
+  // (buffers: positions, normals, materials, colours, UVs, indices), a texture per surface
+  // material with an image (0 for none) and a white one for the rest.
+  struct OwnLook {
+    GLuint program = 0, vao = 0, white = 0;
+    GLint uView = -1, uProjection = -1;
+    std::array<GLuint, 6> buffers{};
+    std::vector<GLuint> textures;
+    face::TriangleMesh key;  // the look drawn (sameLook), its normals dropped
+    OwnLookVertices vertices;
+    std::size_t uploaded = 0;  // GPU vertices in the position and normal buffers
+    std::vector<glm::vec3> positions, normals;  // gathered per frame
+  };
+
+  void buildOwnLook() {
+    own_ = std::make_unique<OwnLook>();
+    OwnLook& o = *own_;
+    o.program = link(vertexInputs() + kLighting + kOwnLookVertex, std::string("#version 330 core\n") + kLighting + kOwnLookFragment);
+    o.uView = gl_->GetUniformLocation(o.program, "uView");
+    o.uProjection = gl_->GetUniformLocation(o.program, "uProjection");
+    gl_->Uniform1i(gl_->GetUniformLocation(o.program, "uTexture"), 0);
+    gl_->GenVertexArrays(1, &o.vao);
+    gl_->BindVertexArray(o.vao);
+    gl_->GenBuffers(GLsizei(o.buffers.size()), o.buffers.data());
+    const GLint sizes[] = {3, 3, 1, 4, 2};
+    for (GLuint a = 0; a < 5; ++a) {
+      gl_->BindBuffer(GL_ARRAY_BUFFER, o.buffers[a]);
+      if (a == 2) gl_->VertexAttribIPointer(a, 1, GL_UNSIGNED_BYTE, 0, nullptr);
+      else gl_->VertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, 0, nullptr);
+      gl_->EnableVertexAttribArray(a);
+    }
+    gl_->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, o.buffers[5]);
+    gl_->BindVertexArray(0);
+    const std::uint8_t white[3] = {255, 255, 255};
+    o.white = texture(1, 1, white);
+  }
+
+  // An sRGB texture with mipmaps, filtered linearly (trilinear), repeating.
+  GLuint texture(int width, int height, const std::uint8_t* rgb) {
+    GLuint t = 0;
+    gl_->GenTextures(1, &t);
+    gl_->ActiveTexture(GL_TEXTURE0);
+    gl_->BindTexture(GL_TEXTURE_2D, t);
+    gl_->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    gl_->GenerateMipmap(GL_TEXTURE_2D);
+    gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    check("making a texture");
+    return t;
+  }
+
+  void deleteTextures() {
+    for (GLuint t : own_->textures)
+      if (t) gl_->DeleteTextures(1, &t);
+    own_->textures.clear();
+  }
+
+  // The surface materials' images decoded into textures (rows from the top: v down, as
+  // face/mesh.h's UVs are).
+  void buildTextures(const face::TriangleMesh& mesh) {
+    deleteTextures();
+    GLint largest = 0;
+    gl_->GetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
+    for (const face::SurfaceMaterial& s : mesh.surface_materials) {
+      if (s.image.empty()) {
+        own_->textures.push_back(0);
+        continue;
+      }
+      const Image image = image::decodeTextureFile(s.image, "the texture of surface material '" + s.name + "'");
+      if (image.width > largest || image.height > largest)
+        throw std::runtime_error("OpenGL: the texture of surface material '" + s.name + "' is larger than " +
+                                 std::to_string(largest) + " pixels a side");
+      own_->textures.push_back(texture(image.width, image.height, image.rgb.data()));
+    }
+  }
+
+  // The own-look buffers: rebuilt when the look changes, else only the gathered positions
+  // and normals. True when rebuilt.
+  bool uploadOwnLook(const face::TriangleMesh& mesh) {
+    const std::vector<glm::vec3>& normals = normalsFor(mesh);
+    if (!own_) buildOwnLook();
+    OwnLook& o = *own_;
+    const bool reshaped = !sameLook(o.key, mesh);
+    gl_->BindVertexArray(o.vao);
+    if (reshaped) {
+      o.key = mesh, o.key.normals.clear();
+      o.vertices = ownLookVertices(mesh, twoSided);
+      const OwnLookVertices& v = o.vertices;
+      const auto upload = [&](int k, std::size_t bytes, const void* data) {
+        gl_->BindBuffer(k == 5 ? GL_ELEMENT_ARRAY_BUFFER : GL_ARRAY_BUFFER, o.buffers[k]);
+        gl_->BufferData(k == 5 ? GL_ELEMENT_ARRAY_BUFFER : GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+      };
+      upload(2, v.materials.size(), v.materials.data());
+      upload(3, v.colours.size() * sizeof(glm::vec4), v.colours.data());
+      upload(4, v.uvs.size() * sizeof(glm::vec2), v.uvs.data());
+      upload(5, v.triangles.size() * sizeof(glm::uvec3), v.triangles.data());
+      buildTextures(mesh);
+    }
+    const std::vector<unsigned>& source = o.vertices.source;
+    o.positions.resize(source.size()), o.normals.resize(source.size());
+    for (std::size_t k = 0; k < source.size(); ++k) o.positions[k] = mesh.positions[source[k]], o.normals[k] = normals[source[k]];
+    const std::size_t bytes = source.size() * sizeof(glm::vec3), old = reshaped ? 0 : o.uploaded * sizeof(glm::vec3);
+    fill(GL_ARRAY_BUFFER, o.buffers[0], bytes, old, o.positions.data());
+    fill(GL_ARRAY_BUFFER, o.buffers[1], bytes, old, o.normals.data());
+    o.uploaded = source.size();
+    return reshaped;
+  }
+
+  // The own-look runs, each with its culling and texture.
+  void drawOwnLook() {
+    gl_->ActiveTexture(GL_TEXTURE0);
+    for (const LookRun& run : own_->vertices.runs) {
+      const GLuint t = run.surface >= 0 ? own_->textures[run.surface] : 0;
+      gl_->BindTexture(GL_TEXTURE_2D, t ? t : own_->white);
+      if (run.culled) gl_->Enable(GL_CULL_FACE);
+      else gl_->Disable(GL_CULL_FACE);
+      gl_->DrawElements(GL_TRIANGLES, GLsizei(run.count * 3), GL_UNSIGNED_INT,
+                        reinterpret_cast<const void*>(run.first * sizeof(glm::uvec3)));
+    }
   }
 
   RenderOptions options_;
@@ -474,6 +669,8 @@ class Canvas {
   std::vector<Material> materialData_;
   std::vector<glm::vec3> normalScratch_;
   std::vector<glm::vec3> lastPositions_, lastNormals_;  // of the last frame drawn
+  std::unique_ptr<OwnLook> own_;
+  bool drewOwnLook_ = false;  // the last frame drawn was drawn by the own-look path
   Image last_;
 };
 

@@ -63,6 +63,14 @@ namespace phonoscope::render::gl {
   X(UNIFORM4FV, Uniform4fv)                                                           \
   X(UNIFORM1FV, Uniform1fv)                                                           \
   X(UNIFORM3FV, Uniform3fv)                                                           \
+  X(UNIFORM1I, Uniform1i)                                                             \
+  X(GENTEXTURES, GenTextures)                                                         \
+  X(DELETETEXTURES, DeleteTextures)                                                   \
+  X(BINDTEXTURE, BindTexture)                                                         \
+  X(ACTIVETEXTURE, ActiveTexture)                                                     \
+  X(TEXIMAGE2D, TexImage2D)                                                           \
+  X(TEXPARAMETERI, TexParameteri)                                                     \
+  X(GENERATEMIPMAP, GenerateMipmap)                                                   \
   X(DRAWELEMENTS, DrawElements)
 
 struct Functions {
