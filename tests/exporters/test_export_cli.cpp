@@ -18,6 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -698,6 +699,73 @@ TEST_F(ExportCli, GltfOfATexturedCharacterKeepsItsUvsMaterialAndImage) {
   EXPECT_EQ(image.width, kChecker);
   EXPECT_EQ(image.height, kChecker);
   EXPECT_EQ(image.image, checkerPixels()) << "the same image";
+}
+
+// A head with vertex colours of its own (an OBJ's "v x y z r g b", red rising across the
+// face) rigged and exported: the export validates, each head vertex (matched by position)
+// carries its colour decoded to linear light as COLOR_0, over the white vertex_colours
+// material, and the added teeth and cavity are white (their materials' colours stand).
+TEST_F(ExportCli, GltfOfAVertexColouredCharacterWritesItsColoursAsColor0) {
+  std::string problem;
+  std::string validator = validatorDir(problem);
+  ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
+  face::HeadOptions options;
+  options.mouth_ring_samples = 6;
+  const test::TestHead head = test::headWithoutMouthInterior(options, 6);
+  std::ostringstream obj;
+  obj.precision(9);
+  std::vector<glm::vec3> srgb;
+  for (const glm::vec3& p : head.mesh.positions) {
+    srgb.emplace_back(std::clamp(0.5f + p.x / 200, 0.f, 1.f), 0.4f, 0.3f);
+    obj << "v " << p.x << ' ' << p.y << ' ' << p.z << ' ' << srgb.back().r << ' ' << srgb.back().g << ' ' << srgb.back().b << '\n';
+  }
+  for (const glm::uvec3& t : head.mesh.triangles) obj << "f " << t.x + 1 << ' ' << t.y + 1 << ' ' << t.z + 1 << '\n';
+  writeFile(path("coloured.obj"), obj.str());
+  json landmarks = json::object();
+  for (const auto& [name, p] : head.landmarks) landmarks["landmarks"][name] = {p.x(), p.y(), p.z()};
+  writeFile(path("landmarks.json"), landmarks.dump());
+  Result rigged = run(std::string(PHONOSCOPE_CLI) + " --quiet rig " + quote(path("coloured.obj")) + " --landmarks " +
+                      quote(path("landmarks.json")) + " -o " + quote(path("coloured.character.json")));
+  ASSERT_EQ(rigged.status, 0) << rigged.output;
+  speechmap::FrameTracks tracks{25, 2, "fitted", {}, {}, {}, {}};
+  tracks.tracks["jaw"] = {0.0, 1.0};
+  writeFile(path("tracks.json"), tracksText(tracks));
+  Result exported = exportTo(path("tracks.json"), "gltf", path("coloured.glb"), "--character " + quote(path("coloured.character.json")));
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  expectValid(path("coloured.glb"), validator);
+
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model out;
+  std::string error, warning;
+  ASSERT_TRUE(loader.LoadBinaryFromFile(&out, &error, &warning, path("coloured.glb").string())) << error;
+  const tinygltf::Primitive& first = out.meshes.at(0).primitives.at(0);
+  ASSERT_TRUE(first.attributes.count("COLOR_0"));
+  const auto positions = accessorData<glm::vec3>(out, first.attributes.at("POSITION"));
+  const auto colours = accessorData<glm::vec3>(out, first.attributes.at("COLOR_0"));
+  ASSERT_EQ(colours.size(), positions.size());
+  const json character = json::parse(readFile(path("coloured.character.json")));
+  const double scale = character["to_face"]["scale"].get<double>();
+  const face::Vec3 shift(character["to_face"]["shift"][0].get<double>(), character["to_face"]["shift"][1].get<double>(),
+                         character["to_face"]["shift"][2].get<double>());
+  // The head's own vertices come first, in its order (no UVs: none split), then the added parts'.
+  const size_t n = head.mesh.positions.size();
+  ASSERT_GT(positions.size(), n);
+  double worst = 0, worst_mm = 0;
+  for (size_t v = 0; v < n; ++v) {
+    const glm::vec3& p = head.mesh.positions[v];
+    const face::Vec3 q = (scale * face::Vec3(p.x, p.y, p.z) + shift) * 0.001;
+    worst_mm = std::max(worst_mm, (face::Vec3(positions[v].x, positions[v].y, positions[v].z) - q).norm() * 1000);
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(colours[v][c] - face::srgbToLinear(srgb[v][c])));
+  }
+  EXPECT_LT(worst_mm, 0.01) << "the head's vertices, in order";
+  EXPECT_LT(worst, 1e-5) << "each head vertex keeps its colour, in linear light";
+  const size_t added = positions.size() - n;
+  for (size_t j = n; j < positions.size(); ++j) EXPECT_EQ(colours[j], glm::vec3(1.f)) << "added vertex " << j;
+  EXPECT_GT(added, 0u) << "the teeth and cavity are added";
+  bool white = false;
+  for (const tinygltf::Material& m : out.materials)
+    white = white || (m.name == "vertex_colours" && m.pbrMetallicRoughness.baseColorFactor == std::vector<double>{1, 1, 1, 1});
+  EXPECT_TRUE(white) << "the coloured head's triangles take a white material";
 }
 
 TEST_F(ExportCli, BadInputGetsAOneLineErrorAndWritesNothing) {
