@@ -3,7 +3,8 @@
 // and without posing the face each frame, without one of the mouth's parts (its cost), and
 // the wall time of a 10 s clip at 25 fps encoded with its sound; the same talking face of
 // another identity with a variation (the whole head moving), the variation's CPU work per
-// frame and an identity's face built.
+// frame and an identity's face built; the talking face drawn with a look of its own (vertex
+// colours: the own-look path).
 #include "face/face_model.h"
 #include "face/identity.h"
 #include "render/render.h"
@@ -101,6 +102,24 @@ BENCHMARK(BM_RenderFront640x480)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
+
+// The same talking face with a look of its own (render/detail/own_look.h): vertex colours,
+// each vertex its material's colour, so the own-look program and its split vertex buffers
+// draw it. Against BM_RenderFront640x480/samples:4/held:0, that path's per-frame cost.
+void BM_RenderOwnLookFront640x480Msaa4(benchmark::State& state) {
+  static const std::vector<face::TriangleMesh> meshes = [] {
+    std::vector<face::TriangleMesh> m = talkingMeshes();
+    for (face::TriangleMesh& mesh : m)
+      for (face::Material material : mesh.materials) {
+        const glm::dvec3 c = face::linearRgb(material);
+        mesh.vertex_colours.emplace_back(c.r, c.g, c.b, 1.0);
+      }
+    return m;
+  }();
+  render::Renderer renderer(benchOptions());
+  drawFrames(state, renderer, meshes);
+}
+BENCHMARK(BM_RenderOwnLookFront640x480Msaa4)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // The talking face of another identity with a variation (render/variation.h): its camera,
 // lights and palette, and every frame's mesh moved by the head motion, so the renderer
