@@ -157,10 +157,10 @@ TriangleMesh readObjMesh(const std::string& path) {
   FolderMaterials reader(folder);
   const bool read = tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &in, &reader, true, false);
   if (!reader.failure().empty()) throw std::runtime_error(reader.failure());
-  if (!read || !error.empty()) throw std::runtime_error(path + ": not a readable OBJ mesh (" + firstLine(error) + ")");
+  if (!read || !error.empty()) throw std::runtime_error(path + ": not a readable OBJ/PLY mesh (" + firstLine(error) + ")");
   TriangleMesh mesh;
   addVertices(attrib, path, mesh);
-  if (mesh.positions.empty()) throw std::runtime_error(path + ": not a readable OBJ mesh (no vertices)");
+  if (mesh.positions.empty()) throw std::runtime_error(path + ": not a readable OBJ/PLY mesh (no vertices)");
   // Our own files' materials are labelled per vertex; their MTL is for other programs.
   const bool ours = attrib.colors.size() == attrib.vertices.size() && mesh.vertex_colours.empty();
   addTriangles(attrib, shapes, ours ? 0 : materials.size(), path, mesh);
