@@ -18,8 +18,8 @@ namespace phonoscope::face {
 // One material per vertex: the renderer shades lips, skin, teeth, eyes and the mouth
 // cavity differently from one vertex buffer. A triangle's colour blends its vertices'
 // materials, so a row of LipLine vertices draws the dark line where the lips meet.
-enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow, LipLine, Tongue, Hair };
-constexpr int kMaterialCount = 11;
+enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow, LipLine, Tongue, Hair, Gum };
+constexpr int kMaterialCount = 12;
 
 // The materials of the face's outer surface (skin, lips, hair) that facial expressions move.
 bool isFaceSurface(Material m);
@@ -30,7 +30,8 @@ struct MaterialLook {
   float specular;       // Blinn-Phong highlight strength (renderer)
   float shininess;      // Blinn-Phong exponent (renderer)
   float roughness;      // PBR roughness (glTF)
-  bool two_sided;       // seen from within or from both sides (cavity, teeth): no culling
+  bool two_sided;       // seen from within or from both sides (cavity, gum): no culling; the
+                        // closed parts (teeth, tongue) are seen from outside only
   bool in_mouth;        // inside the mouth: the renderer shades it darker the deeper it lies
   std::array<std::uint8_t, 3> ply_colour;  // the vertex colour standing for it in PLY files
 };

@@ -39,11 +39,21 @@ struct Arch {
   }
 };
 
+// How finely a crown is tessellated: around its axis and in rings from edge to root. The
+// incisors and canines show between the lips; the premolars and molars lie deep in the
+// mouth's shade, seen only with the jaw wide open, and take a coarser mesh.
+struct ToothMesh {
+  int around, rings;
+};
+constexpr ToothMesh kFrontTooth{8, 5}, kBackTooth{6, 3};
+constexpr int kFrontTeeth = 3;  // per side: central and lateral incisors, canine
+constexpr int kGumTeeth = 4;    // the gum runs over these per side (to the first premolar)
+
 // A rounded block (superellipsoid, exponent 0.35) about `centre` in the frame (along,
 // up, out); `upper` teeth grow up from their edge, lower teeth down. Incisal edges thinner.
-void addTooth(const glm::dvec3& centre, const glm::dvec3& along, const glm::dvec3& out,
-              const ToothSize& size, double half_width, bool upper, TriangleMesh& mesh) {
-  const int around = 8, rings = 5;
+void addTooth(const glm::dvec3& centre, const glm::dvec3& along, const glm::dvec3& out, const ToothSize& size,
+              double half_width, bool upper, const ToothMesh& tessellation, TriangleMesh& mesh) {
+  const int around = tessellation.around, rings = tessellation.rings;
   const glm::dvec3 up(0, 1, 0);
   auto shape = [](double c) { return std::copysign(std::pow(std::abs(c), 0.35), c); };
   const unsigned base = static_cast<unsigned>(mesh.positions.size());
@@ -80,26 +90,82 @@ void addTooth(const glm::dvec3& centre, const glm::dvec3& along, const glm::dvec
   mesh.triangles.insert(mesh.triangles.end(), tris.begin(), tris.end());
 }
 
+// The gum along the arch: a closed tube over the front crowns' roots (where it can show),
+// its section running from the labial margin (scalloped: highest over a crown's middle, the
+// papilla reaching toward the edge between crowns) over the crest to the lingual margin and
+// back through the roots; capped at both ends.
+struct GumSample {
+  glm::dvec3 labial, out;  // the arch's front point at the edge, outward along the ground
+  double height, depth;    // the crown's
+  bool middle;             // over a crown's middle (else between two crowns)
+};
+
+void addGum(const std::vector<GumSample>& samples, bool upper, TriangleMesh& mesh) {
+  const glm::dvec3 up(0, upper ? 1 : -1, 0);
+  const unsigned base = static_cast<unsigned>(mesh.positions.size());
+  for (const GumSample& s : samples) {
+    const double margin = s.height * (s.middle ? 0.62 : 0.48);
+    const glm::dvec3 section[] = {s.labial + s.out * 0.15 + up * margin, s.labial + s.out * 0.1 + up * (0.85 * s.height),
+                                  s.labial - s.out * (0.5 * s.depth) + up * (0.95 * s.height),
+                                  s.labial - s.out * (s.depth - 0.5) + up * (0.6 * s.height)};
+    for (const glm::dvec3& p : section) {
+      mesh.positions.emplace_back(p);
+      mesh.materials.push_back(Material::Gum);
+    }
+  }
+  auto at = [&](size_t k, unsigned j) { return base + unsigned(4 * k) + j % 4; };
+  for (size_t k = 0; k + 1 < samples.size(); ++k)
+    for (unsigned j = 0; j < 4; ++j) {
+      mesh.triangles.emplace_back(at(k, j), at(k + 1, j), at(k + 1, j + 1));
+      mesh.triangles.emplace_back(at(k, j), at(k + 1, j + 1), at(k, j + 1));
+    }
+  const size_t last = samples.size() - 1;
+  mesh.triangles.emplace_back(at(0, 0), at(0, 1), at(0, 2)), mesh.triangles.emplace_back(at(0, 0), at(0, 2), at(0, 3));
+  mesh.triangles.emplace_back(at(last, 0), at(last, 3), at(last, 2));
+  mesh.triangles.emplace_back(at(last, 0), at(last, 2), at(last, 1));
+}
+
+// The arch's front point at arc length s, its direction along the arch and outward (level).
+struct ArchFrame {
+  glm::dvec3 point, along, out;
+};
+ArchFrame frameAt(const Arch& a, double s) {
+  const double t = a.atLength(s);
+  glm::dvec3 along = a.at(t + 0.01) - a.at(t - 0.01);
+  along.y = 0;
+  along = glm::normalize(along);
+  return {a.at(t), along, glm::normalize(glm::cross(along, glm::dvec3(0, 1, 0))) * a.side};
+}
+
+// Each side's crowns along the arch from the midline, and the gum over their roots.
 TriangleMesh arch(const Arch& shape, const ToothSize (&sizes)[7], bool upper) {
   TriangleMesh mesh;
   const double gap = 0.35;
+  std::vector<GumSample> gum;  // from the right side's back to the left side's
   for (double side : {-1.0, 1.0}) {
     Arch a = shape;
     a.side = side;
+    std::vector<GumSample> half;
     double s = 0;
-    for (const ToothSize& size : sizes) {
-      double w = size.width * shape.scale;
-      double t = a.atLength(s + w / 2);
-      glm::dvec3 p = a.at(t), along = glm::normalize(a.at(t + 0.01) - a.at(t - 0.01));
-      along.y = 0;
-      along = glm::normalize(along);
-      glm::dvec3 out = glm::normalize(glm::cross(along, glm::dvec3(0, 1, 0))) * side;
-      glm::dvec3 centre = p - out * (size.depth / 2) +
-                          glm::dvec3(0, upper ? size.height / 2 : -size.height / 2, 0);
-      addTooth(centre, along, out, size, w / 2 - gap / 2, upper, mesh);
+    for (int k = 0; k < 7; ++k) {
+      const ToothSize& size = sizes[k];
+      const double w = size.width * shape.scale;
+      const ArchFrame f = frameAt(a, s + w / 2);
+      const glm::dvec3 centre = f.point - f.out * (size.depth / 2) +
+                                glm::dvec3(0, upper ? size.height / 2 : -size.height / 2, 0);
+      addTooth(centre, f.along, f.out, size, w / 2 - gap / 2, upper, k < kFrontTeeth ? kFrontTooth : kBackTooth, mesh);
+      if (k < kGumTeeth) {
+        const ArchFrame start = frameAt(a, s), end = frameAt(a, s + w);
+        if (k > 0 || side < 0) half.push_back({start.point, start.out, size.height, size.depth, false});
+        half.push_back({f.point, f.out, size.height, size.depth, true});
+        if (k + 1 == kGumTeeth) half.push_back({end.point, end.out, size.height, size.depth, false});
+      }
       s += w;
     }
+    if (side < 0) std::reverse(half.begin(), half.end());
+    gum.insert(gum.end(), half.begin(), half.end());
   }
+  addGum(gum, upper, mesh);
   computeNormals(mesh);
   return mesh;
 }
@@ -113,8 +179,8 @@ Teeth buildTeeth(const Rig& rig) {
   const double scale = mouthWidth(rig, lips.control.data()) / 50;
   const double midX = 0.5 * (l.x() + r.x());
   Teeth teeth;
-  teeth.upper = arch({26, 30, line.z() - 5.5, line.y() - 2.5, midX, scale, 1}, kUpper, true);
-  teeth.lower = arch({24, 29, line.z() - 6.8, line.y() - 2.7, midX, scale, 1}, kLower, false);
+  teeth.upper = arch({26, 30, line.z() - 5.5, line.y() - 3.0, midX, scale, 1}, kUpper, true);
+  teeth.lower = arch({24, 29, line.z() - 6.8, line.y() - 3.2, midX, scale, 1}, kLower, false);
   return teeth;
 }
 

@@ -1,8 +1,11 @@
 // Internal to the face library (face/detail/). The teeth (SPEC 2.5, 2.6): an upper and a
 // lower dental arch behind the lips, each tooth a small rounded block on a horseshoe curve
-// (incisors, canine, premolars, molars). The upper incisors' edges sit 2.5 mm below the lip
-// line behind the upper lip (the 2-3 mm an adult's show with the lips apart), the lower
-// incisors' just below those and behind them, so both show as the jaw opens; the upper arch is fixed to the skull, the lower turns with the jaw.
+// (incisors, canine, premolars, molars), held by a gum (gingiva) arch over their roots: a
+// strip from the labial margin, scalloped (highest over a crown's middle, its papillae
+// reaching down between crowns), over the crest to the lingual margin. The upper incisors'
+// edges sit 3 mm below the lip line behind the upper lip (the 2-3 mm an adult's show with
+// the lips apart), the lower incisors' just below those and behind them, so both show as the
+// jaw opens; the upper arch and its gum are fixed to the skull, the lower turn with the jaw.
 #pragma once
 
 #include "face/mesh.h"
@@ -11,7 +14,7 @@
 namespace phonoscope::face {
 
 struct Teeth {
-  TriangleMesh upper, lower;  // material Teeth; each tooth a closed surface
+  TriangleMesh upper, lower;  // material Teeth, each tooth a closed surface; the gum's strip Gum
 };
 
 // Arches placed from the rig's rest lips: the inner lip line's centre and the corners
