@@ -84,15 +84,20 @@ void boundaryLoops(const Grid& grid, int n, LipSurface& surface) {
 }
 
 // The vermilion's colour by row: the outer boundary (v = 0) is the skin's, so the
-// vermilion border is a line, not a halo; the inner lip line (v = 1, the corners included)
-// is the dark line where the lips meet.
+// vermilion border is a line, not a halo; the wet inner lip, the rows from v = kWetLine to
+// the inner lip line (v = 1, the corners included), is the dark red where the lips meet and
+// roll in toward the mouth (the mucosa past the wet-dry line). Seen front-on it is the band
+// that rims the opening, so the opening reads the same whether teeth, tongue or the dark
+// cavity lie behind it, and a closed mouth reads as one dark line.
+constexpr double kWetLine = 0.7;
 std::vector<Material> rowMaterials(const Grid& grid, int n, size_t vertices) {
   std::vector<Material> materials(vertices, Material::Lip);
   for (const auto& patch : grid)
     for (int a = 0; a < n; ++a) materials[patch[a]] = Material::Skin;
   for (const auto& patch : grid)
-    for (int b = std::max(1, n - 2); b < n; ++b)
-      for (int a = 0; a < n; ++a) materials[patch[b * n + a]] = Material::LipLine;
+    for (int b = 1; b < n; ++b)
+      if (double(b) / (n - 1) >= kWetLine)
+        for (int a = 0; a < n; ++a) materials[patch[b * n + a]] = Material::LipLine;
   return materials;
 }
 

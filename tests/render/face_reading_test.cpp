@@ -5,10 +5,11 @@
 // traced inner opening (trace::innerOpenings) correlates with the model's own inner
 // opening height (face::measureMouth) and the traced corner-to-corner width (dlib points
 // 48, 54) with the model's width, on two identities drawn from seeds (face/identity.h),
-// each rendered with its own palette as the render stage does (pipeline/render.cpp). Issue 14 asks r >= 0.9 (opening) and
-// r >= 0.95 (width); identities 0 and 11 reach 0.87 and 0.96 (opening), 0.99 and 0.98
-// (width), so the test holds the width to the issue's target and the opening to the floor
-// below, well above the face before (opening r -0.23 and 0.19).
+// each rendered with its own palette as the render stage does (pipeline/render.cpp), and on
+// a third drawn for neither. Issue 14 asks r >= 0.9 (opening) and r >= 0.95 (width), the
+// floors held here (the face before the issue read at opening r -0.23 and 0.19).
+// PHONOSCOPE_READING_DUMP=1 prints, per frame, both measures and the traced lip points
+// (dlib 48..67) and keeps the clip in the test's temporary folder, to look at the frames.
 #include "common/statistics.h"
 #include "face/face_model.h"
 #include "face/identity.h"
@@ -65,12 +66,12 @@ const sm::FrameTracks& sync() {
   return tracks;
 }
 
-// The correlations the face must keep (see the top: the issue's targets are 0.9 and 0.95;
-// the default face's opening, 0.87, is below its target).
-constexpr double kOpeningFloor = 0.85, kWidthFloor = 0.95;
+// The correlations the face must keep: the issue's targets.
+constexpr double kOpeningFloor = 0.9, kWidthFloor = 0.95;
 
 struct Readings {
   std::vector<double> model_opening, model_width, traced_opening, traced_width;
+  std::vector<std::vector<Eigen::Vector2d>> traced_lips;  // dlib points 48..67, for the dump
   int found = 0;
 };
 
@@ -85,7 +86,7 @@ Readings readFace(const face::Identity& identity, const trace::LandmarkModel& la
   options.render.palette = face::identityPalette(identity);
   render::writeClip([&](int i) { return face::poseMesh(face, sm::snapshot(sync(), i)); }, options, clip.string());
   const trace::Trace traced = trace::traceVideo(clip.string(), landmarks);
-  fs::remove(clip);
+  if (!std::getenv("PHONOSCOPE_READING_DUMP")) fs::remove(clip);  // kept to look at the frames
   const std::vector<double> openings = trace::innerOpenings(traced);
   const face::MouthModel mouth(face.rig);
   Readings r;
@@ -98,6 +99,7 @@ Readings readFace(const face::Identity& identity, const trace::LandmarkModel& la
     r.model_width.push_back(m.width_mm);
     r.traced_opening.push_back(openings[i]);
     r.traced_width.push_back((f.points[54] - f.points[48]).norm());
+    r.traced_lips.emplace_back(f.points.begin() + 48, f.points.begin() + 68);
   }
   return r;
 }
@@ -108,7 +110,11 @@ void expectReads(std::uint64_t seed, const std::string& name) {
   const Readings r = readFace(face::identityFromSeed(seed), landmarks, name);
   if (std::getenv("PHONOSCOPE_READING_DUMP"))
     for (size_t i = 0; i < r.model_opening.size(); ++i)
-      std::printf("%zu %.2f %.2f %.2f %.2f\n", i, r.model_opening[i], r.traced_opening[i], r.model_width[i], r.traced_width[i]);
+    {
+      std::printf("%zu %.2f %.2f %.2f %.2f", i, r.model_opening[i], r.traced_opening[i], r.model_width[i], r.traced_width[i]);
+      for (const Eigen::Vector2d& p : r.traced_lips[i]) std::printf(" %.1f %.1f", p.x(), p.y());
+      std::printf("\n");
+    }
   const double opening_r = common::pearson(r.model_opening, r.traced_opening);
   const double width_r = common::pearson(r.model_width, r.traced_width);
   std::printf("%s: face found on %d of %d frames; opening r = %.3f, width r = %.3f\n", name.c_str(), r.found,
@@ -143,5 +149,9 @@ TEST(FaceReading, TheLandmarkModelReadsTheDefaultFace) { expectReads(0, "identit
 // the lightest tone (0.06): it moves the mouth's place and size in the frame and the lips'
 // contrast with the skin, what the landmark model reads.
 TEST(FaceReading, TheLandmarkModelReadsANarrowLongFace) { expectReads(11, "identity_11"); }
+
+// Identity 5, the one the render bench draws (bench/render): a face chosen for neither the
+// sync nor the look of the mouth, to check that what reads on the two above is no tuning.
+TEST(FaceReading, TheLandmarkModelReadsAThirdFace) { expectReads(5, "identity_5"); }
 
 }  // namespace
