@@ -89,12 +89,15 @@ TEST(FaceRender, PosedMouthChangesTheImageOnlyAroundTheMouth) {
 TEST(FaceRender, OpeningTheJawShowsMoreOfTheDarkCavity) {
   RenderOptions o = frontOptions();
   Renderer renderer(o);
-  Rect mouth = projectBox(viewCameras(o)[0], kMouthLo, kMouthHi);
+  const ViewCamera camera = viewCameras(o)[0];
+  Rect mouth = projectBox(camera, kMouthLo, kMouthHi);
+  // Closed, the lips meet in a dark line: at most a pixel thick across the mouth's width.
+  const float line = projectToImage(camera, {25, 0, 0}).x - projectToImage(camera, {-25, 0, 0}).x;
   int previous = -1;
   for (double jaw : {0.0, 0.25, 0.5, 0.75, 1.0}) {
     int dark = cavityPixels(renderer.render(face::poseMesh(model(), {{"jaw", jaw}})), mouth);
     if (jaw == 0.0) {
-      EXPECT_LT(dark, 30) << "closed at rest";
+      EXPECT_LT(dark, line) << "closed at rest";
     }
     EXPECT_GT(dark, previous) << "jaw " << jaw;
     previous = dark;
