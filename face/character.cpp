@@ -1,6 +1,7 @@
 #include "face/character.h"
 
 #include "face/detail/character_rigging.h"
+#include "face/detail/mouth_cut.h"
 
 #include <glm/geometric.hpp>
 
@@ -150,6 +151,18 @@ void requireMouthOpening(const TriangleMesh& head, const std::map<std::string, V
                              " mm over it from the upper lip to the lower); they must be parted by a slit");
 }
 
+// The line the lips part along: the open slit's vertices; or, when the lips touch, their
+// contact line (face/detail/mouth_cut.h), a fold cut open into a slit first.
+std::vector<unsigned> openMouth(Character& c, const std::map<std::string, Vec3>& landmarks) {
+  if (std::vector<unsigned> slit = slitVertices(c.head, landmarks); !slit.empty()) return slit;
+  const ContactLine line = findContactLine(c.head, c.rig);
+  if (line.cut.empty()) return line.vertices;
+  c.mouth_cut = line.cut;
+  cutMouth(c.head, c.mouth_cut);
+  computeNormals(c.head);
+  return slitVertices(c.head, landmarks);
+}
+
 // Whether a ray from `origin` along `dir` meets a triangle within `reach` (Moller-Trumbore).
 bool rayHits(const TriangleMesh& mesh, const Vec3& origin, const Vec3& dir, double reach) {
   for (const auto& t : mesh.triangles) {
@@ -187,12 +200,20 @@ void summariseLips(Character& c) {
   if (fit.lip_vertices) fit.lip_rms_mm = std::sqrt(fit.lip_rms_mm / fit.lip_vertices);
 }
 
-// Vertices on the lips take the lip material when the mesh brings no materials of its own.
-void markLips(Character& c) {
+// When the mesh brings no materials of its own: vertices on the lips take the lip
+// material, and behind touching lips (no slit) the mouth's inside takes the cavity's on the
+// head's skin and the teeth's on its small parts (teeth, tongue).
+void markMouth(Character& c) {
   for (Material m : c.head.materials)
     if (m != Material::Skin) return;
   for (const BoundVertex& b : c.lips)
     if (b.offset.norm() < 1.0) c.head.materials[b.vertex] = Material::Lip;
+  const std::vector<unsigned> inside = mouthInterior(c.head, c.rig, findContactLine(c.head, c.rig));
+  if (inside.empty()) return;
+  std::vector<bool> skin(c.head.positions.size(), false);
+  const auto parts = connectedParts(c.head);
+  for (unsigned v : parts.front()) skin[v] = true;
+  for (unsigned v : inside) c.head.materials[v] = skin[v] ? Material::Cavity : Material::Teeth;
 }
 
 }  // namespace
@@ -213,7 +234,7 @@ Character rigCharacter(const TriangleMesh& head, const std::map<std::string, Vec
   c.head = head;
   for (auto& p : c.head.positions) p = toGlm(c.to_face(toVec(p)));
   computeNormals(c.head);
-  c.lips = bindLips(c.rig.lips, c.head, lipSides(c.head, slitVertices(c.head, placed)));
+  c.lips = bindLips(c.rig.lips, c.head, lipSides(c.head, openMouth(c, placed)));
   requireMouthOpening(c.head, placed, source);
   c.added_teeth = c.added_cavity = !hasMouthInterior(c.head, c.rig);
   summariseLips(c);
@@ -222,7 +243,7 @@ Character rigCharacter(const TriangleMesh& head, const std::map<std::string, Vec
 }
 
 void bindCharacter(Character& c) {
-  markLips(c);
+  markMouth(c);
   c.rigging = std::make_shared<const CharacterRigging>(c);
 }
 

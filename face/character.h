@@ -15,6 +15,7 @@
 #pragma once
 
 #include "face/detail/lip_binding.h"
+#include "face/detail/mouth_cut.h"
 #include "face/face_model.h"
 #include "face/mesh.h"
 #include "face/pose.h"
@@ -68,7 +69,8 @@ struct Character {
   std::string mesh_digest;           // of the mesh as read, to refuse one changed since rigging
   Similarity to_face;
   Rig rig;
-  std::vector<BoundVertex> lips;     // the head's lip vertices and their patch coordinates
+  MouthCut mouth_cut;                // opened the head's touching lips (its vertices and triangles as read)
+  std::vector<BoundVertex> lips;     // the head's lip vertices and their patch coordinates (of the cut mesh)
   bool added_teeth = false, added_cavity = false;
   CharacterFit fit;
   std::shared_ptr<const CharacterRigging> rigging;
@@ -81,8 +83,11 @@ struct Character {
 // teeth, are kept and move rigidly with the skull or the jaw).
 TriangleMesh readHeadMesh(const std::string& path);
 
-// Rigs `head` (its own frame) from its landmarks there. Throws "source: problem" when
-// required landmarks are missing, the head has no mouth opening (its lips are one surface
+// Rigs `head` (its own frame) from its landmarks there. A head whose lips touch, with no
+// slit between them, is opened along their contact line (face/detail/mouth_cut.h: lips
+// lying on each other in two rows, or one surface folding from the upper lip into the
+// lower, which is cut open). Throws "source: problem" when required landmarks are missing,
+// the head has no mouth opening (no slit, contact line or mouth bag: one smooth surface
 // across the mouth), or the landmarks are degenerate.
 Character rigCharacter(const TriangleMesh& head, const std::map<std::string, Vec3>& landmarks,
                        const std::string& source, const std::string& landmarks_from);
@@ -105,8 +110,9 @@ Character defaultCharacter();
 
 // The character file: {"format":"phonoscope-character","version":1,"mesh":FILE|null,
 // "mesh_digest","to_face":{"scale","shift"},"rig":{...},"lip_binding":[[vertex,patch,u,v,
-// ox,oy,oz,share]...],"added":{"teeth","cavity"},"fit":{...}}. `mesh_file` is written as
-// given (relative to the character file's folder).
+// ox,oy,oz,share]...],"added":{"teeth","cavity"},"fit":{...}}, and when rigging cut the lips
+// open, "mouth_cut":{"vertices","triangles"} (MouthCut). `mesh_file` is written as given
+// (relative to the character file's folder).
 std::string characterToJson(const Character& character, const std::string& mesh_file);
 // Reads a character file and its mesh (resolved against the file's folder); throws
 // "path: problem".

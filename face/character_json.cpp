@@ -3,6 +3,7 @@
 #include "face/character.h"
 
 #include "common/text.h"
+#include "face/detail/mouth_cut.h"
 
 #include <nlohmann/json.hpp>
 
@@ -94,6 +95,19 @@ Vec3 vecOf(const json& j, const std::string& where) {
   return p;
 }
 
+// The cut that opened the head's touching lips, when rigging made one, applied to its mesh.
+void readMouthCut(const json& j, const std::string& path, Character& c) {
+  if (!j.contains("mouth_cut")) return;
+  const json& cut = j["mouth_cut"];
+  c.mouth_cut.vertices = cut.at("vertices").get<std::vector<unsigned>>();
+  c.mouth_cut.triangles = cut.at("triangles").get<std::vector<unsigned>>();
+  try {
+    cutMouth(c.head, c.mouth_cut);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": mouth_cut: " + e.what());
+  }
+}
+
 // The head's mesh named by the file, in the face frame, checked against its digest.
 void readHead(const json& j, const std::string& path, Character& c) {
   if (!j.value("mesh", json()).is_string()) throw std::runtime_error(path + ": \"mesh\" must be a file name or null");
@@ -111,6 +125,7 @@ void readHead(const json& j, const std::string& path, Character& c) {
     const Vec3 q = c.to_face(Vec3(p.x, p.y, p.z));
     p = glm::vec3(q.x(), q.y(), q.z());
   }
+  readMouthCut(j, path, c);
   computeNormals(c.head);
   const json& rows = j.at("lip_binding");
   if (!rows.is_array()) throw std::runtime_error(path + ": \"lip_binding\" must be an array");
@@ -139,6 +154,7 @@ std::string characterToJson(const Character& c, const std::string& mesh_file) {
   for (const BoundVertex& b : c.lips)
     rows.push_back({b.vertex, b.patch, b.u, b.v, b.offset.x(), b.offset.y(), b.offset.z(), b.share});
   j["lip_binding"] = rows;
+  if (!c.mouth_cut.empty()) j["mouth_cut"] = {{"vertices", c.mouth_cut.vertices}, {"triangles", c.mouth_cut.triangles}};
   return j.dump(1) + "\n";
 }
 

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <map>
 #include <set>
+#include <tuple>
 #include <stdexcept>
 
 namespace phonoscope::pipeline {
@@ -102,9 +104,42 @@ glm::vec3 pointAtDepth(const render::ViewCamera& camera, const Eigen::Vector2d& 
   return near + (far - near) * ((depth - near.z) / (far.z - near.z));
 }
 
+// Lips that touch (face/detail/mouth_cut.h): in two rows of vertices lying on each other, the
+// vertices at one position facing apart and those joined by an edge to both of such a pair
+// (the corners, where the rows meet); else, sharing the line's vertices, those of its fold.
+template <class InBox>
+std::vector<glm::vec3> touchingLips(const face::TriangleMesh& mesh, const std::set<std::pair<unsigned, unsigned>>& edges,
+                                    InBox inBox) {
+  std::map<std::tuple<float, float, float>, std::vector<unsigned>> at;
+  for (unsigned v = 0; v < mesh.positions.size(); ++v)
+    if (inBox(v)) at[{mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z}].push_back(v);
+  std::map<unsigned, unsigned> twin;
+  for (const auto& [p, group] : at)
+    if (group.size() == 2 && glm::dot(mesh.normals[group[0]], mesh.normals[group[1]]) < 0)
+      twin[group[0]] = group[1], twin[group[1]] = group[0];
+  std::set<unsigned> out;
+  for (const auto& [a, b] : edges)
+    if (auto it = twin.find(b); it != twin.end() && edges.count({a, it->second}) && !twin.count(a)) out.insert(a);
+  for (const auto& [a, b] : twin) out.insert(a);
+  if (out.empty()) {  // or lips sharing the line's vertices: its fold edges (face::ContactLineOptions::fold_cosine)
+    std::map<std::pair<unsigned, unsigned>, glm::vec3> normal;  // of the triangle winding each edge
+    for (const auto& t : mesh.triangles)
+      for (int e = 0; e < 3; ++e)
+        normal[{t[e], t[(e + 1) % 3]}] = glm::normalize(glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
+                                                                   mesh.positions[t.z] - mesh.positions[t.x]));
+    for (const auto& [e, n] : normal)
+      if (auto it = normal.find({e.second, e.first}); it != normal.end() && inBox(e.first) && inBox(e.second) &&
+                                                      glm::dot(n, it->second) < face::ContactLineOptions{}.fold_cosine)
+        out.insert(e.first);
+  }
+  std::vector<glm::vec3> points;
+  for (unsigned v : out) points.push_back(mesh.positions[v]);
+  return points;
+}
+
 // The mouth slit's edges (edges of one triangle) seen inside the box of the detected outer
-// lip (dlib 48-59) widened by half: their vertices, or none for a head whose slit leads into
-// a mouth bag.
+// lip (dlib 48-59) widened by half: their vertices; else the vertices of lips touching in two
+// rows (touchingLips); or none.
 std::vector<glm::vec3> slitVertices(const face::TriangleMesh& mesh, const std::vector<glm::vec2>& pixels,
                                     const trace::TracedFrame& face) {
   Eigen::Vector2d lo = face.points[48], hi = lo;
@@ -114,13 +149,14 @@ std::vector<glm::vec3> slitVertices(const face::TriangleMesh& mesh, const std::v
   std::set<std::pair<unsigned, unsigned>> edges;
   for (const auto& t : mesh.triangles)
     for (int e = 0; e < 3; ++e) edges.insert({t[e], t[(e + 1) % 3]});
+  auto inBox = [&](unsigned v) {
+    const glm::vec2 p = pixels[v];
+    return p.x > lo.x() && p.x < hi.x() && p.y > lo.y() && p.y < hi.y();
+  };
   std::vector<glm::vec3> out;
-  for (const auto& [a, b] : edges) {
-    const glm::vec2 p = pixels[a];
-    if (!edges.count({b, a}) && p.x > lo.x() && p.x < hi.x() && p.y > lo.y() && p.y < hi.y())
-      out.push_back(mesh.positions[a]);
-  }
-  return out;
+  for (const auto& [a, b] : edges)
+    if (!edges.count({b, a}) && inBox(a)) out.push_back(mesh.positions[a]);
+  return out.empty() ? touchingLips(mesh, edges, inBox) : out;
 }
 
 // The landmark model's mouth on an untextured head sits a few millimetres off the lips;

@@ -4,6 +4,7 @@
 
 #include <tiny_gltf.h>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -61,8 +62,8 @@ unsigned indexAt(const tinygltf::Model& model, const tinygltf::Accessor& a, size
   }
 }
 
-// A vertex's identity: its position, and unless welding, its accessor and index in it.
-using VertexKey = std::tuple<float, float, float, int, size_t>;
+// A vertex's identity as stored: its accessor and its index in it.
+using VertexKey = std::pair<int, size_t>;
 
 // Keeps an image's file as it is (PNG or JPEG), undecoded, in Image::image.
 bool keepImageFile(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
@@ -129,7 +130,7 @@ const tinygltf::Accessor* texcoords(const tinygltf::Model& model, const tinygltf
 
 // Appends a primitive's triangles; vertices of the same key are one (`seen`).
 void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive, const glm::dmat4& world,
-                  bool weld, std::map<VertexKey, unsigned>& seen, TriangleMesh& mesh) {
+                  std::map<VertexKey, unsigned>& seen, TriangleMesh& mesh) {
   if (primitive.mode != kTriangles) throw std::runtime_error("a primitive is not triangles");
   auto position = primitive.attributes.find("POSITION");
   if (position == primitive.attributes.end()) throw std::runtime_error("a primitive has no positions");
@@ -143,8 +144,7 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
     const glm::dvec4 p = world * glm::dvec4(f[0], f[1], f[2], 1.0);
     const glm::vec3 q(p.x, p.y, p.z);
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) throw std::runtime_error("a position is not finite");
-    const VertexKey key = weld ? VertexKey(q.x, q.y, q.z, -1, 0) : VertexKey(0, 0, 0, position->second, i);
-    auto [it, fresh] = seen.emplace(key, unsigned(mesh.positions.size()));
+    auto [it, fresh] = seen.emplace(VertexKey(position->second, i), unsigned(mesh.positions.size()));
     if (fresh) mesh.positions.push_back(q), mesh.materials.push_back(Material::Skin);
     vertex[i] = it->second;
   }
@@ -162,6 +162,39 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
     mesh.triangles.push_back(t), mesh.triangle_surfaces.push_back(primitive.material);
     mesh.corner_uvs.insert(mesh.corner_uvs.end(), corner, corner + 3);
   }
+}
+
+// Welds the vertices that share a position and face the same way (n_a . n_b > 0, normals
+// from each one's own triangles): the two sides of a UV or normal seam of one surface. The
+// vertices of a position that face apart, lips lying on each other, stay apart.
+TriangleMesh weldSeams(const TriangleMesh& mesh) {
+  std::map<std::tuple<float, float, float>, std::vector<unsigned>> at;
+  for (unsigned v = 0; v < mesh.positions.size(); ++v)
+    at[{mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z}].push_back(v);
+  std::vector<unsigned> target(mesh.positions.size());
+  for (unsigned v = 0; v < target.size(); ++v) target[v] = v;
+  for (const auto& [p, group] : at)
+    for (size_t i = 1; i < group.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (target[group[j]] == group[j] && glm::dot(mesh.normals[group[i]], mesh.normals[group[j]]) > 0) {
+          target[group[i]] = group[j];
+          break;
+        }
+  TriangleMesh out;
+  std::vector<unsigned> index(mesh.positions.size());
+  for (unsigned v = 0; v < mesh.positions.size(); ++v)
+    if (target[v] == v) index[v] = unsigned(out.positions.size()), out.positions.push_back(mesh.positions[v]),
+                        out.materials.push_back(mesh.materials[v]);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const glm::uvec3 s = mesh.triangles[t], w(index[target[s.x]], index[target[s.y]], index[target[s.z]]);
+    if (w.x == w.y || w.y == w.z || w.x == w.z) continue;
+    out.triangles.push_back(w);
+    if (!mesh.corner_uvs.empty()) out.corner_uvs.insert(out.corner_uvs.end(), &mesh.corner_uvs[3 * t], &mesh.corner_uvs[3 * t] + 3);
+    if (!mesh.triangle_surfaces.empty()) out.triangle_surfaces.push_back(mesh.triangle_surfaces[t]);
+  }
+  out.surface_materials = mesh.surface_materials;
+  computeNormals(out);
+  return out;
 }
 
 }  // namespace
@@ -182,14 +215,12 @@ TriangleMesh readGltfMesh(const std::string& path) {
   if (nodes.empty()) throw std::runtime_error(path + ": no mesh in the scene");
   if (nodes.size() > 1)
     throw std::runtime_error(path + ": several meshes (" + std::to_string(nodes.size()) + " nodes); rig one head per file");
-  // Welded only when the vertices as stored leave the surface in pieces: welding would also
-  // close a slit whose two edges lie on each other.
-  auto merged = [&](bool weld) {
-    TriangleMesh mesh;
+  TriangleMesh mesh;
+  {
     std::map<VertexKey, unsigned> seen;
     try {
       for (const tinygltf::Primitive& p : model.meshes.at(nodes[0].first).primitives)
-        addPrimitive(model, p, nodes[0].second, weld, seen, mesh);
+        addPrimitive(model, p, nodes[0].second, seen, mesh);
     } catch (const std::exception& e) {
       throw std::runtime_error(path + ": " + e.what());
     }
@@ -205,11 +236,10 @@ TriangleMesh readGltfMesh(const std::string& path) {
       surfaced = surfaced || s >= 0;
     }
     if (!surfaced) mesh.triangle_surfaces.clear(), mesh.surface_materials.clear();
-    return mesh;
-  };
-  TriangleMesh mesh = merged(false);
+  }
+  // Welded only when the vertices as stored leave the surface in pieces (split at its seams).
   const auto parts = connectedParts(mesh);
-  return parts.size() > 1 && parts[1].size() * 4 >= parts[0].size() ? merged(true) : mesh;
+  return parts.size() > 1 && parts[1].size() * 4 >= parts[0].size() ? weldSeams(mesh) : mesh;
 }
 
 }  // namespace phonoscope::face
