@@ -99,6 +99,7 @@ void writePose(const PoseArgs& a, const face::Character& model, const Look& look
   }
   face::PoseOptions options;
   options.lip_samples = a.lip_samples;
+  if (ext == ".png") options.focus = render::gazeTarget(still);  // the eyes meet the camera
   face::TriangleMesh mesh = face::poseCharacter(model, pose, options);
   if (ext == ".png")
     render::renderStill(mesh, still, out.path());

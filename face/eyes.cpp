@@ -56,6 +56,9 @@ TriangleMesh eyeball(const V& centre, const V& focus, double pupil, const Eyebal
   for (int k = 1; k < back; ++k)
     rings.emplace_back(irisAngle + edge + (M_PI - irisAngle - edge) * k / back, Material::Sclera);
   V gaze = focus - centre;
+  const double turn = std::atan2(gaze.head<2>().norm(), gaze.z()), limit = o.max_turn_deg * M_PI / 180;
+  if (turn > limit && gaze.head<2>().norm() > 1e-9)  // turned as far as the eye goes toward the focus
+    gaze = V(gaze.x(), gaze.y(), 0).normalized() * std::sin(limit) + V::UnitZ() * std::cos(limit);
   Eigen::Matrix3d frame = gaze.norm() > 1e-9
                               ? Eigen::Quaterniond::FromTwoVectors(V::UnitZ(), gaze).toRotationMatrix()
                               : Eigen::Matrix3d::Identity();

@@ -36,10 +36,14 @@ struct EyeballOptions {
   double pupil_min_mm = 1.8;   // pupil radius at pupil = 0
   double pupil_max_mm = 4.5;   // at pupil = 1
   int segments = 24;           // around the gaze axis
+  double max_turn_deg = 50;    // the gaze's largest angle from straight ahead (+z): about
+                               // the eye's range of motion (45-50 deg from the primary
+                               // position, e.g. a profile camera is looked at askance)
 };
 
-// An eyeball about `centre` looking at `focus`, the pupil at `pupil` in 0..1. Vertex 0 is
-// the pupil's centre (the front pole); the sphere is closed.
+// An eyeball about `centre` looking at `focus` (turned at most max_turn_deg from +z, toward
+// it), the pupil at `pupil` in 0..1. Vertex 0 is the pupil's centre (the front pole); the
+// sphere is closed.
 TriangleMesh eyeball(const Eigen::Vector3d& centre, const Eigen::Vector3d& focus, double pupil,
                      const EyeballOptions& options = {});
 

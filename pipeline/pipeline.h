@@ -135,7 +135,8 @@ struct RenderRequest {
 // tracks' duration. Poses are interpolated in time; a held pose is posed once. With a
 // variation, source frame i is seen with its camera and light, the head moved by
 // render::headMotionAt(i / fps) and the lids closed by its blinks (the larger of the
-// tracks' blink and the variation's).
+// tracks' blink and the variation's). The eyes look at the camera in every frame
+// (render::gazeTarget: request.pose.focus is set per frame).
 void renderTracks(const speechmap::FrameTracks& tracks, RenderRequest request, const std::string& path);
 
 // Throws "origin: frame N: problem" for a track that is not a parameter of the rig.

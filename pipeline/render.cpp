@@ -53,19 +53,22 @@ void renderTracks(const speechmap::FrameTracks& tracks, RenderRequest request, c
   const std::vector<double> blinks = render::blinkStarts(request.variation, clip.frame_count / clip.fps);
   const bool moving = request.variation.seed != 0;
   face::Pose lastPose;
+  glm::vec3 lastFocus{0.f};
   face::TriangleMesh lastMesh;
   bool posed = false;
   render::writeClip(
       [&](int frame) {
         face::Pose pose = framePose(tracks, request, blinks, frame);
-        if (!posed || pose != lastPose) {  // held poses are posed once
+        const glm::mat4 motion = render::headMotionAt(request.variation, frame / clip.fps);
+        request.pose.focus = render::gazeTarget(clip.render, motion);  // the eyes meet the camera
+        if (!posed || pose != lastPose || request.pose.focus != lastFocus) {  // held poses are posed once
           lastMesh = request.character ? face::poseCharacter(*request.character, pose, request.pose)
                                        : face::poseMesh(*model, pose, request.pose);
-          lastPose = std::move(pose), posed = true;
+          lastPose = std::move(pose), lastFocus = request.pose.focus, posed = true;
         }
         if (!moving) return lastMesh;
         face::TriangleMesh moved = lastMesh;
-        render::moveRigidly(moved, render::headMotionAt(request.variation, frame / clip.fps));
+        render::moveRigidly(moved, motion);
         return moved;
       },
       clip, path);

@@ -4,6 +4,7 @@
 #include "face/identity.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -73,6 +74,11 @@ glm::mat4 headMotionAt(const Variation& v, double t) {
   m = glm::rotate(m, glm::radians(swayAt(v.head[1], t)), {1.f, 0.f, 0.f});
   m = glm::rotate(m, glm::radians(swayAt(v.head[2], t)), {0.f, 0.f, 1.f});
   return glm::translate(m, -kPivot);
+}
+
+glm::vec3 gazeTarget(const RenderOptions& options, const glm::mat4& motion) {
+  const glm::vec4 camera = glm::inverse(viewCameras(options).front().view) * glm::vec4(0.f, 0.f, 0.f, 1.f);
+  return glm::vec3(glm::inverse(motion) * camera);
 }
 
 void moveRigidly(face::TriangleMesh& mesh, const glm::mat4& motion) {

@@ -70,6 +70,13 @@ void applyVariation(const Variation& variation, RenderOptions& options);
 // The head's rigid motion at `time_s` (face frame to face frame; identity for seed 0).
 glm::mat4 headMotionAt(const Variation& variation, double time_s);
 
+// Where the eyes look so that they meet the camera of `options` (the first of its view's
+// cameras: the split view's front one) while the head is moved by `motion`: the camera's
+// centre brought into the head's own frame,
+//
+//   g = motion^-1 c,   c = -R^T t for the camera's view transform [R | t].
+glm::vec3 gazeTarget(const RenderOptions& options, const glm::mat4& motion = glm::mat4(1.f));
+
 // `mesh` moved by a rigid `motion` (positions and normals).
 void moveRigidly(face::TriangleMesh& mesh, const glm::mat4& motion);
 
