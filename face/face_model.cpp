@@ -92,9 +92,15 @@ std::vector<unsigned> mapped(const std::vector<unsigned>& vertices, const std::v
   return out;
 }
 
+// The posed skin: each skin vertex's index in the mesh and its position.
+struct PosedSkin {
+  std::vector<unsigned> remap;
+  std::vector<glm::vec3> positions;
+};
+
 // The skin: the rig on the face, the lids, then its ring on the lips' outer ring (or at
-// another rate, its band zipped to it). Returns the skin's vertex indices in the mesh.
-std::vector<unsigned> appendSkin(const Posing& p, PosedFace& posed) {
+// another rate, its band zipped to it).
+PosedSkin appendSkin(const Posing& p, PosedFace& posed) {
   const Skin& skin = p.head.skin;
   std::vector<glm::vec3> moved = toGlm(p.rigging.skin.deform(p.params.data(), p.protrusion));
   for (int e = 0; e < 2; ++e) closeLid(skin.eye_openings[e], p.head.eyes.centres[e], p.params[p.rigging.blink], moved);
@@ -105,7 +111,7 @@ std::vector<unsigned> appendSkin(const Posing& p, PosedFace& posed) {
     zipAround(mapped(skin.mouth.band, remap), skin.mouth.band_forward, p.lips.outer_ring, out.positions,
               out.triangles);
   posed.seam.end_triangle = out.triangles.size();
-  return remap;
+  return {std::move(remap), std::move(moved)};
 }
 
 // The cavity: all muscles at its front, the jaw alone behind; its ring on the lips' inner
@@ -183,6 +189,18 @@ void appendTongue(const Posing& p, PosedFace& posed) {
   posed.tongue.end_triangle = mesh.triangles.size();
 }
 
+// A layer on the posed skin (the brows, the hair).
+PosedFace::Part appendLayer(const SkinLayer& layer, const TriangleMesh& skin, const PosedSkin& posed_skin,
+                            TriangleMesh& out) {
+  PosedFace::Part part{unsigned(out.positions.size()), 0, out.triangles.size(), 0};
+  for (const SkinAnchor& a : layer.anchors) out.positions.push_back(anchoredPosition(a, skin.triangles, posed_skin.positions));
+  out.materials.insert(out.materials.end(), layer.mesh.materials.begin(), layer.mesh.materials.end());
+  for (const auto& t : layer.mesh.triangles) out.triangles.push_back(t + glm::uvec3(part.first_vertex));
+  part.end_vertex = unsigned(out.positions.size());
+  part.end_triangle = out.triangles.size();
+  return part;
+}
+
 // Both eyeballs turned toward the focus, the pupils dilated.
 void appendEyeballs(const Posing& p, const glm::vec3& focus, PosedFace& posed) {
   TriangleMesh& out = posed.mesh;
@@ -238,14 +256,16 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   const Posing posing = poseLips(face, bound, params, n);
   PosedFace posed;
   appendLips(posing.lips, posed);
-  const std::vector<unsigned> skin = appendSkin(posing, posed);
+  const PosedSkin skin = appendSkin(posing, posed);
   appendCavity(posing, posed);
-  appendSocketLinings(face.head, skin, posed);
+  appendSocketLinings(face.head, skin.remap, posed);
   const TriangleMesh& upper = face.head.teeth.upper, &lower = face.head.teeth.lower;
   posed.upper_teeth = appendMoved(upper, nullptr, params.data(), posed.mesh);
   posed.lower_teeth = appendMoved(lower, &bound.lower_teeth, params.data(), posed.mesh);
   appendTongue(posing, posed);
-  posed.brows = appendMoved(face.head.brows, &bound.brows, params.data(), posed.mesh);
+  posed.brows = appendLayer(face.head.brows, face.head.skin.mesh, skin, posed.mesh);
+  posed.hair = appendLayer(face.head.hair, face.head.skin.mesh, skin, posed.mesh);
+  posed.shoulders = appendMoved(face.head.shoulders, nullptr, params.data(), posed.mesh);
   appendEyeballs(posing, options.focus, posed);
   computeNormals(posed.mesh);
   return posed;

@@ -20,7 +20,8 @@ namespace phonoscope::face {
 
 struct PoseOptions {
   int lip_samples = 8;               // n: each lip patch is evaluated on an n x n grid
-  glm::vec3 focus{0.f, 60.f, 600.f}; // point both eyes converge on (mm, face frame)
+  glm::vec3 focus{0.f, 52.f, 1000.f};  // point both eyes converge on (mm, face frame): by
+                                       // default the front view's camera (render::gazeTarget)
 };
 
 struct FaceModel {
@@ -47,7 +48,7 @@ struct PosedFace {
   };
   TriangleMesh mesh;
   // The seams are triangles only: skin to lips (seam), lips to cavity (cavity_seam).
-  Part lips, skin, seam, cavity, cavity_seam, linings, upper_teeth, lower_teeth, tongue, eyeballs, brows;
+  Part lips, skin, seam, cavity, cavity_seam, linings, upper_teeth, lower_teeth, tongue, eyeballs, brows, hair, shoulders;
   std::vector<unsigned> lip_ring;   // the lips' outer ring (LipSurface::outer_ring's order)
   std::array<unsigned, 2> pupil{};  // the pupils' centres (left, right eye)
   std::array<std::vector<unsigned>, 2> upper_margin, lower_margin;  // lid margins, per eye

@@ -1,8 +1,10 @@
 #include "face/head.h"
 
 #include "face/detail/brows.h"
+#include "face/detail/hair.h"
 #include "face/detail/head_shape.h"
 #include "face/detail/rigging.h"
+#include "face/detail/shoulders.h"
 
 namespace phonoscope::face {
 
@@ -15,6 +17,8 @@ Head buildHead(const HeadOptions& options, const Rig& rig) {
   head.eyes.centres = {shape.landmarks().at("eye_l"), shape.landmarks().at("eye_r")};
   head.eyes.radius = shape.eyeRadius();
   head.brows = buildBrows(head.skin.mesh, head.eyes);
+  head.hair = buildHair(head.skin.mesh);
+  head.shoulders = buildShoulders(shape);
   head.teeth = buildTeeth(rig);
   head.tongue = buildTongue(rig);
   head.cavity = buildCavity(rig, head.skin.mouth.samples);

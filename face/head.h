@@ -1,11 +1,12 @@
 // The procedural head (SPEC 2.7, 10): skin with a mouth hole and two eye openings, the
-// teeth, the tongue, the mouth cavity, the eyes and the brows, built from a sculpted shape for a rig
+// teeth, the tongue, the mouth cavity, the eyes, the brows, the hair and the shoulders, built from a sculpted shape for a rig
 // and bound to it. The skin's mouth ring and the cavity's front ring lie on the rig's rest
 // lip lines, so the posed lips (face/face_model.h) close both seams at any tessellation.
 #pragma once
 
 #include "face/detail/cavity.h"
 #include "face/detail/skin.h"
+#include "face/detail/skin_layer.h"
 #include "face/detail/teeth.h"
 #include "face/detail/tongue.h"
 #include "face/eyes.h"
@@ -43,7 +44,9 @@ struct Head {
   Tongue tongue;                          // on the floor of the mouth (with the jaw)
   Cavity cavity;                          // its front ring on the inner lip lines
   Eyes eyes;                              // the eyeballs' centres and radius
-  TriangleMesh brows;                     // material Brow, on the skin above the eyes
+  SkinLayer brows;                        // material Brow, anchored on the skin above the eyes
+  SkinLayer hair;                         // material Hair, a shell anchored on the scalp
+  TriangleMesh shoulders;                 // material Cloth, under the neck (still)
   std::map<std::string, Vec3> landmarks;  // the head's own, under the rig's names
   std::shared_ptr<const HeadRigging> rigging;  // for the rig it was built with (bindHead)
 };

@@ -10,7 +10,8 @@ namespace {
 // dark red, shaded darker with depth, so the opening reads); sclera; iris; pupil; brow; the
 // lip line (the shadowed inner edge of the lips, where they meet: what a reader of lips,
 // or a landmark model, takes for the mouth's opening); tongue; hair (the brows' colour: an
-// identity draws one hair colour for both, face/identity.h).
+// identity draws one hair colour for both, face/identity.h); cloth (the shirt on the
+// shoulders, a matt dark blue-grey).
 // The PLY colours are labels read back by readMesh, not the 8-bit rounding of srgb.
 constexpr std::array<MaterialLook, kMaterialCount> kMaterialLooks{{
     {"skin", {0.87f, 0.68f, 0.58f}, 0.10f, 16.f, 0.65f, false, false, {224, 172, 150}},
@@ -24,6 +25,7 @@ constexpr std::array<MaterialLook, kMaterialCount> kMaterialLooks{{
     {"lip_line", {0.28f, 0.085f, 0.095f}, 0.10f, 24.f, 0.50f, false, false, {80, 25, 28}},
     {"tongue", {0.74f, 0.38f, 0.40f}, 0.30f, 24.f, 0.45f, true, true, {185, 95, 100}},
     {"hair", {0.30f, 0.21f, 0.15f}, 0.08f, 12.f, 0.85f, false, false, {60, 40, 28}},
+    {"cloth", {0.24f, 0.27f, 0.33f}, 0.04f, 8.f, 0.95f, false, false, {62, 70, 86}},
 }};
 
 }  // namespace

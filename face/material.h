@@ -18,8 +18,8 @@ namespace phonoscope::face {
 // One material per vertex: the renderer shades lips, skin, teeth, eyes and the mouth
 // cavity differently from one vertex buffer. A triangle's colour blends its vertices'
 // materials, so a row of LipLine vertices draws the dark line where the lips meet.
-enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow, LipLine, Tongue, Hair };
-constexpr int kMaterialCount = 11;
+enum class Material : std::uint8_t { Skin, Lip, Teeth, Cavity, Sclera, Iris, Pupil, Brow, LipLine, Tongue, Hair, Cloth };
+constexpr int kMaterialCount = 12;
 
 // The materials of the face's outer surface (skin, lips, hair) that facial expressions move.
 bool isFaceSurface(Material m);

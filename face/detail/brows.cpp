@@ -12,10 +12,12 @@ namespace phonoscope::face {
 namespace {
 
 struct Hit {
-  glm::vec3 point, normal;
+  glm::vec3 point;
+  unsigned triangle;
+  float u, v;  // barycentric coordinates of the triangle's second and third vertices
 };
 
-// The skin seen along -z from in front at (x, y): the nearest crossing and its normal.
+// The skin seen along -z from in front at (x, y): the nearest crossing.
 std::optional<Hit> frontalHit(const TriangleMesh& skin, const std::vector<size_t>& candidates, float x, float y) {
   std::optional<Hit> best;
   for (size_t t : candidates) {
@@ -29,8 +31,7 @@ std::optional<Hit> frontalHit(const TriangleMesh& skin, const std::vector<size_t
     if (u < 0 || v < 0 || u + v > 1) continue;
     glm::vec3 p = a + u * (b - a) + v * (c - a);
     if (best && best->point.z >= p.z) continue;
-    glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
-    best = Hit{p, n.z < 0 ? -n : n};
+    best = Hit{p, static_cast<unsigned>(t), u, v};
   }
   return best;
 }
@@ -48,9 +49,10 @@ std::vector<size_t> browRegion(const TriangleMesh& skin, const glm::vec3& c) {
   return candidates;
 }
 
-// The band's rings from the inner end to the outer, on the skin seen from the front:
-// the top lifted proud of the skin, the underside sunk a little into it.
-void addBrowRings(const TriangleMesh& skin, const glm::vec3& c, TriangleMesh& brows) {
+// The band's rings from the inner end to the outer, anchored on the skin seen from the
+// front: the top just proud of the skin (0.5 mm, 0.2 at its edges), the underside sunk
+// 0.3 mm into it, so the brow lies on the forehead with a clean outline.
+void addBrowRings(const TriangleMesh& skin, const glm::vec3& c, SkinLayer& brows) {
   const float side = c.x > 0 ? 1.f : -1.f;
   const std::vector<size_t> candidates = browRegion(skin, c);
   for (int s = 0; s < kStations; ++s) {
@@ -65,9 +67,13 @@ void addBrowRings(const TriangleMesh& skin, const glm::vec3& c, TriangleMesh& br
       auto hit = frontalHit(skin, candidates, x, y);
       if (!hit) throw std::runtime_error("head: no skin under the brow");
       bool edge = a == 0 || a == kAcross - 1;
-      float lift = edge ? 0.2f : (top ? 1.0f : -0.4f);
-      brows.positions.push_back(hit->point + hit->normal * lift);
-      brows.materials.push_back(Material::Brow);
+      float lift = edge ? 0.2f : (top ? 0.5f : -0.3f);
+      const glm::uvec3& tri = skin.triangles[hit->triangle];
+      glm::vec3 normal = glm::normalize(glm::cross(skin.positions[tri.y] - skin.positions[tri.x],
+                                                   skin.positions[tri.z] - skin.positions[tri.x]));
+      brows.anchors.push_back(anchorOnSkin(skin.triangles, skin.positions, hit->triangle, hit->u, hit->v, lift * normal));
+      brows.mesh.positions.push_back(hit->point + lift * normal);
+      brows.mesh.materials.push_back(Material::Brow);
     }
   }
 }
@@ -96,14 +102,14 @@ void addBrowTriangles(unsigned base, TriangleMesh& brows) {
 
 }  // namespace
 
-TriangleMesh buildBrows(const TriangleMesh& skin, const Eyes& eyes) {
-  TriangleMesh brows;
+SkinLayer buildBrows(const TriangleMesh& skin, const Eyes& eyes) {
+  SkinLayer brows;
   for (const Eigen::Vector3d& centre : eyes.centres) {
-    const unsigned base = static_cast<unsigned>(brows.positions.size());
+    const unsigned base = static_cast<unsigned>(brows.mesh.positions.size());
     addBrowRings(skin, glm::vec3(centre.x(), centre.y(), centre.z()), brows);
-    addBrowTriangles(base, brows);
+    addBrowTriangles(base, brows.mesh);
   }
-  computeNormals(brows);
+  computeNormals(brows.mesh);
   return brows;
 }
 

@@ -26,7 +26,6 @@ HeadRigging::HeadRigging(const Head& head, const Rig& rig)
       skin(rig, restPositions(head.skin.mesh), head.skin.weights),
       cavity(rig, restPositions(head.cavity.mesh), head.cavity.weights),
       lower_teeth(oneJawShare(jawOnly(rig), head.teeth.lower, 1.0)),
-      brows(oneJawShare(rig, head.brows, 0.0)),
       tongue(oneJawShare(jawOnly(rig), head.tongue.rest, 1.0)),
       tongue_tip_up(oneJawShare(jawOnly(rig), head.tongue.tip_up, 1.0)),
       tongue_out(oneJawShare(jawOnly(rig), head.tongue.out, 1.0)),

@@ -1,8 +1,9 @@
 // Internal to the face library (face/detail/). A head's parts bound to one rig (SPEC 2.5),
 // built once and shared by every pose: the lips' control points, the skin (all muscles
 // over the face, the jaw alone toward the back), the cavity (all muscles near the lips,
-// the jaw alone deeper in), the brows and the lower teeth (the jaw, weight 1) each move by
-// a deformer, the tongue's rest and target shapes by the jaw (weight 1); the upper teeth stay. The lips' tessellations are kept per sample rate.
+// the jaw alone deeper in) and the lower teeth (the jaw, weight 1) each move by a deformer,
+// the tongue's rest and target shapes by the jaw (weight 1); the upper teeth stay; the
+// brows ride on the posed skin (face/detail/skin_layer.h). The lips' tessellations are kept per sample rate.
 #pragma once
 
 #include "face/detail/deformer.h"
@@ -22,7 +23,7 @@ struct HeadRigging {
   HeadRigging(const Head& head, const Rig& rig);
   Deformer lips;
   BlendedDeformer skin, cavity;
-  Deformer lower_teeth, brows;
+  Deformer lower_teeth;
   Deformer tongue, tongue_tip_up, tongue_out;  // the jaw on the tongue's rest and target shapes
   double rest_width;                    // W at rest (mouthWidth)
   int jaw, blink, pupil, tip_up, out;   // indices in rig.parameters() (jaw, .., tongue_tip_up, tongue_out)

@@ -197,6 +197,91 @@ TEST(Eyes, BlinkClosesTheOpenings) {
   EXPECT_EQ(c.boundary + c.non_manifold + c.repeated_directed, 0);
 }
 
+// The lids rest on the eyeball: looking ahead, the upper margin covers the top 1-2 mm of
+// the iris (radius EyeballOptions::iris_radius about the gaze axis) and the lower margin
+// lies at the iris' lower edge (within 0.5 mm), where the margins cross the eye's centre.
+TEST(Eyes, TheLidsRestOnTheIris) {
+  const PosedFace posed = poseFace(face(), {});
+  const double iris = EyeballOptions{}.iris_radius;
+  for (int e = 0; e < 2; ++e) {
+    const Vec3& c = face().head.eyes.centres[e];
+    auto heightAtCentre = [&](const std::vector<unsigned>& margin) {
+      for (size_t j = 0; j + 1 < margin.size(); ++j) {
+        glm::vec3 a = posed.mesh.positions[margin[j]], b = posed.mesh.positions[margin[j + 1]];
+        if ((a.x - c.x()) * (b.x - c.x()) <= 0)
+          return a.y + (b.y - a.y) * (float(c.x()) - a.x) / (b.x - a.x) - c.y();
+      }
+      ADD_FAILURE() << "the margin does not cross the eye's centre";
+      return 0.0;
+    };
+    const double upper = heightAtCentre(posed.upper_margin[e]), lower = heightAtCentre(posed.lower_margin[e]);
+    EXPECT_GT(upper, iris - 2) << "eye " << e;
+    EXPECT_LT(upper, iris - 1) << "eye " << e;
+    EXPECT_NEAR(lower, -iris, 0.5) << "eye " << e;
+  }
+}
+
+// The brows lie on the skin (within 0.55 mm of it at every vertex, their tops 0.2-0.5 mm
+// proud of it) at rest and under the expressions that move them, which do move them.
+TEST(Brows, LieOnTheSkinAndMoveWithIt) {
+  const Pose rest;
+  const PosedFace still = poseFace(face(), rest);
+  for (const Pose& pose : {rest, Pose{{"frontalis_inner_l", 1}, {"frontalis_inner_r", 1}},
+                           Pose{{"frontalis_outer_l", 1}, {"frontalis_outer_r", 0.5}},
+                           Pose{{"corrugator_l", 1}, {"corrugator_r", 1}}, Pose{{"blink", 1}}}) {
+    const PosedFace posed = poseFace(face(), pose);
+    double farthest = 0, nearest = 1e9, moved = 0;
+    for (unsigned v = posed.brows.first_vertex; v < posed.brows.end_vertex; ++v) {
+      const glm::vec3& p = posed.mesh.positions[v];
+      const double d = distanceToSurface(posed.mesh, p, posed.skin.first_triangle, posed.skin.end_triangle);
+      farthest = std::max(farthest, d), nearest = std::min(nearest, d);
+      moved = std::max(moved, double(glm::length(p - still.mesh.positions[v])));
+    }
+    EXPECT_LT(farthest, 0.55);
+    EXPECT_GT(farthest, 0.4);  // the tops stand proud
+    if (pose.count("frontalis_inner_l") || pose.count("corrugator_l")) {
+      EXPECT_GT(moved, 2.0);
+    }
+  }
+}
+
+// The hair is a shell on the scalp above the hairline: 1 mm over the skin at the hairline
+// to 6 mm behind it, its inside 0.3 mm under the skin; seen from above and behind it is hair,
+// the forehead and the ears below the hairline are skin.
+TEST(Hair, ShellOverTheScalp) {
+  const PosedFace posed = poseFace(face(), {{"frontalis_inner_l", 1}, {"frontalis_outer_r", 1}});
+  const PosedFace::Part& hair = posed.hair;
+  ASSERT_GT(hair.end_vertex, hair.first_vertex);
+  double thickest = 0;
+  for (unsigned v = hair.first_vertex; v < hair.end_vertex; ++v) {
+    const double d = distanceToSurface(posed.mesh, posed.mesh.positions[v], posed.skin.first_triangle,
+                                       posed.skin.end_triangle);
+    EXPECT_LT(d, 6.05);
+    thickest = std::max(thickest, d);
+  }
+  EXPECT_GT(thickest, 5.5);
+  const TriangleMesh& m = posed.mesh;
+  EXPECT_EQ(firstHit(m, {0, 400, -97}, {0, -1, 0}), Material::Hair);      // the crown
+  EXPECT_EQ(firstHit(m, {0, 120, -500}, {0, 0, 1}), Material::Hair);      // the back
+  EXPECT_EQ(firstHit(m, {0, 150, 300}, {0, 0, -1}), Material::Hair);      // above the hairline
+  EXPECT_EQ(firstHit(m, {0, 110, 300}, {0, 0, -1}), Material::Skin);      // the forehead
+  EXPECT_EQ(firstHit(m, {300, 50, -100}, {-1, 0, 0}), Material::Skin);    // the ear
+  EXPECT_EQ(firstHit(m, {-300, 50, -100}, {1, 0, 0}), Material::Skin);
+  const EdgeCounts c = countEdges(m.triangles);
+  EXPECT_EQ(c.boundary + c.non_manifold + c.repeated_directed, 0);
+}
+
+// The neck joins clothed shoulders: beside the neck there is skin, below and beside it at
+// the shoulders cloth, directly under the neck's side, and before the chest.
+TEST(Shoulders, TheNeckEndsInTheShoulders) {
+  const TriangleMesh m = poseMesh(face(), {});
+  EXPECT_EQ(firstHit(m, {300, -70, -95}, {-1, 0, 0}), Material::Skin);    // the neck
+  EXPECT_EQ(firstHit(m, {300, -150, -95}, {-1, 0, 0}), Material::Cloth);  // a shoulder
+  EXPECT_EQ(firstHit(m, {-300, -150, -95}, {1, 0, 0}), Material::Cloth);
+  EXPECT_EQ(firstHit(m, {56, -60, -95}, {0, -1, 0}), Material::Cloth);    // under the neck's side
+  EXPECT_EQ(firstHit(m, {0, -140, 300}, {0, 0, -1}), Material::Cloth);    // the chest
+}
+
 // The rendered lips are the fitted mouth model's: the corners and outer midpoints of the
 // posed mesh are MouthModel's named points (the same jaw, muscles and protrusion).
 TEST(Pose, LipsAgreeWithTheMouthModel) {
@@ -256,10 +341,17 @@ TEST(Pose, RejectsUnknownOrOutOfRangeTensions) {
   EXPECT_NO_THROW(poseMesh(mixed, {}));
 }
 
+// The render's speed follows the triangle count: the face within 22000 triangles, the
+// hair's shell (outside, inside and rim, ~2.2 scalp triangles each) and the shoulders
+// within 8000 more.
 TEST(Head, TriangleBudget) {
-  size_t triangles = poseMesh(face(), {}).triangles.size();
-  EXPECT_GT(triangles, 10000u);
-  EXPECT_LT(triangles, 22000u);
+  const PosedFace posed = poseFace(face(), {});
+  const size_t triangles = posed.mesh.triangles.size();
+  const size_t added = (posed.hair.end_triangle - posed.hair.first_triangle) +
+                       (posed.shoulders.end_triangle - posed.shoulders.first_triangle);
+  EXPECT_GT(triangles - added, 10000u);
+  EXPECT_LT(triangles - added, 22000u);
+  EXPECT_LT(added, 8000u);
 }
 
 TEST(MeshFiles, ObjAndPlyRoundTrip) {
