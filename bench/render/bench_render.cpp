@@ -150,13 +150,16 @@ BENCHMARK(BM_IdentityFace)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 // The talking face without a part's triangles (its vertices stay, unused): the part's
 // cost per frame is the difference from BM_RenderFront640x480 (samples 4, held 0).
-enum class Part { Tongue, Teeth, Cavity };
+enum class Part { Tongue, Teeth, Cavity, HairAndShoulders };
 face::TriangleMesh withoutPart(const face::PosedFace& posed, Part part) {
-  const face::PosedFace::Part& p =
-      part == Part::Tongue ? posed.tongue : part == Part::Teeth ? posed.lower_teeth : posed.cavity;
+  const face::PosedFace::Part& p = part == Part::Tongue ? posed.tongue
+                                  : part == Part::Teeth ? posed.lower_teeth
+                                  : part == Part::Cavity ? posed.cavity
+                                                         : posed.shoulders;
   face::TriangleMesh mesh = posed.mesh;
   std::size_t first = p.first_triangle, end = p.end_triangle;
   if (part == Part::Teeth) first = posed.upper_teeth.first_triangle;  // both arches (appended in a row)
+  if (part == Part::HairAndShoulders) first = posed.hair.first_triangle;  // appended in a row
   mesh.triangles.erase(mesh.triangles.begin() + long(first), mesh.triangles.begin() + long(end));
   return mesh;
 }
@@ -168,10 +171,11 @@ void BM_RenderFront640x480Msaa4Without(benchmark::State& state) {
   drawFrames(state, renderer, meshes);
 }
 BENCHMARK(BM_RenderFront640x480Msaa4Without)
-    ->ArgNames({"part"})  // 0 tongue, 1 teeth, 2 cavity
+    ->ArgNames({"part"})  // 0 tongue, 1 teeth, 2 cavity, 3 hair and shoulders
     ->Arg(0)
     ->Arg(1)
     ->Arg(2)
+    ->Arg(3)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
