@@ -43,7 +43,15 @@ struct Framing {
 };
 
 Framing framingOf(const face::TriangleMesh& head) {
-  static const face::TriangleMesh standard = face::poseMesh(face::defaultFace(), {});
+  // The default head's bounds without its hair and shoulders (appended in a row), which a
+  // read head does not have.
+  static const face::TriangleMesh standard = [] {
+    const face::PosedFace posed = face::poseFace(face::defaultFace(), {});
+    face::TriangleMesh head;
+    for (unsigned v = 0; v < posed.mesh.positions.size(); ++v)
+      if (v < posed.hair.first_vertex || v >= posed.shoulders.end_vertex) head.positions.push_back(posed.mesh.positions[v]);
+    return head;
+  }();
   glm::vec3 lo0, hi0, lo, hi;
   face::bounds(standard, lo0, hi0);
   face::bounds(head, lo, hi);
