@@ -44,10 +44,10 @@ std::vector<double> march(double start, double end, const std::function<double(d
 }
 
 // The two eye openings' margins as points on the eye (SPEC 10: opening ~30 x 10, inner
-// corners ~32 apart, the outer corner a little higher), kept to 26.5 x 10.4 so the margins
+// corners ~32 apart, the outer corner a little higher), kept to 26.5 x 9.9 so the margins
 // can hug an eyeball of radius 12: over the eye's centre the upper margin 4.45 mm above it
 // (covering the top 1.5 mm of an iris of radius 6, as a relaxed open eye's lid does), the
-// lower 5.9 mm below it (at the iris' lower edge).
+// lower 5.4 mm below it (at the iris' lower edge, over its last 0.6 mm).
 struct Almond {
   V centre;
   double side;  // +1 left eye (+x), -1 right
@@ -56,7 +56,7 @@ struct Almond {
     double dx = inner + t * (outer - inner);
     double dy = inner_y + t * (outer_y - inner_y);
     if (upper) dy += 4.0 * std::pow(std::sin(M_PI * std::pow(t, 0.85)), 0.9);
-    else dy -= 6.45 * std::pow(std::sin(M_PI * std::pow(t, 1.15)), 0.9);
+    else dy -= 6.1 * std::pow(std::sin(M_PI * std::pow(t, 1.15)), 0.9);
     const double ax = 14.0, r = 12.6;  // the margin hugs the eyeball (radius 12)
     double dz = r * std::sqrt(std::max(1 - (dx / ax) * (dx / ax) - (dy / r) * (dy / r), 0.0));
     return centre + V{side * dx, dy, dz};

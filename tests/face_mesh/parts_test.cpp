@@ -199,7 +199,8 @@ TEST(Eyes, BlinkClosesTheOpenings) {
 
 // The lids rest on the eyeball: looking ahead, the upper margin covers the top 1-2 mm of
 // the iris (radius EyeballOptions::iris_radius about the gaze axis) and the lower margin
-// lies at the iris' lower edge (within 0.5 mm), where the margins cross the eye's centre.
+// lies at the iris' lower edge (covering at most 1 mm of it, or 0.5 mm below it), where
+// the margins cross the eye's centre.
 TEST(Eyes, TheLidsRestOnTheIris) {
   const PosedFace posed = poseFace(face(), {});
   const double iris = EyeballOptions{}.iris_radius;
@@ -217,7 +218,8 @@ TEST(Eyes, TheLidsRestOnTheIris) {
     const double upper = heightAtCentre(posed.upper_margin[e]), lower = heightAtCentre(posed.lower_margin[e]);
     EXPECT_GT(upper, iris - 2) << "eye " << e;
     EXPECT_LT(upper, iris - 1) << "eye " << e;
-    EXPECT_NEAR(lower, -iris, 0.5) << "eye " << e;
+    EXPECT_LT(lower, -iris + 1) << "eye " << e;  // covering at most 1 mm of it
+    EXPECT_GT(lower, -iris - 0.5) << "eye " << e;
   }
 }
 
