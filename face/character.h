@@ -79,8 +79,9 @@ struct Character {
 // Reads an OBJ or PLY head (face/mesh.h), refusing, with the path and the problem, a file
 // past the limits above, a mesh that is not manifold (an edge of more than two triangles, or
 // two triangles that wind it the same way), and one made of several meshes (a second
-// connected part at least a quarter of the largest's size; smaller parts, such as eyes and
-// teeth, are kept and move rigidly with the skull or the jaw).
+// connected part at least a quarter of the largest's size whose bounds do not overlap the
+// largest's: another head beside it). Parts other than the largest, such as eyes, teeth,
+// hair or clothes, are kept and move rigidly with the skull or the jaw.
 TriangleMesh readHeadMesh(const std::string& path);
 
 // Rigs `head` (its own frame) from its landmarks there. A head whose lips touch, with no

@@ -4,6 +4,9 @@
 #include "face/detail/character_rigging.h"
 #include "face/detail/ply_check.h"
 
+#include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
+
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -16,7 +19,7 @@ namespace phonoscope::face {
 
 namespace {
 
-constexpr double kSeveralMeshesShare = 0.25;  // a second part this big is another mesh, not an eye
+constexpr double kSeveralMeshesShare = 0.25;  // a second part this big, apart from the first, is another mesh
 
 bool isGltf(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
@@ -50,6 +53,19 @@ double rigidJawWeight(const Rig& rig, const TriangleMesh& head, const std::vecto
   Vec3 centre = Vec3::Zero();
   for (unsigned v : part) centre += position(head, v) / double(part.size());
   return jawWeight(rig, centre) >= 0.5 ? 1.0 : 0.0;
+}
+
+// Whether two parts lie apart: their bounding boxes do not overlap (a second head beside the
+// first, not its hair, eyes or clothes).
+bool apart(const TriangleMesh& mesh, const std::vector<unsigned>& a, const std::vector<unsigned>& b) {
+  auto box = [&mesh](const std::vector<unsigned>& part) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (unsigned v : part) lo = glm::min(lo, mesh.positions[v]), hi = glm::max(hi, mesh.positions[v]);
+    return std::pair(lo, hi);
+  };
+  const auto [alo, ahi] = box(a);
+  const auto [blo, bhi] = box(b);
+  return glm::any(glm::lessThan(ahi, blo)) || glm::any(glm::lessThan(bhi, alo));
 }
 
 // Directed edges used twice (two faces winding an edge the same way, or a third face on it).
@@ -108,9 +124,10 @@ TriangleMesh readHeadMesh(const std::string& path) {
                              " shared by more than two faces, or wound the same way twice)");
   const auto parts = connectedParts(mesh);
   if (parts.empty()) throw std::runtime_error(path + ": the mesh has no triangles");
-  if (parts.size() > 1 && parts[1].size() >= kSeveralMeshesShare * parts[0].size())
-    throw std::runtime_error(path + ": several meshes (connected parts of " + std::to_string(parts[0].size()) + " and " +
-                             std::to_string(parts[1].size()) + " vertices); rig one head per file");
+  for (std::size_t k = 1; k < parts.size() && parts[k].size() >= kSeveralMeshesShare * parts[0].size(); ++k)
+    if (apart(mesh, parts[0], parts[k]))
+      throw std::runtime_error(path + ": several meshes (connected parts of " + std::to_string(parts[0].size()) + " and " +
+                               std::to_string(parts[k].size()) + " vertices apart); rig one head per file");
   return mesh;
 }
 

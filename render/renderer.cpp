@@ -170,8 +170,8 @@ void setLightUniforms(const gl::Functions& gl, GLuint program, const Lighting& l
 }
 
 // Closed surfaces seen from outside are drawn with back faces culled (half the work for
-// the head); the two-sided materials (the mouth cavity and the teeth, seen from within or
-// on both sides) are not.
+// the head, the teeth, the tongue); the two-sided materials (the mouth cavity and the gums,
+// seen from within or on both sides) are not.
 bool twoSided(Material m) { return face::materialLook(m).two_sided; }
 
 // The triangles reordered: one-sided first (`oneSided` of them), then two-sided.
@@ -253,6 +253,30 @@ class Canvas {
       last_.width = options_.width, last_.height = options_.height;
       last_.rgb.assign(std::size_t(options_.width) * options_.height * 3, 0);
     }
+    drawCameras(boxes, full, own);
+    if (full) boxes = {{0, 0, options_.width, options_.height}};  // the parts no camera covers too
+    if (resolveFbo_ != drawFbo_) {
+      gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
+      gl_->BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
+      for (const glm::ivec4& b : boxes)
+        if (b.z > 0 && b.w > 0)
+          gl_->BlitFramebuffer(b.x, b.y, b.x + b.z, b.y + b.w, b.x, b.y, b.x + b.z, b.y + b.w,
+                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    // Only the redrawn boxes are read, into the kept frame (rows of the full width).
+    gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+    for (const glm::ivec4& b : boxes)
+      if (b.z > 0 && b.w > 0)
+        gl_->ReadPixels(b.x, b.y, b.z, b.w, GL_RGB, GL_UNSIGNED_BYTE, last_.pixel(b.x, b.y));
+    check("drawing");
+    return last_;
+  }
+
+ private:
+
+  // Draws the mesh uploaded last into each camera's box of `boxes` (all of it when `full`),
+  // by the face's program or, for a look of its own, its own.
+  void drawCameras(const std::vector<glm::ivec4>& boxes, bool full, bool own) {
     gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     if (full) gl_->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl_->UseProgram(own ? own_->program : program_);
@@ -284,25 +308,7 @@ class Canvas {
     }
     gl_->Disable(GL_SCISSOR_TEST);
     gl_->BindVertexArray(0);
-    if (full) boxes = {{0, 0, options_.width, options_.height}};  // the parts no camera covers too
-    if (resolveFbo_ != drawFbo_) {
-      gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
-      gl_->BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
-      for (const glm::ivec4& b : boxes)
-        if (b.z > 0 && b.w > 0)
-          gl_->BlitFramebuffer(b.x, b.y, b.x + b.z, b.y + b.w, b.x, b.y, b.x + b.z, b.y + b.w,
-                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
-    // Only the redrawn boxes are read, into the kept frame (rows of the full width).
-    gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
-    for (const glm::ivec4& b : boxes)
-      if (b.z > 0 && b.w > 0)
-        gl_->ReadPixels(b.x, b.y, b.z, b.w, GL_RGB, GL_UNSIGNED_BYTE, last_.pixel(b.x, b.y));
-    check("drawing");
-    return last_;
   }
-
- private:
   // Per camera, the pixel box (x, y, width, height; rows from the top, as drawn) covered by
   // the triangles with a vertex whose position or normal changed since the last frame, at
   // their old and new places, a pixel wider each side; empty when nothing changed.

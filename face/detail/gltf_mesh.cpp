@@ -183,10 +183,11 @@ void addPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primi
   }
 }
 
-// Welds the vertices that share a position and face the same way (n_a . n_b > 0, normals
-// from each one's own triangles): the two sides of a UV or normal seam of one surface. The
-// vertices of a position that face apart, lips lying on each other, stay apart.
-TriangleMesh weldSeams(const TriangleMesh& mesh) {
+// Welds the vertices that share a position, come from different accessors (primitives) and
+// face the same way (n_a . n_b > 0, normals from each one's own triangles): the two sides of
+// a seam between the pieces of one surface. The vertices of a position that face apart, or
+// that one accessor stores apart (lips lying on each other, as a file meant them), stay apart.
+TriangleMesh weldSeams(const TriangleMesh& mesh, const std::vector<int>& accessor) {
   std::map<std::tuple<float, float, float>, std::vector<unsigned>> at;
   for (unsigned v = 0; v < mesh.positions.size(); ++v)
     at[{mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z}].push_back(v);
@@ -195,7 +196,8 @@ TriangleMesh weldSeams(const TriangleMesh& mesh) {
   for (const auto& [p, group] : at)
     for (size_t i = 1; i < group.size(); ++i)
       for (size_t j = 0; j < i; ++j)
-        if (target[group[j]] == group[j] && glm::dot(mesh.normals[group[i]], mesh.normals[group[j]]) > 0) {
+        if (target[group[j]] == group[j] && accessor[group[i]] != accessor[group[j]] &&
+            glm::dot(mesh.normals[group[i]], mesh.normals[group[j]]) > 0) {
           target[group[i]] = group[j];
           break;
         }
@@ -239,8 +241,8 @@ TriangleMesh readGltfMesh(const std::string& path) {
   if (nodes.size() > 1)
     throw std::runtime_error(path + ": several meshes (" + std::to_string(nodes.size()) + " nodes); rig one head per file");
   TriangleMesh mesh;
+  std::map<VertexKey, unsigned> seen;
   {
-    std::map<VertexKey, unsigned> seen;
     try {
       for (const tinygltf::Primitive& p : model.meshes[nodes[0].first].primitives)
         addPrimitive(model, p, nodes[0].second, seen, mesh);
@@ -261,8 +263,10 @@ TriangleMesh readGltfMesh(const std::string& path) {
     if (!surfaced) mesh.triangle_surfaces.clear(), mesh.surface_materials.clear();
   }
   // Welded only when the vertices as stored leave the surface in pieces (split at its seams).
+  std::vector<int> accessor(mesh.positions.size());
+  for (const auto& [key, v] : seen) accessor[v] = key.first;
   const auto parts = connectedParts(mesh);
-  return parts.size() > 1 && parts[1].size() * 4 >= parts[0].size() ? weldSeams(mesh) : mesh;
+  return parts.size() > 1 && parts[1].size() * 4 >= parts[0].size() ? weldSeams(mesh, accessor) : mesh;
 }
 
 }  // namespace phonoscope::face

@@ -176,7 +176,10 @@ void expectSpeaks(const std::string& file, const std::optional<face::Vec3>& uppe
   std::printf("%s: dark mouth pixels against the jaw track r = %.3f, closed %g, at the peak %g\n", file.c_str(), r,
               opening[0], opening[6]);
   EXPECT_GT(r, 0.9);
-  EXPECT_LT(opening[0], 30) << "closed at rest";
+  // Closed, the mouth shows no more than its dark lip line, a pixel tall across the 60 mm box.
+  glm::vec2 lo, hi;
+  mouthBox(lo, hi);
+  EXPECT_LT(opening[0], hi.x - lo.x) << "closed at rest";
   EXPECT_GT(opening[6], min_peak) << "open at the track's peak";
   // At jaw 0.6 the columns 8 mm either side of the centre (the centre's own may cross the
   // upper lip's tubercle) are open and dark between the lips.
