@@ -95,6 +95,32 @@ class ExportCli : public ::testing::Test {
                " -o " + quote(out) + " " + extra);
   }
 
+  // Rigs the head file `mesh` (in this test's folder) from its own landmarks, exports a jaw
+  // track through it to `glb` and reads that into `out`; `to_face` gets the character file's
+  // similarity (the head's frame to the face frame, mm).
+  void rigAndExport(const std::string& mesh, const test::TestHead& head, const std::vector<double>& jaw,
+                    const std::string& glb, tinygltf::Model& out, face::Similarity& to_face) {
+    json landmarks = json::object();
+    for (const auto& [name, p] : head.landmarks) landmarks["landmarks"][name] = {p.x(), p.y(), p.z()};
+    writeFile(path("landmarks.json"), landmarks.dump());
+    const fs::path character = path(mesh + ".character.json");
+    Result rigged = run(std::string(PHONOSCOPE_CLI) + " --quiet rig " + quote(path(mesh)) + " --landmarks " +
+                        quote(path("landmarks.json")) + " -o " + quote(character));
+    ASSERT_EQ(rigged.status, 0) << rigged.output;
+    speechmap::FrameTracks tracks{25, int(jaw.size()), "fitted", {}, {}, {}, {}};
+    tracks.tracks["jaw"] = jaw;
+    writeFile(path("tracks.json"), tracksText(tracks));
+    Result exported = exportTo(path("tracks.json"), "gltf", path(glb), "--character " + quote(character));
+    ASSERT_EQ(exported.status, 0) << exported.output;
+    tinygltf::TinyGLTF loader;
+    std::string error, warning;
+    ASSERT_TRUE(loader.LoadBinaryFromFile(&out, &error, &warning, path(glb).string())) << error;
+    const json file = json::parse(readFile(character));
+    to_face.scale = file["to_face"]["scale"].get<double>();
+    to_face.shift = face::Vec3(file["to_face"]["shift"][0].get<double>(), file["to_face"]["shift"][1].get<double>(),
+                               file["to_face"]["shift"][2].get<double>());
+  }
+
   // Per-frame shapes of a Rhubarb TSV/JSON/XML or Moho file, re-imported by read_rhubarb.py.
   json reimport(const fs::path& file, const std::string& format, double fps, int frames,
                 const std::string& names = "") {
@@ -627,8 +653,7 @@ TEST_F(ExportCli, GltfOfATexturedCharacterKeepsItsUvsMaterialAndImage) {
   const test::TestHead head = test::headWithoutMouthInterior(options, 6);
   glm::vec3 lo, hi;
   face::bounds(head.mesh, lo, hi);
-  // Planar UVs, per corner. (No seam: the reader welds a glTF head stored in pieces, and
-  // welding closes the test head's slit, whose lips touch.)
+  // Planar UVs, per corner, with no seam: the head is stored in one piece.
   std::vector<glm::vec2> uvs;
   for (const glm::uvec3& t : head.mesh.triangles)
     for (int c = 0; c < 3; ++c) {
@@ -636,23 +661,10 @@ TEST_F(ExportCli, GltfOfATexturedCharacterKeepsItsUvsMaterialAndImage) {
       uvs.emplace_back((p.x - lo.x) / (hi.x - lo.x), (hi.y - p.y) / (hi.y - lo.y));
     }
   writeTexturedHead(head.mesh, uvs, path("head.glb"));
-  json landmarks = json::object();
-  for (const auto& [name, p] : head.landmarks) landmarks["landmarks"][name] = {p.x(), p.y(), p.z()};
-  writeFile(path("landmarks.json"), landmarks.dump());
-  Result rigged = run(std::string(PHONOSCOPE_CLI) + " --quiet rig " + quote(path("head.glb")) + " --landmarks " +
-                      quote(path("landmarks.json")) + " -o " + quote(path("head.character.json")));
-  ASSERT_EQ(rigged.status, 0) << rigged.output;
-  speechmap::FrameTracks tracks{25, 3, "fitted", {}, {}, {}, {}};
-  tracks.tracks["jaw"] = {0.0, 1.0, 0.3};
-  writeFile(path("tracks.json"), tracksText(tracks));
-  Result exported = exportTo(path("tracks.json"), "gltf", path("character.glb"), "--character " + quote(path("head.character.json")));
-  ASSERT_EQ(exported.status, 0) << exported.output;
-  expectValid(path("character.glb"), validator);
-
-  tinygltf::TinyGLTF loader;
   tinygltf::Model out;
-  std::string error, warning;
-  ASSERT_TRUE(loader.LoadBinaryFromFile(&out, &error, &warning, path("character.glb").string())) << error;
+  face::Similarity to_face;
+  ASSERT_NO_FATAL_FAILURE(rigAndExport("head.glb", head, {0.0, 1.0, 0.3}, "character.glb", out, to_face));
+  expectValid(path("character.glb"), validator);
   ASSERT_EQ(out.meshes.size(), 1u);
   const tinygltf::Primitive& first = out.meshes[0].primitives.at(0);
   ASSERT_TRUE(first.attributes.count("TEXCOORD_0"));
@@ -660,10 +672,6 @@ TEST_F(ExportCli, GltfOfATexturedCharacterKeepsItsUvsMaterialAndImage) {
   const auto texcoords = accessorData<glm::vec2>(out, first.attributes.at("TEXCOORD_0"));
   ASSERT_EQ(texcoords.size(), positions.size());
   // The character file's similarity carries the head into the face frame (mm); glTF is in metres.
-  const json character = json::parse(readFile(path("head.character.json")));
-  const double scale = character["to_face"]["scale"].get<double>();
-  const face::Vec3 shift(character["to_face"]["shift"][0].get<double>(), character["to_face"]["shift"][1].get<double>(),
-                         character["to_face"]["shift"][2].get<double>());
   // Every corner of the head: an exported vertex where the similarity puts it, with its UV.
   double worst_position = 0, worst_uv = 0;
   std::set<std::pair<unsigned, std::pair<float, float>>> corners;
@@ -671,7 +679,7 @@ TEST_F(ExportCli, GltfOfATexturedCharacterKeepsItsUvsMaterialAndImage) {
     for (int c = 0; c < 3; ++c) corners.insert({head.mesh.triangles[t][c], {uvs[3 * t + c].x, uvs[3 * t + c].y}});
   for (const auto& [v, uv] : corners) {
     const glm::vec3& p = head.mesh.positions[v];
-    const face::Vec3 q = (scale * face::Vec3(p.x, p.y, p.z) + shift) * 0.001;
+    const face::Vec3 q = to_face(face::Vec3(p.x, p.y, p.z)) * 0.001;
     double d = 1e300, e_uv = 1e300;
     for (size_t j = 0; j < positions.size(); ++j) {
       const double e = (face::Vec3(positions[j].x, positions[j].y, positions[j].z) - q).norm() * 1000;
@@ -721,39 +729,22 @@ TEST_F(ExportCli, GltfOfAVertexColouredCharacterWritesItsColoursAsColor0) {
   }
   for (const glm::uvec3& t : head.mesh.triangles) obj << "f " << t.x + 1 << ' ' << t.y + 1 << ' ' << t.z + 1 << '\n';
   writeFile(path("coloured.obj"), obj.str());
-  json landmarks = json::object();
-  for (const auto& [name, p] : head.landmarks) landmarks["landmarks"][name] = {p.x(), p.y(), p.z()};
-  writeFile(path("landmarks.json"), landmarks.dump());
-  Result rigged = run(std::string(PHONOSCOPE_CLI) + " --quiet rig " + quote(path("coloured.obj")) + " --landmarks " +
-                      quote(path("landmarks.json")) + " -o " + quote(path("coloured.character.json")));
-  ASSERT_EQ(rigged.status, 0) << rigged.output;
-  speechmap::FrameTracks tracks{25, 2, "fitted", {}, {}, {}, {}};
-  tracks.tracks["jaw"] = {0.0, 1.0};
-  writeFile(path("tracks.json"), tracksText(tracks));
-  Result exported = exportTo(path("tracks.json"), "gltf", path("coloured.glb"), "--character " + quote(path("coloured.character.json")));
-  ASSERT_EQ(exported.status, 0) << exported.output;
-  expectValid(path("coloured.glb"), validator);
-
-  tinygltf::TinyGLTF loader;
   tinygltf::Model out;
-  std::string error, warning;
-  ASSERT_TRUE(loader.LoadBinaryFromFile(&out, &error, &warning, path("coloured.glb").string())) << error;
+  face::Similarity to_face;
+  ASSERT_NO_FATAL_FAILURE(rigAndExport("coloured.obj", head, {0.0, 1.0}, "coloured.glb", out, to_face));
+  expectValid(path("coloured.glb"), validator);
   const tinygltf::Primitive& first = out.meshes.at(0).primitives.at(0);
   ASSERT_TRUE(first.attributes.count("COLOR_0"));
   const auto positions = accessorData<glm::vec3>(out, first.attributes.at("POSITION"));
   const auto colours = accessorData<glm::vec3>(out, first.attributes.at("COLOR_0"));
   ASSERT_EQ(colours.size(), positions.size());
-  const json character = json::parse(readFile(path("coloured.character.json")));
-  const double scale = character["to_face"]["scale"].get<double>();
-  const face::Vec3 shift(character["to_face"]["shift"][0].get<double>(), character["to_face"]["shift"][1].get<double>(),
-                         character["to_face"]["shift"][2].get<double>());
   // The head's own vertices come first, in its order (no UVs: none split), then the added parts'.
   const size_t n = head.mesh.positions.size();
   ASSERT_GT(positions.size(), n);
   double worst = 0, worst_mm = 0;
   for (size_t v = 0; v < n; ++v) {
     const glm::vec3& p = head.mesh.positions[v];
-    const face::Vec3 q = (scale * face::Vec3(p.x, p.y, p.z) + shift) * 0.001;
+    const face::Vec3 q = to_face(face::Vec3(p.x, p.y, p.z)) * 0.001;
     worst_mm = std::max(worst_mm, (face::Vec3(positions[v].x, positions[v].y, positions[v].z) - q).norm() * 1000);
     for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(colours[v][c] - face::srgbToLinear(srgb[v][c])));
   }

@@ -11,10 +11,6 @@ using namespace phonoscope::render;
 
 namespace {
 
-const face::FaceModel& model() {
-  static const face::FaceModel m = face::defaultFace();
-  return m;
-}
 
 RenderOptions frontOptions() {
   RenderOptions o;
@@ -65,10 +61,10 @@ int cavityPixels(const Image& im, const Rect& mouth) {
 TEST(FaceRender, PosedMouthChangesTheImageOnlyAroundTheMouth) {
   RenderOptions o = frontOptions();
   Renderer renderer(o);
-  Image rest = renderer.render(face::poseMesh(model(), {}));
+  Image rest = renderer.render(face::poseMesh(test::defaultModel(), {}));
   face::Pose pose{{"orbicularis_oris", 0.6}, {"zygomatic_major_l", 0.8}, {"zygomatic_major_r", 0.8},
                   {"risorius_l", 0.5}, {"depressor_anguli_r", 0.5}};
-  Image posed = renderer.render(face::poseMesh(model(), pose));
+  Image posed = renderer.render(face::poseMesh(test::defaultModel(), pose));
   Rect mouth = projectBox(viewCameras(o)[0], kMouthLo, kMouthHi);
   int inside = 0, outside = 0;
   for (int y = 0; y < o.height; ++y)
@@ -95,7 +91,7 @@ TEST(FaceRender, OpeningTheJawShowsMoreOfTheDarkCavity) {
   const float line = projectToImage(camera, {25, 0, 0}).x - projectToImage(camera, {-25, 0, 0}).x;
   int previous = -1;
   for (double jaw : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    int dark = cavityPixels(renderer.render(face::poseMesh(model(), {{"jaw", jaw}})), mouth);
+    int dark = cavityPixels(renderer.render(face::poseMesh(test::defaultModel(), {{"jaw", jaw}})), mouth);
     if (jaw == 0.0) {
       EXPECT_LT(dark, line) << "closed at rest";
     }
@@ -107,7 +103,7 @@ TEST(FaceRender, OpeningTheJawShowsMoreOfTheDarkCavity) {
 }
 
 TEST(FaceRender, EveryViewShowsTheFace) {
-  face::TriangleMesh mesh = face::poseMesh(model(), {{"jaw", 0.4}});
+  face::TriangleMesh mesh = face::poseMesh(test::defaultModel(), {{"jaw", 0.4}});
   for (const std::string& name : viewNames()) {
     RenderOptions o = frontOptions();
     o.view = parseView(name);
@@ -129,7 +125,7 @@ TEST(FaceRender, EveryViewShowsTheFace) {
 }
 
 TEST(FaceRender, GouraudAndPhongAgreeOnTheWholeButNotInDetail) {
-  face::TriangleMesh mesh = face::poseMesh(model(), {{"jaw", 0.3}});
+  face::TriangleMesh mesh = face::poseMesh(test::defaultModel(), {{"jaw", 0.3}});
   RenderOptions o = frontOptions();
   Image phong = Renderer(o).render(mesh);
   o.shading = Shading::Gouraud;
@@ -157,7 +153,7 @@ TEST(FaceRender, RedrawingWhatChangedGivesTheFramesDrawnAfresh) {
     std::vector<Image> frames;
     for (const face::Pose& p : poses) {
       if (sequence.pending() == sequence.capacity()) frames.push_back(sequence.collect());
-      sequence.submit(face::poseMesh(model(), p));
+      sequence.submit(face::poseMesh(test::defaultModel(), p));
     }
     while (sequence.pending() > 0) frames.push_back(sequence.collect());
     ASSERT_EQ(frames.size(), poses.size());
@@ -165,7 +161,7 @@ TEST(FaceRender, RedrawingWhatChangedGivesTheFramesDrawnAfresh) {
       SCOPED_TRACE(std::string(viewName(view)) + " frame " + std::to_string(k));
       RenderOptions one = o;
       one.threads = 1;
-      const Image afresh = Renderer(one).render(face::poseMesh(model(), poses[k]));
+      const Image afresh = Renderer(one).render(face::poseMesh(test::defaultModel(), poses[k]));
       int worst = 0, differing = 0;
       for (int y = 0; y < afresh.height; ++y)
         for (int x = 0; x < afresh.width; ++x) {

@@ -6,6 +6,7 @@
 #include "face/face_model.h"
 #include "render/render.h"
 #include "render/variation.h"
+#include "test_meshes.h"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +15,6 @@ using namespace phonoscope::render;
 
 namespace {
 
-const face::FaceModel& model() {
-  static const face::FaceModel m = face::defaultFace();
-  return m;
-}
 
 bool isPupil(const std::uint8_t* p) { return p[1] > 60 && p[1] > 2 * p[0] && p[1] > 2 * p[2]; }
 bool isIris(const std::uint8_t* p) { return p[2] > 60 && p[2] > 2 * p[0] && p[2] > 2 * p[1]; }
@@ -54,12 +51,12 @@ float worstMiss(RenderOptions options, const glm::mat4& motion, const glm::vec3&
   options.palette[int(face::Material::Iris)] = {0.f, 0.f, 0.9f};
   face::PoseOptions pose;
   pose.focus = focus;
-  face::TriangleMesh mesh = face::poseMesh(model(), {}, pose);
+  face::TriangleMesh mesh = face::poseMesh(test::defaultModel(), {}, pose);
   moveRigidly(mesh, motion);
   const Image im = Renderer(options).render(mesh);
   const ViewCamera camera = viewCameras(options).front();
   float worst = 0;
-  for (const Eigen::Vector3d& c : model().head.eyes.centres) {
+  for (const Eigen::Vector3d& c : test::defaultModel().head.eyes.centres) {
     const glm::vec3 centre = glm::vec3(motion * glm::vec4(c.x(), c.y(), c.z(), 1.f));
     // The far eye of a profile is behind the nose: seen are eyes whose gaze toward the
     // camera leans outward on their own side rather than across the face.

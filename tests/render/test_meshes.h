@@ -1,6 +1,8 @@
-// Small meshes of known shape for the render tests: spheres, flat squares, a cup.
+// Small meshes of known shape for the render tests: spheres, flat squares, a cup; and the
+// default face, built once.
 #pragma once
 
+#include "face/face_model.h"
 #include "face/mesh.h"
 #include "render/render.h"
 
@@ -8,6 +10,11 @@
 #include <cstdlib>
 
 namespace phonoscope::render::test {
+
+inline const face::FaceModel& defaultModel() {
+  static const face::FaceModel model = face::defaultFace();
+  return model;
+}
 
 // UV sphere, counter-clockwise from outside, outward normals.
 inline face::TriangleMesh sphere(glm::vec3 centre, float radius, int rings, face::Material m) {

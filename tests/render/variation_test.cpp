@@ -21,10 +21,6 @@ using namespace phonoscope::render;
 
 namespace {
 
-const face::FaceModel& model() {
-  static const face::FaceModel m = face::defaultFace();
-  return m;
-}
 
 RenderOptions small() {
   RenderOptions o;
@@ -116,7 +112,7 @@ TEST(Variation, BlinksComeAtANaturalRateAndShutTheLidsAtTheirTimes) {
 }
 
 TEST(Variation, CameraLightAndPaletteChangeThePictureWithTheFaceInFrame) {
-  const face::TriangleMesh mesh = face::poseMesh(model(), {{"jaw", 0.3}});
+  const face::TriangleMesh mesh = face::poseMesh(test::defaultModel(), {{"jaw", 0.3}});
   const RenderOptions plain = small();
   Renderer base(plain);
   const Image reference = base.render(mesh);
@@ -139,7 +135,7 @@ TEST(Variation, CameraLightAndPaletteChangeThePictureWithTheFaceInFrame) {
 }
 
 TEST(Variation, TheLightsTurnWithTheirAzimuth) {
-  const face::TriangleMesh mesh = face::poseMesh(model(), {});
+  const face::TriangleMesh mesh = face::poseMesh(test::defaultModel(), {});
   const auto sideBrightness = [&](float azimuth) {
     RenderOptions o = small();
     o.light.azimuth_deg = azimuth;
