@@ -11,7 +11,6 @@ using namespace phonoscope::render;
 
 namespace {
 
-
 RenderOptions frontOptions() {
   RenderOptions o;
   o.width = 320, o.height = 240;

@@ -15,7 +15,6 @@ using namespace phonoscope::render;
 
 namespace {
 
-
 bool isPupil(const std::uint8_t* p) { return p[1] > 60 && p[1] > 2 * p[0] && p[1] > 2 * p[2]; }
 bool isIris(const std::uint8_t* p) { return p[2] > 60 && p[2] > 2 * p[0] && p[2] > 2 * p[1]; }
 

@@ -21,7 +21,6 @@ using namespace phonoscope::render;
 
 namespace {
 
-
 RenderOptions small() {
   RenderOptions o;
   o.width = 320, o.height = 240;
