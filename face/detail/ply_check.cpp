@@ -76,9 +76,13 @@ Property readProperty(std::istringstream& words, const std::string& fail) {
   return p;
 }
 
-// One header line into `header`; false at end_header.
+// One header line into `header`; false at end_header. A line is printable ASCII words
+// separated by spaces (other readers split on other whitespace, so a vertical tab or a NUL
+// would make the line mean something else to OpenMesh than here).
 bool readHeaderLine(std::string line, const std::string& fail, bool& format, Header& header) {
   if (!line.empty() && line.back() == '\r') line.pop_back();
+  for (char c : line)
+    if (c < 0x20 || c > 0x7e) throw std::runtime_error(fail + "a header line with a control character");
   std::istringstream words(line);
   std::string keyword;
   words >> keyword;
@@ -89,7 +93,8 @@ bool readHeaderLine(std::string line, const std::string& fail, bool& format, Hea
   if (keyword == "format") {
     std::string kind, version;
     words >> kind >> version;
-    if ((kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") || version != "1.0")
+    if ((kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") || version != "1.0" ||
+        !(words >> std::ws).eof())
       throw std::runtime_error(fail + "unknown format \"" + kind + " " + version + "\"");
     header.ascii = kind == "ascii", header.big_endian = kind == "binary_big_endian", format = true;
   } else if (keyword == "element") {
@@ -99,6 +104,7 @@ bool readHeaderLine(std::string line, const std::string& fail, bool& format, Hea
   } else if (keyword == "property") {
     if (header.elements.empty()) throw std::runtime_error(fail + "a property before any element");
     header.elements.back().properties.push_back(readProperty(words, fail));
+    if (!(words >> std::ws).eof()) throw std::runtime_error(fail + "a property line with more words than a property");
   } else if (keyword != "comment" && keyword != "obj_info" && !keyword.empty()) {
     throw std::runtime_error(fail + "unknown header line \"" + keyword + "\"");
   }

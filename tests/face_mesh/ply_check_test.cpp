@@ -97,6 +97,14 @@ TEST(PlyCheck, BadBodiesAreRefused) {
   EXPECT_NE(refusal(writeFile("j.ply", tetraHeader("element vertex 4") + "0 0 x\n" + vertices.substr(6) + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")), "");
 }
 
+TEST(PlyCheck, AHeaderLineWithAControlCharacterIsRefusedNotLoopedOn) {
+  // Found by fuzzing: a vertical tab ended the format line for OpenMesh, not for this check.
+  const std::string path = writeFile("vtab.ply", "ply\nformat ascii 1.0\velement vertex 4\nend_header\n0 \n3 0 3 2\n");
+  EXPECT_EQ(refusal(path), path + ": PLY: a header line with a control character");
+  EXPECT_NE(refusal(writeFile("trailing.ply", "ply\nformat ascii 1.0 x\nend_header\n")), "");
+  EXPECT_NE(refusal(writeFile("long.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x y\nend_header\n0\n")), "");
+}
+
 TEST(PlyCheck, OtherMalformedHeadersAreRefused) {
   EXPECT_NE(refusal(writeFile("a.ply", "plx\n")), "");
   EXPECT_NE(refusal(writeFile("b.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floot x\nend_header\n0\n")), "");
