@@ -55,7 +55,7 @@ ContactLine findContactLine(const TriangleMesh& head, const Rig& rig, const Cont
 // +z meets the mesh). None without a line.
 std::vector<unsigned> mouthInterior(const TriangleMesh& head, const Rig& rig, const ContactLine& line);
 
-// Applies `cut` to `mesh` (positions, normals and materials copied). Throws
+// Applies `cut` to `mesh` (positions, normals, materials and vertex colours copied). Throws
 // std::invalid_argument on an index out of the mesh.
 void cutMouth(TriangleMesh& mesh, const MouthCut& cut);
 

@@ -7,6 +7,7 @@
 #include "cli/program.h"
 #include "common/statistics.h"
 #include "face/character.h"
+#include "face/detail/mouth_cut.h"
 #include "face/face_model.h"
 #include "image/image.h"
 #include "render/render.h"
@@ -354,6 +355,31 @@ TEST(Character, AHeadWithFusedLipsIsCutOpenAndSpeaks) {
   for (const auto& t : c.head.triangles)
     for (int e = 0; e < 3; ++e) EXPECT_TRUE(directed.insert({t[e], t[(e + 1) % 3]}).second);
   expectSpeaks("fused.json", testHead().landmarks.at("upper_lip"), testHead().landmarks.at("lower_lip"));
+}
+
+TEST(Character, ACutCopiesEveryAttributeOfTheVerticesItSplits) {
+  // Two triangles sharing the edge 0-1; the cut gives the second its own copies of 0 and 1.
+  face::TriangleMesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+  m.triangles = {{0, 1, 2}, {1, 0, 3}};
+  m.normals = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}};
+  m.materials = {face::Material::Skin, face::Material::Lip, face::Material::Skin, face::Material::Lip};
+  m.vertex_colours = {{0.1, 0.2, 0.3, 1}, {0.4, 0.5, 0.6, 1}, {0.7, 0.8, 0.9, 1}, {1, 0, 0, 0.5}};
+  const face::TriangleMesh before = m;
+  face::cutMouth(m, face::MouthCut{{0, 1}, {1}});
+  ASSERT_EQ(m.positions.size(), 6u);
+  ASSERT_EQ(m.normals.size(), 6u);
+  ASSERT_EQ(m.materials.size(), 6u);
+  ASSERT_EQ(m.vertex_colours.size(), 6u);
+  for (unsigned k = 0; k < 2; ++k) {
+    EXPECT_EQ(m.positions[4 + k], before.positions[k]);
+    EXPECT_EQ(m.normals[4 + k], before.normals[k]);
+    EXPECT_EQ(m.materials[4 + k], before.materials[k]);
+    EXPECT_EQ(m.vertex_colours[4 + k], before.vertex_colours[k]);
+  }
+  EXPECT_EQ(m.triangles[0], before.triangles[0]);
+  EXPECT_EQ(m.triangles[1], glm::uvec3(5, 4, 3));
+  EXPECT_THROW(face::cutMouth(m, face::MouthCut{{9}, {}}), std::invalid_argument);
 }
 
 TEST(Character, TheDefaultHeadAtRestSpeaksFromItsObj) {
