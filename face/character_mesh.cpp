@@ -26,9 +26,10 @@ bool isGltf(const std::string& path) {
   return ext == ".glb" || ext == ".gltf";
 }
 
-// The vertices a mesh file declares: PLY's header (checked), OBJ's "v" lines.
+// The vertices a mesh file declares: PLY's header (the body is checked as it is read), OBJ's
+// "v" lines.
 std::uintmax_t declaredVertices(const std::string& path) {
-  if (std::filesystem::path(path).extension() == ".ply") return checkPly(path);
+  if (std::filesystem::path(path).extension() == ".ply") return plyVertexCount(path);
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::uintmax_t count = 0;

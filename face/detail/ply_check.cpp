@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -225,20 +226,38 @@ void walkBody(const Header& header, const std::string& file, std::uintmax_t vert
       }
 }
 
+// The file's first `limit` bytes (all of it by default).
+std::string readBytes(const std::string& path, std::size_t limit = std::string::npos) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  std::string bytes;
+  std::copy_n(std::istreambuf_iterator<char>(in), std::min<std::uintmax_t>(limit, std::filesystem::file_size(path)),
+              std::back_inserter(bytes));
+  return bytes;
+}
+
+std::uintmax_t vertexCount(const Header& header) {
+  for (const Element& e : header.elements)
+    if (e.name == "vertex") return e.count;
+  return 0;
+}
+
 }  // namespace
 
 std::uintmax_t checkPly(const std::string& path) {
   const std::string fail = path + ": PLY: ";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
-  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string file = readBytes(path);
   const Header header = readHeader(file, fail);
   checkCounts(header, file.size() - header.bytes, fail);
-  std::uintmax_t vertices = 0;
-  for (const Element& e : header.elements)
-    if (e.name == "vertex") vertices = e.count;
-  walkBody(header, file, vertices, fail);
-  return vertices;
+  walkBody(header, file, vertexCount(header), fail);
+  return vertexCount(header);
+}
+
+std::uintmax_t plyVertexCount(const std::string& path) {
+  const std::string fail = path + ": PLY: ";
+  const Header header = readHeader(readBytes(path, kMaxHeaderBytes), fail);
+  checkCounts(header, std::filesystem::file_size(path) - header.bytes, fail);
+  return vertexCount(header);
 }
 
 }  // namespace phonoscope::face

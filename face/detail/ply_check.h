@@ -31,4 +31,8 @@ inline constexpr std::uintmax_t kMaxPlyListLength = 65536;  // corners of one fa
 // file is as above.
 std::uintmax_t checkPly(const std::string& path);
 
+// The count of the "vertex" element as the header declares it (0 without one), the header
+// alone read and checked: for limits checked before the file is read. Throws as checkPly.
+std::uintmax_t plyVertexCount(const std::string& path);
+
 }  // namespace phonoscope::face
