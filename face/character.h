@@ -103,7 +103,7 @@ std::string meshDigest(const TriangleMesh& mesh);
 // A landmarks file: {"landmarks": {NAME: [x, y, z], ...}}, NAME a rig landmark
 // (mouth_corner_l/_r, upper_lip, lower_lip required; chin, menton, nose_tip, nose_base,
 // nasion, eye_l/_r, jaw_joint_l/_r), in the head's own frame and units. Throws
-// "path: problem".
+// "path: problem", an unknown name among them.
 std::map<std::string, Vec3> readLandmarks(const std::string& path);
 
 // The built-in head with the default rig.

@@ -298,6 +298,11 @@ TEST(Character, ALandmarksFileOverridesTheRender) {
   EXPECT_EQ(c.fit.landmarks_from, "truth.json");
   ASSERT_EQ(c.fit.landmarks.size(), truth.size());
   for (const auto& [name, fit] : c.fit.landmarks) EXPECT_LT(mm(fit.head, truth.at(name)), 1e-3) << name;
+  std::map<std::string, face::Vec3> misnamed = truth;
+  misnamed["mouth_corner_left"] = misnamed.at("mouth_corner_l");
+  test::writeFile(folder() / "misnamed.json", landmarksJson(misnamed));
+  expectRefused({"rig", "head.obj", "--landmarks", "misnamed.json", "-o", "refused.json"}, "misnamed.json",
+                "'mouth_corner_left' is not a rig landmark (chin, ");
   truth.erase("mouth_corner_l");
   test::writeFile(folder() / "partial.json", landmarksJson(truth));
   expectRefused({"rig", "head.obj", "--landmarks", "partial.json", "-o", "refused.json"}, "partial.json",
