@@ -90,7 +90,7 @@ make_seeds() {
     audio)
       cp "$(speech)" "$(seed audio speech.wav)"
       for ext in flac ogg aiff; do
-        ffmpeg -v error -y -i "$(speech)" -t 0.3 -ar 8000 "$(seed audio short.$ext)"
+        ffmpeg -nostdin -v error -y -i "$(speech)" -t 0.3 -ar 8000 "$(seed audio short.$ext)"
       done
       { printf '\xff'; head -c 2000 "$(speech)"; } >"$(seed audio raw.pcm)" ;;
     phones_tsv)

@@ -54,7 +54,7 @@ const fs::path& material() {
     for (int i = 0; i < kClips; ++i) {
       const std::string raw = (d / "raw.wav").string(), wav = "s" + std::to_string(i) + ".wav";
       run("espeak-ng -s 150 -w '" + raw + "' '" + sentence(i) + "'");
-      run("ffmpeg -y -v error -i '" + raw + "' -af apad=whole_dur=" + std::to_string(kClipSeconds) + " -t " +
+      run("ffmpeg -nostdin -y -v error -i '" + raw + "' -af apad=whole_dur=" + std::to_string(kClipSeconds) + " -t " +
           std::to_string(kClipSeconds) + " '" + (d / wav).string() + "'");
       manifest << wav << "," << sentence(i) << "\n";
       varied << wav << "," << sentence(i) << "," << i + 1 << "," << i + 1 << "\n";

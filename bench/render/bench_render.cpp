@@ -230,7 +230,7 @@ std::filesystem::path buildFile(const std::string& name) {
 std::string tenSecondWav() {
   static const std::string path = [] {
     std::string p = buildFile("bench_10s.wav").string();
-    std::string command = "ffmpeg -v error -y -f lavfi -i sine=frequency=220:sample_rate=44100:duration=10 " + p;
+    std::string command = "ffmpeg -nostdin -v error -y -f lavfi -i sine=frequency=220:sample_rate=44100:duration=10 " + p;
     if (std::system(command.c_str()) != 0) return std::string();
     return p;
   }();

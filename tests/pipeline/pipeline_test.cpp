@@ -75,7 +75,7 @@ double soundDuration(const fs::path& file) {
 // run past the stream's stated duration: GRID's 2.95 s stream decodes to 2.98 s).
 int decodedFrames(const fs::path& file) {
   const std::string bytes =
-      output("ffmpeg -v error -i '" + file.string() + "' -vn -ac 1 -ar 16000 -f s16le - | wc -c");
+      output("ffmpeg -nostdin -v error -i '" + file.string() + "' -vn -ac 1 -ar 16000 -f s16le - | wc -c");
   return int(std::ceil(std::stod(bytes) / 2 / 16000 * 25 - 1e-6));
 }
 

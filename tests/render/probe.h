@@ -65,7 +65,7 @@ inline void probe(const std::string& path, StreamInfo& video, StreamInfo& audio)
 // A mono sine tone of `duration_s` seconds written as WAV with ffmpeg's lavfi source.
 inline std::string sineWav(const std::string& name, double duration_s, int rate_hz = 16000) {
   std::string path = tempPath(name);
-  shell("ffmpeg -v error -y -f lavfi -i sine=frequency=220:sample_rate=" + std::to_string(rate_hz) +
+  shell("ffmpeg -nostdin -v error -y -f lavfi -i sine=frequency=220:sample_rate=" + std::to_string(rate_hz) +
         ":duration=" + std::to_string(duration_s) + " " + shellQuoted(path));
   return path;
 }
