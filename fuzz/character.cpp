@@ -10,23 +10,25 @@
 
 namespace {
 
+// The head the seed characters name, written before the first input (libFuzzer's
+// initialisation is not timed: building the default face under the sanitizers takes seconds).
 void writeHead() {
   using namespace phonoscope;
-  static const bool written = [] {
-    face::writeMesh(face::poseMesh(face::defaultFace(), face::Pose{}), fuzz::folder() + "/head.obj");
-    return true;
-  }();
-  (void)written;
+  face::writeMesh(face::poseMesh(face::defaultFace(), face::Pose{}), fuzz::folder() + "/head.obj");
 }
 
 void readCharacterFile(const std::uint8_t* data, std::size_t size) {
   using namespace phonoscope;
-  writeHead();
   const face::Character character = face::readCharacter(fuzz::fileWith(data, size, "character.json"));
   for (const glm::vec3& p : face::poseCharacter(character, {{"jaw", 0.5}}).positions)
     fuzz::require(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
 }
 
 }  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  writeHead();
+  return 0;
+}
 
 PHONOSCOPE_FUZZ_TARGET(readCharacterFile)
