@@ -20,8 +20,12 @@ const ToothSize kLower[7] = {{5.5, 9, 6}, {6, 9, 6},      {7, 10, 7}, {7, 8, 8},
                              {7, 8, 8},   {11, 7.5, 10.5}, {10.5, 7, 10}};
 
 // The arch's front (labial) curve: a quarter ellipse from the midline, then straight back.
+// The front teeth can be lifted and set back (inward) from it (the lower incisors' overbite
+// behind the upper): by `front_lift` and `front_setback` (mm) over the first `front_length` of arc
+// from the midline, fading to none (a half cosine) over the next `fade_length`.
 struct Arch {
   double half_width, depth, front_z, edge_y, mid_x, scale, side;
+  double front_lift = 0, front_setback = 0, front_length = 0, fade_length = 1;
   glm::dvec3 at(double t) const {
     double x = t < M_PI / 2 ? half_width * std::sin(t) : half_width + 0.15 * (t - M_PI / 2) * depth;
     double z = t < M_PI / 2 ? -depth * (1 - std::cos(t)) : -depth - (t - M_PI / 2) * depth;
@@ -134,7 +138,10 @@ ArchFrame frameAt(const Arch& a, double s) {
   glm::dvec3 along = a.at(t + 0.01) - a.at(t - 0.01);
   along.y = 0;
   along = glm::normalize(along);
-  return {a.at(t), along, glm::normalize(glm::cross(along, glm::dvec3(0, 1, 0))) * a.side};
+  const double u = std::clamp((s - a.front_length) / a.fade_length, 0.0, 1.0);
+  const double front = 0.5 * (1 + std::cos(M_PI * u));
+  const glm::dvec3 out = glm::normalize(glm::cross(along, glm::dvec3(0, 1, 0))) * a.side;
+  return {a.at(t) + front * (glm::dvec3(0, a.front_lift, 0) - a.front_setback * out), along, out};
 }
 
 // Each side's crowns along the arch from the midline, and the gum over their roots.
@@ -180,7 +187,13 @@ Teeth buildTeeth(const Rig& rig) {
   const double midX = 0.5 * (l.x() + r.x());
   Teeth teeth;
   teeth.upper = arch({26, 30, line.z() - 5.5, line.y() - 3.0, midX, scale, 1}, kUpper, true);
-  teeth.lower = arch({24, 29, line.z() - 6.8, line.y() - 3.2, midX, scale, 1}, kLower, false);
+  // The lower incisors' edges 3.7 mm above the rest of the arch's: 0.5 mm above the lip
+  // line, a 3.5 mm overbite (2-4 mm is normal) 5 mm behind the upper incisors' front; the
+  // canines stay below the upper canines.
+  Arch lower{24, 29, line.z() - 6.8, line.y() - 3.2, midX, scale, 1};
+  lower.front_lift = 3.7, lower.front_setback = 5.0;
+  lower.front_length = (kLower[0].width + kLower[1].width) * scale, lower.fade_length = 1.5 * scale;
+  teeth.lower = arch(lower, kLower, false);
   return teeth;
 }
 

@@ -19,7 +19,7 @@ const Vec3 kRadii{21, 7.5, 22};
 // Where the tip goes: up to the alveolar ridge behind the upper incisors; forward to the
 // incisal edges' front, in the gap kTongueOutJaw opens between them (the tip showing).
 const Vec3 kTipUp{0, 11.5, 1.5};
-const Vec3 kTipOut{0, 8, 12};
+const Vec3 kTipOut{0, 10.2, 12};
 constexpr int kRings = 12, kSegments = 16;  // along the length, around it
 
 // The point of the ovoid at polar angle a from the tip (0) to the root (pi), around by b;

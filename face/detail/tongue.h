@@ -20,9 +20,10 @@
 
 namespace phonoscope::face {
 
-// The jaw opening at which tongue_out reaches its full target: 3 degrees (Jaw::max_deg, 25 per
-// unit), the incisal edges a few millimetres apart (the /th/ preset opens the jaw 0.14).
-inline constexpr double kTongueOutJaw = 0.12;
+// The jaw opening at which tongue_out reaches its full target: 5 degrees (Jaw::max_deg, 25 per
+// unit), the incisal edges, which overlap by 3.5 mm closed (face/detail/teeth.h), about 2.5 mm
+// apart (the /th/ preset opens the jaw as far).
+inline constexpr double kTongueOutJaw = 0.2;
 
 struct Tongue {
   TriangleMesh rest, tip_up, out;  // material Tongue; the same topology, the target shapes

@@ -57,7 +57,7 @@ TEST(Teeth, LowerTurnWithTheJawUpperStay) {
   EXPECT_GT(drop, 15);  // the lower incisors come well down
 }
 
-TEST(Teeth, UpperIncisorsJustBelowTheLipLine) {
+TEST(Teeth, UpperIncisorsJustBelowTheLipLineLowerBehindThem) {
   const auto& lips = face().rig.lips;
   const Vec3 line = lips.control[controlIndex(lips, kUpperRight, 3, 0)];
   float lowest = 1e9f, front = -1e9f;
@@ -66,10 +66,21 @@ TEST(Teeth, UpperIncisorsJustBelowTheLipLine) {
   EXPECT_GT(lowest, line.y() - 3.01);  // 2-3 mm below: they show with the lips apart
   EXPECT_LT(lowest, line.y() - 1.99);
   EXPECT_LT(front, line.z() - 3);  // behind the lips
+  // The lower incisors' edges overlap the upper's by a normal overbite (2-4 mm), above the
+  // lip line: the lower lip's inner edge, which turns with the jaw as they do, then leaves
+  // them showing as the jaw opens.
   float lowerTop = -1e9f;
   for (const auto& p : face().head.teeth.lower.positions)
     if (std::abs(p.x) < 4) lowerTop = std::max(lowerTop, p.y);
-  EXPECT_LT(lowerTop, lowest);  // the incisors do not collide
+  EXPECT_GT(lowerTop, line.y());
+  EXPECT_GT(lowerTop - lowest, 2);
+  EXPECT_LT(lowerTop - lowest, 4);
+  // Behind the upper arch: the two arches do not cross, closed or opening.
+  for (double jaw : {0.0, 0.05, 0.15}) {
+    const PosedFace posed = poseFace(face(), {{"jaw", jaw}});
+    EXPECT_TRUE(intersections(posed.mesh, trianglesOf(posed.upper_teeth), trianglesOf(posed.lower_teeth)).empty())
+        << "jaw " << jaw;
+  }
 }
 
 // The tongue's tip (its part's first vertex, the ovoid's front pole) of a pose.
