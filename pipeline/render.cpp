@@ -68,7 +68,7 @@ void renderTracks(const speechmap::FrameTracks& tracks, RenderRequest request, c
         }
         if (!moving) return lastMesh;
         face::TriangleMesh moved = lastMesh;
-        render::moveRigidly(moved, motion);
+        render::moveHead(moved, motion);
         return moved;
       },
       clip, path);

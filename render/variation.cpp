@@ -3,6 +3,8 @@
 
 #include "face/identity.h"
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
@@ -18,6 +20,7 @@ constexpr std::uint64_t kStream = 0x5bd1e9955bd1e995ull;
 constexpr std::array<float, 6> kSwayLimit{2.5f, 2.f, 1.2f, 2.f, 1.5f, 2.f};  // deg, deg, deg, mm, mm, mm
 constexpr float kSecondSine = 0.35f;
 const glm::vec3 kPivot{0.f, -70.f, -80.f};
+constexpr float kCollar_y = -95.f, kUnderJaw_y = -60.f;  // moveHead's blend along the neck
 constexpr double kTwoPi = 6.283185307179586;
 
 float between(std::mt19937_64& rng, double low, double high) { return float(low + (high - low) * face::unitDraw(rng)); }
@@ -81,10 +84,16 @@ glm::vec3 gazeTarget(const RenderOptions& options, const glm::mat4& motion) {
   return glm::vec3(glm::inverse(motion) * camera);
 }
 
-void moveRigidly(face::TriangleMesh& mesh, const glm::mat4& motion) {
+void moveHead(face::TriangleMesh& mesh, const glm::mat4& motion) {
   const glm::mat3 turn(motion);
-  for (glm::vec3& p : mesh.positions) p = glm::vec3(motion * glm::vec4(p, 1.f));
-  for (glm::vec3& n : mesh.normals) n = turn * n;
+  const bool normals = mesh.normals.size() == mesh.positions.size();
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    glm::vec3& p = mesh.positions[i];
+    const float w = glm::smoothstep(kCollar_y, kUnderJaw_y, p.y);
+    if (w == 0.f) continue;
+    if (normals) mesh.normals[i] = glm::normalize(glm::mix(mesh.normals[i], turn * mesh.normals[i], w));
+    p = glm::mix(p, glm::vec3(motion * glm::vec4(p, 1.f)), w);
+  }
 }
 
 std::vector<double> blinkStarts(const Variation& v, double duration_s) {

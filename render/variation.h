@@ -67,7 +67,8 @@ Variation variationFromSeed(std::uint64_t seed);
 // The camera and the light of `variation` set in `options`.
 void applyVariation(const Variation& variation, RenderOptions& options);
 
-// The head's rigid motion at `time_s` (face frame to face frame; identity for seed 0).
+// The head's rigid motion at `time_s` (face frame to face frame; identity for seed 0),
+// for moveHead.
 glm::mat4 headMotionAt(const Variation& variation, double time_s);
 
 // Where the eyes look so that they meet the camera of `options` (the first of its view's
@@ -77,8 +78,14 @@ glm::mat4 headMotionAt(const Variation& variation, double time_s);
 //   g = motion^-1 c,   c = -R^T t for the camera's view transform [R | t].
 glm::vec3 gazeTarget(const RenderOptions& options, const glm::mat4& motion = glm::mat4(1.f));
 
-// `mesh` moved by a rigid `motion` (positions and normals).
-void moveRigidly(face::TriangleMesh& mesh, const glm::mat4& motion);
+// `mesh` with its head moved by `motion` and its shoulders kept still, the neck bending
+// between: each point p (face frame, mm) goes to
+//
+//   p' = (1 - w) p + w M p,   w = smoothstep(-95, -60, p.y),
+//
+// all of the motion above the jaw's underside (y -60), none from the collar down (y -95,
+// face/detail/shoulders.h); normals blended likewise and renormalised.
+void moveHead(face::TriangleMesh& mesh, const glm::mat4& motion);
 
 // When each blink starts, over the first `duration_s` seconds (none for seed 0).
 std::vector<double> blinkStarts(const Variation& variation, double duration_s);

@@ -132,7 +132,7 @@ void BM_RenderVariedFront640x480Msaa4(benchmark::State& state) {
   std::vector<face::TriangleMesh> meshes;
   for (int i = 0; i < 25; ++i) {
     meshes.push_back(face::poseMesh(face, talking(i)));
-    render::moveRigidly(meshes.back(), render::headMotionAt(variation, i / 25.0));
+    render::moveHead(meshes.back(), render::headMotionAt(variation, i / 25.0));
   }
   render::RenderOptions options = benchOptions();
   options.palette = face::identityPalette(identity);
@@ -153,7 +153,7 @@ void BM_VariationPerFrame(benchmark::State& state) {
     const double t = i++ / 25.0;
     benchmark::DoNotOptimize(render::blinkAt(variation, blinks, t));
     face::TriangleMesh moved = mesh;
-    render::moveRigidly(moved, render::headMotionAt(variation, t));
+    render::moveHead(moved, render::headMotionAt(variation, t));
     benchmark::DoNotOptimize(moved.positions.data());
   }
 }

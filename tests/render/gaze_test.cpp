@@ -51,7 +51,7 @@ float worstMiss(RenderOptions options, const glm::mat4& motion, const glm::vec3&
   face::PoseOptions pose;
   pose.focus = focus;
   face::TriangleMesh mesh = face::poseMesh(test::defaultModel(), {}, pose);
-  moveRigidly(mesh, motion);
+  moveHead(mesh, motion);
   const Image im = Renderer(options).render(mesh);
   const ViewCamera camera = viewCameras(options).front();
   float worst = 0;

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -94,6 +95,35 @@ TEST(Variation, TheHeadMovesRigidlyALittleAndSmoothly) {
     EXPECT_GT(largest, 1.0) << seed;  // it does move
     EXPECT_LT(largest, 12.0) << seed;  // a few mm and degrees
   }
+}
+
+// moveHead: the face moves by the whole motion, the clothed shoulders not at all, the neck
+// by a share of it that grows toward the jaw.
+TEST(Variation, TheShouldersStayStillAsTheHeadMovesAndTheNeckBends) {
+  const face::PosedFace posed = face::poseFace(test::defaultModel(), {});
+  face::TriangleMesh moved = posed.mesh;
+  ASSERT_EQ(moved.normals.size(), moved.positions.size());
+  const glm::vec3 pivot(0, -70, -80);
+  const glm::mat4 m = glm::translate(glm::rotate(glm::translate(glm::mat4(1.f), pivot + glm::vec3(1.5f, 0, 1)),
+                                                 glm::radians(3.f), glm::normalize(glm::vec3(0.3f, 1, 0.2f))),
+                                     -pivot);
+  moveHead(moved, m);
+  const auto full = [&](const glm::vec3& p) { return glm::vec3(m * glm::vec4(p, 1.f)); };
+  std::size_t neck = 0;
+  for (std::size_t i = 0; i < moved.positions.size(); ++i) {
+    const glm::vec3 &before = posed.mesh.positions[i], &after = moved.positions[i];
+    const float share = glm::distance(after, before) / std::max(glm::distance(full(before), before), 1e-6f);
+    if (i >= posed.shoulders.first_vertex && i < posed.shoulders.end_vertex) {
+      EXPECT_LT(glm::distance(after, before), 1e-3f) << "shoulder vertex " << i;
+    } else if (before.y >= -60) {
+      EXPECT_LT(glm::distance(after, full(before)), 1e-3f) << "vertex " << i << " at y " << before.y;
+    } else if (before.y > -95) {
+      ++neck;
+      EXPECT_TRUE(share > 0 && share < 1.001f) << "neck vertex " << i << " at y " << before.y;
+    }
+    EXPECT_NEAR(glm::length(moved.normals[i]), 1, 1e-4);
+  }
+  EXPECT_GT(neck, 50u);  // the neck is there, and bends
 }
 
 TEST(Variation, BlinksComeAtANaturalRateAndShutTheLidsAtTheirTimes) {
