@@ -2,6 +2,7 @@
 
 #include "face/detail/character_rigging.h"
 #include "face/detail/mouth_cut.h"
+#include "face/skin_tint.h"
 
 #include <glm/geometric.hpp>
 
@@ -244,6 +245,10 @@ Character rigCharacter(const TriangleMesh& head, const std::map<std::string, Vec
 
 void bindCharacter(Character& c) {
   markMouth(c);
+  c.head.skin_tints.clear();
+  const auto& names = skinTintLandmarks();
+  if (std::all_of(names.begin(), names.end(), [&](const std::string& n) { return c.rig.landmarks.count(n) > 0; }))
+    c.head.skin_tints = skinTints(c.head.positions, c.rig.landmarks);
   c.rigging = std::make_shared<const CharacterRigging>(c);
 }
 

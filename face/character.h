@@ -93,8 +93,10 @@ TriangleMesh readHeadMesh(const std::string& path);
 Character rigCharacter(const TriangleMesh& head, const std::map<std::string, Vec3>& landmarks,
                        const std::string& source, const std::string& landmarks_from);
 
-// Builds the character's deformers (after reading it, or changing its rig) and gives the
-// lip vertices the lip material when the mesh has no materials of its own.
+// Builds the character's deformers (after reading it, or changing its rig), gives the
+// lip vertices the lip material when the mesh has no materials of its own, and tints its
+// skin (face/skin_tint.h: head.skin_tints, from its rest positions and its rig's landmarks;
+// none when the rig lacks one of skinTintLandmarks).
 void bindCharacter(Character& character);
 
 // FNV-1a (64 bits) over a mesh's positions and triangles, as 16 hex digits.

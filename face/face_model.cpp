@@ -114,6 +114,18 @@ PosedSkin appendSkin(const Posing& p, PosedFace& posed) {
   return {std::move(remap), std::move(moved)};
 }
 
+// The skin's rest tints on its vertices in the mesh (those merged into the lips' ring are
+// the lips'), 1 on every other part's; none when the head has none.
+void carrySkinTints(const TriangleMesh& skin, const PosedSkin& posed_skin, PosedFace& posed) {
+  if (skin.skin_tints.size() != skin.positions.size()) return;
+  std::vector<glm::vec3>& tints = posed.mesh.skin_tints;
+  tints.assign(posed.mesh.positions.size(), glm::vec3(1.f));
+  for (size_t v = 0; v < skin.skin_tints.size(); ++v) {
+    const unsigned k = posed_skin.remap[v];
+    if (k >= posed.skin.first_vertex && k < posed.skin.end_vertex) tints[k] = skin.skin_tints[v];
+  }
+}
+
 // The cavity: all muscles at its front, the jaw alone behind; its ring on the lips' inner
 // lines (or at another rate, the ring behind zipped to them).
 void appendCavity(const Posing& p, PosedFace& posed) {
@@ -267,6 +279,7 @@ PosedFace poseFace(const FaceModel& face, const Pose& pose, const PoseOptions& o
   posed.hair = appendLayer(face.head.hair, face.head.skin.mesh, skin, posed.mesh);
   posed.shoulders = appendMoved(face.head.shoulders, nullptr, params.data(), posed.mesh);
   appendEyeballs(posing, options.focus, posed);
+  carrySkinTints(face.head.skin.mesh, skin, posed);
   computeNormals(posed.mesh);
   return posed;
 }

@@ -36,7 +36,8 @@ FaceModel defaultFace();
 // (placeRig); at the default proportions, the default rig itself.
 FaceModel makeFace(const HeadOptions& options);
 
-// The posed face as one mesh for rendering or export. Throws on an unknown parameter
+// The posed face as one mesh for rendering or export, the skin's rest tints copied onto
+// its skin vertices (skin_tints; 1 elsewhere), never recomputed. Throws on an unknown parameter
 // name or a value outside 0..1 (or not finite), and on lip_samples outside 2..64.
 TriangleMesh poseMesh(const FaceModel& face, const Pose& pose, const PoseOptions& options = {});
 

@@ -24,6 +24,7 @@ Head buildHead(const HeadOptions& options, const Rig& rig) {
   head.cavity = buildCavity(rig, head.skin.mouth.samples);
   followSkin(head.skin, head.cavity);
   head.landmarks = shape.landmarks();
+  head.skin.mesh.skin_tints = skinTints(head.skin.mesh.positions, head.landmarks, options.skin_tint);
   bindHead(head, rig);
   return head;
 }

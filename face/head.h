@@ -12,6 +12,7 @@
 #include "face/eyes.h"
 #include "face/mesh.h"
 #include "face/rig.h"
+#include "face/skin_tint.h"
 
 #include <map>
 #include <memory>
@@ -33,13 +34,15 @@ struct HeadOptions {
   double face_row_step_deg = 2.0;  // row spacing over the face, seen from inside the head
   double back_step_deg = 7.0;      // spacing toward the back of the head and the poles
   HeadProportions proportions;
+  SkinTintOptions skin_tint;       // the skin's tint (its mesh's skin_tints), from the head's landmarks
 };
 
 struct HeadRigging;  // the parts bound to a rig (face/detail/rigging.h)
 
 // The head without the lips; rest positions in the face frame.
 struct Head {
-  Skin skin;                              // with the mouth ring and the eye openings
+  Skin skin;                              // with the mouth ring and the eye openings, and
+                                          // its mesh's skin_tints (HeadOptions::skin_tint)
   Teeth teeth;                            // upper (fixed) and lower (with the jaw)
   Tongue tongue;                          // on the floor of the mouth (with the jaw)
   Cavity cavity;                          // its front ring on the inner lip lines

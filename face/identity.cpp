@@ -35,6 +35,7 @@ constexpr std::array<Swatch, 6> kHairs{{{"black", {0.06f, 0.05f, 0.05f}},
                                         {"blonde", {0.72f, 0.60f, 0.42f}}}};
 constexpr int kDarkSwatches = 2;
 constexpr double kDeepTone = 0.6;
+constexpr double kShaven = 0.6;  // the share of faces drawn without stubble
 
 // Skin tones at 0, 0.25 (the default skin), 0.5, 0.75 and 1.
 constexpr std::array<glm::vec3, 5> kSkinTones{{{0.96f, 0.80f, 0.71f},
@@ -116,6 +117,8 @@ Identity identityFromSeed(std::uint64_t seed) {
   const Swatch& hair = pick(kHairs, deep ? kDarkSwatches : int(kHairs.size()), rng);
   id.iris = iris.srgb, id.iris_name = iris.name;
   id.hair = hair.srgb, id.hair_name = hair.name;
+  const double u = unitDraw(rng);
+  id.stubble = u < kShaven ? 0.0 : (u - kShaven) / (1 - kShaven);
   return id;
 }
 
@@ -129,6 +132,8 @@ FaceModel identityFace(const Identity& identity) {
   if (identity.seed == 0) return defaultFace();
   HeadOptions options;
   options.proportions = identity.proportions;
+  options.skin_tint.stubble = identity.stubble;
+  options.skin_tint.noise_seed = identity.seed;
   const Rig rig = identityRig(identity);
   return {buildHead(options, rig), rig};
 }
@@ -154,7 +159,8 @@ nlohmann::json identityJson(const Identity& identity) {
           {"lip_thickness", identity.lip_thickness}, {"skin_tone", identity.skin_tone},
           {"skin", rgb(identity.skin)},     {"lip", rgb(identity.lip)},
           {"iris", rgb(identity.iris)},     {"iris_name", identity.iris_name},
-          {"hair", rgb(identity.hair)},     {"hair_name", identity.hair_name}};
+          {"hair", rgb(identity.hair)},     {"hair_name", identity.hair_name},
+          {"stubble", identity.stubble}};
 }
 
 }  // namespace phonoscope::face

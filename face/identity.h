@@ -14,6 +14,11 @@
 //   skin_tone     = u               0 lightest .. 1 deepest (below)
 //   iris, hair    = one of the colours below, each equally likely; deep skin tones
 //                   (skin_tone > 0.6) draw from the darker ones only
+//   stubble       = 0 for u < 0.6, else (u - 0.6) / 0.4: six in ten faces shaven, the
+//                   rest with stubble 0..1 (face/skin_tint.h: the chin and upper lip
+//                   darkened by up to 12 %)
+//
+// The skin's tint (face/skin_tint.h) mottles with the seed's own noise.
 //
 // SPEC 10 gives the means; it cites no spread. The ranges are an assumption: about two
 // standard deviations of adult faces either side, taking the standard deviation of a face's
@@ -51,6 +56,7 @@ struct Identity {
   HeadProportions proportions;  // face_width, face_length, nose_size (ranges above)
   double lip_thickness = 1.0;   // scale of the lips' red heights about the lip line
   double skin_tone = 0.25;      // 0 lightest .. 1 deepest; 0.25 is the default skin
+  double stubble = 0;           // 0 shaven (the default face) .. 1 (SkinTintOptions::stubble)
   glm::vec3 skin, lip, iris, hair;  // sRGB display values 0..1
   std::string iris_name = "blue", hair_name = "brown";
 };
@@ -69,14 +75,15 @@ Identity identityFromSeed(std::uint64_t seed);
 Rig identityRig(const Identity& identity);
 
 // The face of an identity: the head of its proportions built for identityRig (what makeFace
-// does for proportions alone). Identity 0 is defaultFace().
+// does for proportions alone), its skin tinted with its stubble and its seed's mottling.
+// Identity 0 is defaultFace().
 FaceModel identityFace(const Identity& identity);
 
 // The material table's colours with the identity's skin, lips, iris, and hair (scalp and brows).
 Palette identityPalette(const Identity& identity);
 
 // {"seed", "face_width", "face_length", "nose_size", "lip_thickness", "skin_tone", "skin",
-//  "lip", "iris", "iris_name", "hair", "hair_name"}, the colours as [r, g, b] sRGB.
+//  "lip", "iris", "iris_name", "hair", "hair_name", "stubble"}, the colours as [r, g, b] sRGB.
 nlohmann::json identityJson(const Identity& identity);
 
 }  // namespace phonoscope::face

@@ -63,6 +63,11 @@ void append(TriangleMesh& mesh, const TriangleMesh& part) {
     if (part.vertex_colours.empty()) mesh.vertex_colours.resize(mesh.positions.size(), glm::vec4(0.f));
     else mesh.vertex_colours.insert(mesh.vertex_colours.end(), part.vertex_colours.begin(), part.vertex_colours.end());
   }
+  if (!mesh.skin_tints.empty() || !part.skin_tints.empty()) {
+    mesh.skin_tints.resize(offset, glm::vec3(1.f));
+    if (part.skin_tints.empty()) mesh.skin_tints.resize(mesh.positions.size(), glm::vec3(1.f));
+    else mesh.skin_tints.insert(mesh.skin_tints.end(), part.skin_tints.begin(), part.skin_tints.end());
+  }
 }
 
 bool materialOfLabel(const std::array<std::uint8_t, 3>& colour, Material& material) {

@@ -45,13 +45,18 @@ struct TriangleMesh {
   // for the vertex's look (1 its own colour; 0 none, its `materials` entry's; between, a
   // blend): appended parts without colours get w = 0.
   std::vector<glm::vec4> vertex_colours;
+  // Optional, empty otherwise: per vertex a linear RGB multiplier of the skin's colour
+  // (face/skin_tint.h), computed once per face from its rest positions and carried
+  // through posing; the renderer applies it to Skin vertices only.
+  std::vector<glm::vec3> skin_tints;
 };
 
 // Area-weighted vertex normals from the triangles.
 void computeNormals(TriangleMesh& mesh);
 
-// Appends `part` to `mesh` (indices shifted; when either has UVs, surface materials or
-// vertex colours, the other's corners get UV (0, 0), its triangles none, its vertices w = 0).
+// Appends `part` to `mesh` (indices shifted; when either has UVs, surface materials, vertex
+// colours or skin tints, the other's corners get UV (0, 0), its triangles none, its vertices
+// w = 0 and tint 1).
 void append(TriangleMesh& mesh, const TriangleMesh& part);
 
 // Axis-aligned bounds of the positions.

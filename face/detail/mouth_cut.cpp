@@ -259,12 +259,13 @@ void cutMouth(TriangleMesh& mesh, const MouthCut& cut) {
   for (unsigned t : cut.triangles)
     if (t >= mesh.triangles.size()) throw std::invalid_argument("a cut triangle is out of the mesh");
   const bool normals = mesh.normals.size() == n, materials = mesh.materials.size() == n,
-             colours = mesh.vertex_colours.size() == n;
+             colours = mesh.vertex_colours.size() == n, tints = mesh.skin_tints.size() == n;
   for (unsigned v : cut.vertices) {
     mesh.positions.push_back(mesh.positions[v]);
     if (normals) mesh.normals.push_back(mesh.normals[v]);
     if (materials) mesh.materials.push_back(mesh.materials[v]);
     if (colours) mesh.vertex_colours.push_back(mesh.vertex_colours[v]);
+    if (tints) mesh.skin_tints.push_back(mesh.skin_tints[v]);
   }
   for (unsigned t : cut.triangles)
     for (int k = 0; k < 3; ++k)

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 namespace phonoscope::face::test {
 namespace {
@@ -64,6 +66,74 @@ TEST(IdentityFaces, ShutAtRestOpenWithTheJaw) {
     EXPECT_EQ(count(rest, Material::Cavity), 0) << named(id);
     EXPECT_GT(count(open, Material::Cavity) + count(open, Material::Teeth), 10) << named(id);
   }
+}
+
+}  // namespace
+}  // namespace phonoscope::face::test
+
+namespace phonoscope::face::test {
+namespace {
+
+// The skin's tint (face/skin_tint.h) is computed once, on the rest head, and copied by
+// posing: every pose of a face carries the same tints, its skin vertices the rest skin's
+// own and every other part 1.
+TEST(IdentityMesh, SkinTintsAreTheRestSkinsCarriedThroughPosing) {
+  for (const std::uint64_t seed : {0, 5}) {
+    SCOPED_TRACE("identity " + std::to_string(seed));
+    const FaceModel face = identityFace(identityFromSeed(seed));
+    const std::vector<glm::vec3>& rest = face.head.skin.mesh.skin_tints;
+    ASSERT_EQ(rest.size(), face.head.skin.mesh.positions.size());
+    const PosedFace still = poseFace(face, {});
+    const PosedFace open = poseFace(face, {{"jaw", 0.6}, {"zygomatic_major_l", 0.5}});
+    ASSERT_EQ(still.mesh.skin_tints.size(), still.mesh.positions.size());
+    EXPECT_EQ(still.mesh.skin_tints, open.mesh.skin_tints);
+    std::vector<glm::vec3> skin(still.mesh.skin_tints.begin() + still.skin.first_vertex,
+                                still.mesh.skin_tints.begin() + still.skin.end_vertex);
+    std::vector<glm::vec3> restSorted = rest;  // the ring merged into the lips' is the lips'
+    const auto byValue = [](const glm::vec3& a, const glm::vec3& b) {
+      return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    };
+    std::sort(skin.begin(), skin.end(), byValue), std::sort(restSorted.begin(), restSorted.end(), byValue);
+    EXPECT_TRUE(std::includes(restSorted.begin(), restSorted.end(), skin.begin(), skin.end(), byValue));
+    int tinted = 0;
+    for (unsigned v = 0; v < still.mesh.positions.size(); ++v) {
+      const bool onSkin = v >= still.skin.first_vertex && v < still.skin.end_vertex;
+      if (!onSkin) {
+        EXPECT_EQ(still.mesh.skin_tints[v], glm::vec3(1.f)) << v;
+      }
+      tinted += onSkin && still.mesh.skin_tints[v] != glm::vec3(1.f);
+    }
+    EXPECT_GT(tinted, int(skin.size()) / 2);  // the mottling reaches the whole skin
+  }
+}
+
+// A drawn stubble darkens the chin of that face only; the default face is shaven. Over the
+// chin landmark the chin's region weighs about 0.88 (half a sigma from its centre), so a
+// stubble over 0.5 darkens green by over 5 %, the mottling moving it by 1.75 % at most.
+TEST(IdentityMesh, StubbleDarkensTheChinOfFacesThatDrawIt) {
+  EXPECT_EQ(identityFromSeed(0).stubble, 0.0);
+  std::uint64_t bearded = 0, shaven = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const double stubble = identityFromSeed(seed).stubble;
+    if (!bearded && stubble > 0.5) bearded = seed;
+    if (!shaven && stubble == 0) shaven = seed;
+  }
+  ASSERT_TRUE(bearded && shaven);
+  const auto chinShade = [](std::uint64_t seed) {
+    const FaceModel face = identityFace(identityFromSeed(seed));
+    const Vec3 chin = face.head.landmarks.at("chin");
+    const TriangleMesh& skin = face.head.skin.mesh;
+    double sum = 0;
+    int n = 0;
+    for (std::size_t v = 0; v < skin.positions.size(); ++v)
+      if (std::abs(skin.positions[v].x - chin.x()) < 8 && std::abs(skin.positions[v].y - chin.y()) < 5 &&
+          skin.positions[v].z > chin.z() - 10)
+        sum += skin.skin_tints[v].g, ++n;
+    EXPECT_GT(n, 3);
+    return sum / n;
+  };
+  EXPECT_LT(chinShade(bearded), 0.97);
+  EXPECT_GT(chinShade(shaven), 0.97);
 }
 
 }  // namespace
