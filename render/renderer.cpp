@@ -75,12 +75,20 @@ float mouthLight(uint material, float z) {
 }
 )";
 
+// The skin's tint (face/skin_tint.h: TriangleMesh::skin_tints, 1 where the mesh has none)
+// multiplies the skin's linear albedo; other materials keep the palette's.
+static_assert(int(Material::Skin) == 0, "kSkinTint tints material 0, skin");
+const char* kSkinTint = R"(
+layout(location = 3) in vec3 aTint;
+vec3 skinTint() { return aMaterial == 0u ? aTint : vec3(1.0); }
+)";
+
 const char* kPhongVertex = R"(
 out vec3 vNormal, vAlbedo;
 out vec2 vSpecular;
 void main() {
   vNormal = mat3(uView) * aNormal;
-  vAlbedo = uMaterial[aMaterial].rgb * mouthLight(aMaterial, aPosition.z);
+  vAlbedo = uMaterial[aMaterial].rgb * skinTint() * mouthLight(aMaterial, aPosition.z);
   vSpecular = vec2(uMaterial[aMaterial].a, uShininess[aMaterial]);
   gl_Position = uProjection * (uView * vec4(aPosition, 1.0));
 }
@@ -103,7 +111,7 @@ void main() {
   vec3 n = normalize(mat3(uView) * aNormal);
   if (n.z < 0.0) n = -n;
   vec2 specular = vec2(uMaterial[aMaterial].a, uShininess[aMaterial]);
-  vColour = toDisplay(shade(n, uMaterial[aMaterial].rgb * mouthLight(aMaterial, aPosition.z), specular));
+  vColour = toDisplay(shade(n, uMaterial[aMaterial].rgb * skinTint() * mouthLight(aMaterial, aPosition.z), specular));
   gl_Position = uProjection * (uView * vec4(aPosition, 1.0));
 }
 )";
@@ -213,8 +221,8 @@ class Canvas {
   }
 
   ~Canvas() {
-    GLuint buffers[] = {positions_, normals_, materials_, indices_};
-    gl_->DeleteBuffers(4, buffers);
+    GLuint buffers[] = {positions_, normals_, materials_, indices_, tints_};
+    gl_->DeleteBuffers(5, buffers);
     gl_->DeleteVertexArrays(1, &vao_);
     if (own_) {
       gl_->DeleteBuffers(GLsizei(own_->buffers.size()), own_->buffers.data());
@@ -397,7 +405,7 @@ class Canvas {
 
   void buildProgram() {
     bool phong = options_.shading == Shading::Phong;
-    std::string vertex = vertexInputs() + kLighting + (phong ? kPhongVertex : kGouraudVertex);
+    std::string vertex = vertexInputs() + kLighting + kSkinTint + (phong ? kPhongVertex : kGouraudVertex);
     std::string fragment = phong ? std::string("#version 330 core\n") + kLighting + kPhongFragment
                                  : std::string(kGouraudFragment);
     program_ = link(vertex, fragment);
@@ -470,9 +478,9 @@ class Canvas {
   void buildBuffers() {
     gl_->GenVertexArrays(1, &vao_);
     gl_->BindVertexArray(vao_);
-    GLuint buffers[4];
-    gl_->GenBuffers(4, buffers);
-    positions_ = buffers[0], normals_ = buffers[1], materials_ = buffers[2], indices_ = buffers[3];
+    GLuint buffers[5];
+    gl_->GenBuffers(5, buffers);
+    positions_ = buffers[0], normals_ = buffers[1], materials_ = buffers[2], indices_ = buffers[3], tints_ = buffers[4];
     gl_->BindBuffer(GL_ARRAY_BUFFER, positions_);
     gl_->VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
     gl_->EnableVertexAttribArray(0);
@@ -482,6 +490,9 @@ class Canvas {
     gl_->BindBuffer(GL_ARRAY_BUFFER, materials_);
     gl_->VertexAttribIPointer(2, 1, GL_UNSIGNED_BYTE, 0, nullptr);
     gl_->EnableVertexAttribArray(2);
+    gl_->BindBuffer(GL_ARRAY_BUFFER, tints_);
+    gl_->VertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    gl_->EnableVertexAttribArray(3);
     gl_->BindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_);
     gl_->BindVertexArray(0);
   }
@@ -495,8 +506,8 @@ class Canvas {
       gl_->BufferData(target, GLsizeiptr(bytes), data, GL_STREAM_DRAW);
   }
 
-  // Positions and normals every frame; materials and triangles only when they change.
-  // True when those changed (or the vertex count did).
+  // Positions and normals every frame; materials, skin tints and triangles only when they
+  // change. True when those changed (or the vertex count did).
   bool upload(const face::TriangleMesh& mesh) {
     std::size_t n = mesh.positions.size();
     const std::vector<glm::vec3>* normals = &normalsFor(mesh);
@@ -517,8 +528,21 @@ class Canvas {
       std::vector<glm::uvec3> ordered = cullingOrder(triangles_, materialData_, oneSided_);
       fill(GL_ELEMENT_ARRAY_BUFFER, indices_, ordered.size() * sizeof(glm::uvec3), oldBytes, ordered.data());
     }
+    const bool tintsChanged = uploadTints(mesh);
     vertices_ = n;
-    return reshaped;
+    return reshaped || tintsChanged;
+  }
+
+  // The skin tints (1 where the mesh has none) when they or the vertex count changed; true
+  // then. Called before upload counts the new vertices.
+  bool uploadTints(const face::TriangleMesh& mesh) {
+    const std::size_t n = mesh.positions.size();
+    if (n == vertices_ && mesh.skin_tints == tintData_) return false;
+    tintData_ = mesh.skin_tints;
+    const std::vector<glm::vec3> ones(tintData_.empty() ? n : 0, glm::vec3(1.f));
+    const std::vector<glm::vec3>& tints = tintData_.empty() ? ones : tintData_;
+    fill(GL_ARRAY_BUFFER, tints_, n * sizeof(glm::vec3), vertices_ * sizeof(glm::vec3), tints.data());
+    return true;
   }
 
   // The normals uploaded for `mesh`: its own, or those computed for it (normalsFor
@@ -668,11 +692,12 @@ class Canvas {
   GLint uView_ = -1, uProjection_ = -1;
   GLuint drawFbo_ = 0, resolveFbo_ = 0;
   std::vector<GLuint> renderbuffers_;
-  GLuint vao_ = 0, positions_ = 0, normals_ = 0, materials_ = 0, indices_ = 0;
+  GLuint vao_ = 0, positions_ = 0, normals_ = 0, materials_ = 0, indices_ = 0, tints_ = 0;
   std::size_t vertices_ = 0;
   std::vector<glm::uvec3> triangles_;  // as given; uploaded in culling order
   std::size_t oneSided_ = 0;           // the first triangles uploaded, drawn back-face culled
   std::vector<Material> materialData_;
+  std::vector<glm::vec3> tintData_;  // the mesh's skin_tints uploaded last (empty: ones)
   std::vector<glm::vec3> normalScratch_;
   std::vector<glm::vec3> lastPositions_, lastNormals_;  // of the last frame drawn
   std::unique_ptr<OwnLook> own_;
@@ -687,6 +712,8 @@ void checkMesh(const face::TriangleMesh& mesh) {
       throw std::runtime_error("mesh: a triangle indexes a vertex that does not exist");
   if (!mesh.materials.empty() && mesh.materials.size() != n)
     throw std::runtime_error("mesh: material count differs from the vertex count");
+  if (!mesh.skin_tints.empty() && mesh.skin_tints.size() != n)
+    throw std::runtime_error("mesh: skin tint count differs from the vertex count");
 }
 
 // A thread with its own canvas, drawing the meshes handed to it in order.

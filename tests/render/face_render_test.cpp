@@ -1,6 +1,8 @@
 // The default face rendered: a posed mouth changes the image only around the mouth, an
-// opening jaw shows more of the dark mouth cavity, and every view shows the face.
+// opening jaw shows more of the dark mouth cavity, every view shows the face, and its
+// cheeks read redder than its forehead (the skin tint).
 #include "face/face_model.h"
+#include "face/skin_tint.h"
 #include "render/render.h"
 #include "test_meshes.h"
 
@@ -172,4 +174,55 @@ TEST(FaceRender, RedrawingWhatChangedGivesTheFramesDrawnAfresh) {
       EXPECT_LE(differing, afresh.width * afresh.height / 1000);
     }
   }
+}
+
+namespace {
+
+// The mean r/g of a 5 x 5 pixel patch where the front skin vertex nearest (x, y) in the
+// frontal plane projects.
+double rednessNear(const Image& im, const ViewCamera& camera, const face::TriangleMesh& mesh, double x, double y) {
+  std::size_t best = 0;
+  double bestD = 1e30;
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+    const glm::vec3& p = mesh.positions[v];
+    const double d = (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y);
+    if (mesh.materials[v] == face::Material::Skin && mesh.normals[v].z > 0.5f && d < bestD) best = v, bestD = d;
+  }
+  const glm::vec2 q = projectToImage(camera, mesh.positions[best]);
+  double r = 0, g = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const std::uint8_t* p = im.pixel(int(q.x) + dx, int(q.y) + dy);
+      r += p[0], g += p[1];
+    }
+  return r / g;
+}
+
+}  // namespace
+
+// The skin's tint (face/skin_tint.h, thesis 8.6.2) reads in a front render: the cheek is
+// redder (r/g) than the forehead, and by more than with the tints left out (where the only
+// difference is the light's).
+TEST(FaceRender, TheCheeksRenderRedderThanTheForehead) {
+  const RenderOptions o = frontOptions();
+  const ViewCamera camera = viewCameras(o).front();
+  const face::TriangleMesh tinted = face::poseMesh(test::defaultModel(), {});
+  face::TriangleMesh uniform = tinted;
+  uniform.skin_tints.clear();
+  const Image withTints = Renderer(o).render(tinted), without = Renderer(o).render(uniform);
+  const auto regions = face::skinRegions(test::defaultModel().head.landmarks, {});
+  const auto at = [&](const Image& im, const char* name) {
+    for (const face::SkinRegion& r : regions)
+      if (std::string(r.name) == name) return rednessNear(im, camera, tinted, r.centre_x, r.centre_y);
+    ADD_FAILURE() << "no region " << name;
+    return 0.0;
+  };
+  const double cheek = at(withTints, "cheek"), forehead = at(withTints, "forehead");
+  std::printf("r/g with tints: cheek %.3f, forehead %.3f; without: %.3f, %.3f\n", cheek, forehead,
+              at(without, "cheek"), at(without, "forehead"));
+  EXPECT_GT(cheek, forehead);
+  // Linear r/g: cheek x 1.05 / 0.97, forehead x 1.024 / 1.04; displayed (gamma 2) the
+  // square roots: 4 % and -0.8 %, less the mottling's +-1 %.
+  EXPECT_GT(cheek, 1.025 * at(without, "cheek"));
+  EXPECT_LT(forehead, 1.005 * at(without, "forehead"));
 }
