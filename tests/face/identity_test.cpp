@@ -121,3 +121,21 @@ TEST(Identity, SeedsPastTheLargestAreRefused) {
   EXPECT_NO_THROW(identityFromSeed(kMaxSeed));
   EXPECT_THROW(identityFromSeed(kMaxSeed + 1), std::runtime_error);
 }
+
+// Stubble, the last draw: six in ten faces shaven (u < 0.6), the rest spread over 0..1
+// ((u - 0.6) / 0.4); the default face is shaven; the JSON names it.
+TEST(Identity, SixInTenFacesAreShavenTheRestDrawStubble) {
+  int shaven = 0;
+  double most = 0;
+  const int n = 2000;
+  for (std::uint64_t seed = 1; seed <= n; ++seed) {
+    const double s = identityFromSeed(seed).stubble;
+    ASSERT_GE(s, 0.0);
+    ASSERT_LE(s, 1.0);
+    shaven += s == 0, most = std::max(most, s);
+  }
+  EXPECT_NEAR(double(shaven) / n, 0.6, 0.035);  // about 3.2 binomial standard deviations
+  EXPECT_GT(most, 0.99);
+  EXPECT_EQ(Identity{}.stubble, 0.0);
+  EXPECT_EQ(identityJson(identityFromSeed(7)).at("stubble").get<double>(), identityFromSeed(7).stubble);
+}
