@@ -9,11 +9,13 @@
 #include "face/character.h"
 #include "face/detail/mouth_cut.h"
 #include "face/face_model.h"
+#include "face/skin_tint.h"
 #include "image/image.h"
 #include "render/render.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -100,6 +102,20 @@ TEST(Character, ItsOwnLipsAreBoundAndTeethAndCavityAdded) {
   EXPECT_TRUE(c.added_teeth && c.added_cavity);
   EXPECT_GT(c.fit.lip_vertices, 50);
   EXPECT_LT(c.fit.lip_rms_mm, 1.5);
+}
+
+// Its skin is tinted once, from its rest positions and its rig's landmarks (face/skin_tint.h),
+// and posing copies the tints; the added teeth and cavity are untinted.
+TEST(Character, ItsSkinIsTintedAtRestAndThePoseCarriesIt) {
+  const face::Character& c = rigged();
+  ASSERT_EQ(c.head.skin_tints, face::skinTints(c.head.positions, c.rig.landmarks));
+  const face::TriangleMesh posed = face::poseCharacter(c, {{"jaw", 0.5}});
+  ASSERT_EQ(posed.skin_tints.size(), posed.positions.size());
+  EXPECT_TRUE(std::equal(c.head.skin_tints.begin(), c.head.skin_tints.end(), posed.skin_tints.begin()));
+  for (std::size_t v = c.head.positions.size(); v < posed.positions.size(); ++v)
+    ASSERT_EQ(posed.skin_tints[v], glm::vec3(1.f));
+  EXPECT_GT(std::count_if(c.head.skin_tints.begin(), c.head.skin_tints.end(),
+                          [](const glm::vec3& t) { return t.r > 1.03f && t.g < 0.99f; }), 10);  // cheeks
 }
 
 namespace {
@@ -370,17 +386,20 @@ TEST(Character, ACutCopiesEveryAttributeOfTheVerticesItSplits) {
   m.normals = {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {0, 0, -1}};
   m.materials = {face::Material::Skin, face::Material::Lip, face::Material::Skin, face::Material::Lip};
   m.vertex_colours = {{0.1, 0.2, 0.3, 1}, {0.4, 0.5, 0.6, 1}, {0.7, 0.8, 0.9, 1}, {1, 0, 0, 0.5}};
+  m.skin_tints = {{1.01, 1, 1}, {1, 1.02, 1}, {1, 1, 1.03}, {0.99, 1, 1}};
   const face::TriangleMesh before = m;
   face::cutMouth(m, face::MouthCut{{0, 1}, {1}});
   ASSERT_EQ(m.positions.size(), 6u);
   ASSERT_EQ(m.normals.size(), 6u);
   ASSERT_EQ(m.materials.size(), 6u);
   ASSERT_EQ(m.vertex_colours.size(), 6u);
+  ASSERT_EQ(m.skin_tints.size(), 6u);
   for (unsigned k = 0; k < 2; ++k) {
     EXPECT_EQ(m.positions[4 + k], before.positions[k]);
     EXPECT_EQ(m.normals[4 + k], before.normals[k]);
     EXPECT_EQ(m.materials[4 + k], before.materials[k]);
     EXPECT_EQ(m.vertex_colours[4 + k], before.vertex_colours[k]);
+    EXPECT_EQ(m.skin_tints[4 + k], before.skin_tints[k]);
   }
   EXPECT_EQ(m.triangles[0], before.triangles[0]);
   EXPECT_EQ(m.triangles[1], glm::uvec3(5, 4, 3));
