@@ -226,3 +226,20 @@ TEST(FaceRender, TheCheeksRenderRedderThanTheForehead) {
   EXPECT_GT(cheek, 1.025 * at(without, "cheek"));
   EXPECT_LT(forehead, 1.005 * at(without, "forehead"));
 }
+
+// Tints that change while the geometry holds redraw the whole frame: a renderer that drew
+// the face with, then without, then with its tints gives each frame as drawn afresh.
+TEST(FaceRender, ChangedTintsRedrawWhatTheyColour) {
+  RenderOptions o = frontOptions();
+  o.threads = 1;  // one canvas draws the sequence
+  const face::TriangleMesh tinted = face::poseMesh(test::defaultModel(), {});
+  face::TriangleMesh uniform = tinted;
+  uniform.skin_tints.clear();
+  Renderer sequence(o);
+  const std::vector<const face::TriangleMesh*> frames = {&tinted, &uniform, &tinted};
+  for (const face::TriangleMesh* mesh : frames) {
+    const Image drawn = sequence.render(*mesh), afresh = Renderer(o).render(*mesh);
+    EXPECT_EQ(drawn.rgb, afresh.rgb);
+  }
+  EXPECT_NE(Renderer(o).render(tinted).rgb, Renderer(o).render(uniform).rgb);
+}
