@@ -7,8 +7,8 @@
 // by it (face/mesh.h: TriangleMesh::skin_tints).
 //
 // Each region k is a truncated Gaussian about a point c_k placed from the landmarks, over
-// the frontal plane, with widths s_k (the lips and the lids are thin across, the forehead
-// wide):
+// the frontal plane, with widths s_k (the upper lip and the lids are narrow up and down,
+// the forehead wide):
 //
 //   r^2    = ((x - c_x) / s_x)^2 + ((y - c_y) / s_y)^2,
 //   g_k    = max(0, (exp(-r^2 / 2) - exp(-9/2)) / (1 - exp(-9/2)))   (1 at c_k, 0 past 3 s),
@@ -21,8 +21,8 @@
 // so the back of the head at the same x, y is untouched. A region tints by its amplitude
 // a_k along a colour direction d_k (per channel, linear RGB); the mottling is value noise
 // n(p) in [-1, 1] (lattice values hashed from the cell and the seed, blended with the
-// smoothstep fade t^2 (3 - 2 t): Perlin's "An image synthesizer", SIGGRAPH 1985, the
-// procedural texture the thesis cites) of cell size L, along d_m. The tint is the product
+// smoothstep fade t^2 (3 - 2 t), after Perlin's "An image synthesizer", SIGGRAPH 1985) of
+// cell size L, along d_m. The tint is the product
 //
 //   T(p)   = prod_k (1 + a_k g_k(p) w(z) d_k)  *  (1 + a_m n(p / L) d_m),
 //
@@ -32,7 +32,7 @@
 //
 //   cheeks      (eye_x + 0.1 (eye_x - nasion_x), nose_base_y + 0.35 (eye_y - nose_base_y)), s (11, 10),
 //               redder, d (1, -0.6, -0.6)
-//   under lids  (eye_x, eye_y - 13), s (9, 4), darker, d (-1, -1, -0.85)
+//   under lids  (eye_x, eye_y - 13 (scaled as the heights)), s (9, 4), darker, d (-1, -1, -0.85)
 //   nose bridge (nasion_x, midway nasion to nose tip), s (5, 13), paler, d (0.6, 1, 1)
 //   forehead    (nasion_x, nasion_y + 0.3 (nasion_y - chin_y)), s (30, 16), paler, as the bridge
 //   stubble     upper lip (midway nose base to upper lip, s (14, 4)) and chin (midway chin
