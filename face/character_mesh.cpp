@@ -3,6 +3,7 @@
 #include "face/character.h"
 #include "face/detail/character_rigging.h"
 #include "face/detail/ply_check.h"
+#include "face/detail/topology.h"
 
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
@@ -11,7 +12,6 @@
 #include <filesystem>
 #include <map>
 #include <fstream>
-#include <numeric>
 #include <unordered_map>
 #include <stdexcept>
 
@@ -36,12 +36,6 @@ std::uintmax_t declaredVertices(const std::string& path) {
   while (std::getline(in, line))
     if (line.size() > 1 && line[0] == 'v' && (line[1] == ' ' || line[1] == '\t')) ++count;
   return count;
-}
-
-// Union-find's root of v, halving the path on the way.
-unsigned root(std::vector<unsigned>& parent, unsigned v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return v;
 }
 
 Vec3 position(const TriangleMesh& mesh, unsigned v) {
@@ -83,17 +77,16 @@ std::size_t nonManifoldEdges(const TriangleMesh& mesh) {
 }  // namespace
 
 std::vector<std::vector<unsigned>> connectedParts(const TriangleMesh& mesh) {
-  std::vector<unsigned> parent(mesh.positions.size());
-  std::iota(parent.begin(), parent.end(), 0u);
+  DisjointSets sets(mesh.positions.size());
   std::vector<bool> used(mesh.positions.size(), false);
   for (const auto& t : mesh.triangles) {
     used[t.x] = used[t.y] = used[t.z] = true;
-    parent[root(parent, t.y)] = root(parent, t.x);
-    parent[root(parent, t.z)] = root(parent, t.x);
+    sets.join(t.x, t.y);
+    sets.join(t.x, t.z);
   }
   std::map<unsigned, std::vector<unsigned>> parts;
   for (unsigned v = 0; v < mesh.positions.size(); ++v)
-    if (used[v]) parts[root(parent, v)].push_back(v);
+    if (used[v]) parts[sets.root(v)].push_back(v);
   std::vector<std::vector<unsigned>> out;
   for (auto& [r, vertices] : parts) out.push_back(std::move(vertices));
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });

@@ -1,5 +1,6 @@
 #include "face/detail/mouth_cut.h"
 
+#include "face/detail/topology.h"
 #include "face/lips.h"
 
 #include <Eigen/Geometry>
@@ -7,7 +8,6 @@
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 #include <set>
 #include <stdexcept>
 
@@ -101,27 +101,24 @@ std::map<Edge, std::vector<unsigned>> edgeTriangles(const TriangleMesh& head, co
 // The fold edges' connected chain of the largest span.
 std::set<Edge> foldChain(const TriangleMesh& head, const std::map<Edge, std::vector<unsigned>>& edges,
                          const MouthAxis& mouth, double fold_cosine) {
-  std::map<unsigned, unsigned> parent;
-  auto root = [&](unsigned v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
+  DisjointSets sets(head.positions.size());
+  std::set<unsigned> onFolds;
   std::vector<Edge> folds;
   for (const auto& [e, tris] : edges)
     if (tris.size() == 2 && faceNormal(head, head.triangles[tris[0]]).dot(faceNormal(head, head.triangles[tris[1]])) < fold_cosine) {
       folds.push_back(e);
-      for (unsigned v : {e.first, e.second}) parent.emplace(v, v);
-      parent[root(e.second)] = root(e.first);
+      onFolds.insert({e.first, e.second});
+      sets.join(e.first, e.second);
     }
   std::map<unsigned, std::vector<unsigned>> parts;
-  for (const auto& [v, p] : parent) parts[root(v)].push_back(v);
+  for (unsigned v : onFolds) parts[sets.root(v)].push_back(v);
   unsigned best = 0;
   double widest = -1;
   for (const auto& [r, vertices] : parts)
     if (double s = span(head, vertices, mouth); s > widest) widest = s, best = r;
   std::set<Edge> out;
   for (const Edge& e : folds)
-    if (root(e.first) == best) out.insert(e);
+    if (sets.root(e.first) == best) out.insert(e);
   return out;
 }
 
@@ -129,23 +126,18 @@ std::set<Edge> foldChain(const TriangleMesh& head, const std::map<Edge, std::vec
 // of lower mean height; none unless the chain splits the fan in two.
 std::vector<unsigned> lowerFan(const TriangleMesh& head, unsigned v, const std::vector<unsigned>& fan,
                                const std::set<Edge>& chain) {
-  std::vector<unsigned> group(fan.size());
-  std::iota(group.begin(), group.end(), 0u);
-  auto root = [&](unsigned i) {
-    while (group[i] != i) i = group[i] = group[group[i]];
-    return i;
-  };
+  DisjointSets groups(fan.size());
   for (size_t i = 0; i < fan.size(); ++i)
     for (size_t j = i + 1; j < fan.size(); ++j)
       for (int a = 0; a < 3; ++a) {
         const unsigned w = head.triangles[fan[i]][a];
         const glm::uvec3& o = head.triangles[fan[j]];
-        if (w != v && (o.x == w || o.y == w || o.z == w) && !chain.count(edge(v, w))) group[root(i)] = root(j);
+        if (w != v && (o.x == w || o.y == w || o.z == w) && !chain.count(edge(v, w))) groups.join(unsigned(j), unsigned(i));
       }
   std::map<unsigned, std::pair<double, int>> height;  // per group: summed centroid height, count
   for (size_t i = 0; i < fan.size(); ++i) {
     const glm::uvec3& t = head.triangles[fan[i]];
-    auto& h = height[root(i)];
+    auto& h = height[groups.root(unsigned(i))];
     h.first += head.positions[t.x].y + head.positions[t.y].y + head.positions[t.z].y, ++h.second;
   }
   if (height.size() != 2) return {};
@@ -154,7 +146,7 @@ std::vector<unsigned> lowerFan(const TriangleMesh& head, unsigned v, const std::
   const unsigned lower = mean(first) < mean(second) ? first : second;
   std::vector<unsigned> out;
   for (size_t i = 0; i < fan.size(); ++i)
-    if (root(i) == lower) out.push_back(fan[i]);
+    if (groups.root(unsigned(i)) == lower) out.push_back(fan[i]);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -28,5 +29,21 @@ std::vector<std::vector<unsigned>> adjacencyList(const std::vector<glm::uvec3>& 
 // vertex, chained along their winding into one closed loop that starts at its smallest
 // vertex; empty when they do not form exactly one loop.
 std::vector<unsigned> boundaryLoop(const std::vector<glm::uvec3>& strip, const std::vector<bool>& excluded);
+
+// Disjoint sets of 0..n-1 (union-find with path halving), for the connected parts of a
+// mesh or of a vertex's fan.
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+  unsigned root(unsigned v) {
+    while (parent_[v] != v) v = parent_[v] = parent_[parent_[v]];
+    return v;
+  }
+  // b's set joins a's (a's root stays the root).
+  void join(unsigned a, unsigned b) { parent_[root(b)] = root(a); }
+
+ private:
+  std::vector<unsigned> parent_;
+};
 
 }  // namespace phonoscope::face
