@@ -282,9 +282,7 @@ class Canvas {
   // by the face's program or, for a look of its own, its own.
   void drawCameras(const std::vector<glm::ivec4>& boxes, bool full, bool own,
                    const std::vector<glm::vec3>& positions) {
-    const TriangleBlocks& blocks = own ? own_->blocks : blocks_;
-    const std::vector<BlockBounds> bounds =
-        full ? std::vector<BlockBounds>() : blockBounds(blocks, own ? own_->positions : positions);
+    const std::vector<BlockBounds> bounds = full || own ? std::vector<BlockBounds>() : blockBounds(blocks_, positions);
     gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     if (full) gl_->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl_->UseProgram(own ? own_->program : program_);
@@ -303,27 +301,25 @@ class Canvas {
       glm::mat4 projection = flip * c.projection;
       gl_->UniformMatrix4fv(uView, 1, GL_FALSE, glm::value_ptr(c.view));
       gl_->UniformMatrix4fv(uProjection, 1, GL_FALSE, glm::value_ptr(projection));
+      if (own) {
+        drawOwnLook();
+        continue;
+      }
       const glm::ivec4 viewport(c.x, c.y, c.width, c.height);
-      const std::vector<TriangleRange> ranges =
-          full ? allRanges(blocks) : rangesInBox(blocks, bounds, c.projection * c.view, viewport, b);
-      if (own) drawOwnLook(ranges);
-      else drawRanges(ranges);
+      drawRanges(full ? allRanges(blocks_) : rangesInBox(blocks_, bounds, c.projection * c.view, viewport, b));
     }
     gl_->Disable(GL_CULL_FACE);
     gl_->Disable(GL_SCISSOR_TEST);
     gl_->BindVertexArray(0);
   }
-  // Draws ranges of the uploaded drawing order, back faces culled in group 0's (the
-  // one-sided triangles).
+  // Draws ranges of the uploaded drawing order, back faces culled in the one-sided ones.
   void drawRanges(const std::vector<TriangleRange>& ranges) {
-    for (const TriangleRange& r : ranges) drawRange(r, r.group == 0);
-  }
-
-  void drawRange(const TriangleRange& r, bool culled) {
-    if (culled) gl_->Enable(GL_CULL_FACE);
-    else gl_->Disable(GL_CULL_FACE);
-    gl_->DrawElements(GL_TRIANGLES, GLsizei(r.count * 3), GL_UNSIGNED_INT,
-                      reinterpret_cast<const void*>(r.first * sizeof(glm::uvec3)));
+    for (const TriangleRange& r : ranges) {
+      if (r.one_sided) gl_->Enable(GL_CULL_FACE);
+      else gl_->Disable(GL_CULL_FACE);
+      gl_->DrawElements(GL_TRIANGLES, GLsizei(r.count * 3), GL_UNSIGNED_INT,
+                        reinterpret_cast<const void*>(r.first * sizeof(glm::uvec3)));
+    }
   }
 
   // Per camera, the pixel box (x, y, width, height; rows from the top, as drawn) covered by
@@ -577,7 +573,6 @@ class Canvas {
     OwnLookVertices vertices;
     std::size_t uploaded = 0;  // GPU vertices in the position and normal buffers
     std::vector<glm::vec3> positions, normals;  // gathered per frame
-    TriangleBlocks blocks;                      // the triangles uploaded, a group per run
   };
 
   void buildOwnLook() {
@@ -653,11 +648,23 @@ class Canvas {
     OwnLook& o = *own_;
     const bool reshaped = !sameLook(o.key, mesh);
     gl_->BindVertexArray(o.vao);
-    if (reshaped) o.key = mesh, o.key.normals.clear(), o.vertices = ownLookVertices(mesh, twoSided);
+    if (reshaped) {
+      o.key = mesh, o.key.normals.clear();
+      o.vertices = ownLookVertices(mesh, twoSided);
+      const OwnLookVertices& v = o.vertices;
+      const auto upload = [&](int k, std::size_t bytes, const void* data) {
+        gl_->BindBuffer(k == 5 ? GL_ELEMENT_ARRAY_BUFFER : GL_ARRAY_BUFFER, o.buffers[k]);
+        gl_->BufferData(k == 5 ? GL_ELEMENT_ARRAY_BUFFER : GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+      };
+      upload(2, v.materials.size(), v.materials.data());
+      upload(3, v.colours.size() * sizeof(glm::vec4), v.colours.data());
+      upload(4, v.uvs.size() * sizeof(glm::vec2), v.uvs.data());
+      upload(5, v.triangles.size() * sizeof(glm::uvec3), v.triangles.data());
+      buildTextures(mesh);
+    }
     const std::vector<unsigned>& source = o.vertices.source;
     o.positions.resize(source.size()), o.normals.resize(source.size());
     for (std::size_t k = 0; k < source.size(); ++k) o.positions[k] = mesh.positions[source[k]], o.normals[k] = normals[source[k]];
-    if (reshaped) uploadLook(mesh);
     const std::size_t bytes = source.size() * sizeof(glm::vec3), old = reshaped ? 0 : o.uploaded * sizeof(glm::vec3);
     fill(GL_ARRAY_BUFFER, o.buffers[0], bytes, old, o.positions.data());
     fill(GL_ARRAY_BUFFER, o.buffers[1], bytes, old, o.normals.data());
@@ -665,34 +672,16 @@ class Canvas {
     return reshaped;
   }
 
-  // A new look's buffers but the positions and normals: its materials, colours, UVs, its
-  // triangles in blocks (a group per run) and its textures.
-  void uploadLook(const face::TriangleMesh& mesh) {
-    OwnLook& o = *own_;
-    const OwnLookVertices& v = o.vertices;
-    std::vector<TriangleRange> runs;
-    for (const LookRun& run : v.runs) runs.push_back({run.first, run.count, int(runs.size())});
-    o.blocks = blockGroups(v.triangles, runs, o.positions);
-    const auto upload = [&](int k, std::size_t bytes, const void* data) {
-      gl_->BindBuffer(k == 5 ? GL_ELEMENT_ARRAY_BUFFER : GL_ARRAY_BUFFER, o.buffers[k]);
-      gl_->BufferData(k == 5 ? GL_ELEMENT_ARRAY_BUFFER : GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
-    };
-    upload(2, v.materials.size(), v.materials.data());
-    upload(3, v.colours.size() * sizeof(glm::vec4), v.colours.data());
-    upload(4, v.uvs.size() * sizeof(glm::vec2), v.uvs.data());
-    upload(5, o.blocks.triangles.size() * sizeof(glm::uvec3), o.blocks.triangles.data());
-    buildTextures(mesh);
-  }
-
-  // Ranges of the own-look drawing order (a group per run), each with its run's culling
-  // and texture.
-  void drawOwnLook(const std::vector<TriangleRange>& ranges) {
+  // The own-look runs, each with its culling and texture.
+  void drawOwnLook() {
     gl_->ActiveTexture(GL_TEXTURE0);
-    for (const TriangleRange& r : ranges) {
-      const LookRun& run = own_->vertices.runs[std::size_t(r.group)];
+    for (const LookRun& run : own_->vertices.runs) {
       const GLuint t = run.surface >= 0 ? own_->textures[run.surface] : 0;
       gl_->BindTexture(GL_TEXTURE_2D, t ? t : own_->white);
-      drawRange(r, run.culled);
+      if (run.culled) gl_->Enable(GL_CULL_FACE);
+      else gl_->Disable(GL_CULL_FACE);
+      gl_->DrawElements(GL_TRIANGLES, GLsizei(run.count * 3), GL_UNSIGNED_INT,
+                        reinterpret_cast<const void*>(run.first * sizeof(glm::uvec3)));
     }
   }
 

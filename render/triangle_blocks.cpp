@@ -47,11 +47,10 @@ void mortonOrder(std::vector<glm::uvec3>& group, const std::vector<glm::vec3>& p
   group = std::move(sorted);
 }
 
-// Appends `group` (its triangles, number `number`) to the drawing order in blocks of at
-// most kBlockTriangles.
-void appendBlocks(TriangleBlocks& out, const std::vector<glm::uvec3>& group, int number) {
+// Appends `group` to the drawing order in blocks of at most kBlockTriangles.
+void appendBlocks(TriangleBlocks& out, const std::vector<glm::uvec3>& group, bool one_sided) {
   for (std::size_t first = 0; first < group.size(); first += kBlockTriangles)
-    out.blocks.push_back({out.triangles.size() + first, std::min(kBlockTriangles, group.size() - first), number});
+    out.blocks.push_back({out.triangles.size() + first, std::min(kBlockTriangles, group.size() - first), one_sided});
   out.triangles.insert(out.triangles.end(), group.begin(), group.end());
 }
 
@@ -76,26 +75,17 @@ bool mayCover(const BlockBounds& bounds, const glm::mat4& to_clip, const glm::iv
 
 }  // namespace
 
-TriangleBlocks blockGroups(const std::vector<glm::uvec3>& triangles, const std::vector<TriangleRange>& groups,
-                           const std::vector<glm::vec3>& positions) {
-  TriangleBlocks out;
-  out.triangles.reserve(triangles.size());
-  for (const TriangleRange& g : groups) {
-    std::vector<glm::uvec3> group(triangles.begin() + long(g.first), triangles.begin() + long(g.first + g.count));
-    mortonOrder(group, positions);
-    appendBlocks(out, group, g.group);
-  }
-  return out;
-}
-
 TriangleBlocks blockTriangles(const std::vector<glm::uvec3>& triangles, const std::vector<char>& two_sided,
                               const std::vector<glm::vec3>& positions) {
-  std::vector<glm::uvec3> ordered, two;
-  for (const glm::uvec3& t : triangles)
-    (two_sided[t.x] || two_sided[t.y] || two_sided[t.z] ? two : ordered).push_back(t);
-  const std::size_t one = ordered.size();
-  ordered.insert(ordered.end(), two.begin(), two.end());
-  return blockGroups(ordered, {{0, one, 0}, {one, two.size(), 1}}, positions);
+  std::vector<glm::uvec3> one, two;
+  for (const glm::uvec3& t : triangles) (two_sided[t.x] || two_sided[t.y] || two_sided[t.z] ? two : one).push_back(t);
+  mortonOrder(one, positions);
+  mortonOrder(two, positions);
+  TriangleBlocks out;
+  out.triangles.reserve(triangles.size());
+  appendBlocks(out, one, true);
+  appendBlocks(out, two, false);
+  return out;
 }
 
 std::vector<BlockBounds> blockBounds(const TriangleBlocks& blocks, const std::vector<glm::vec3>& positions) {
@@ -127,7 +117,7 @@ std::vector<TriangleRange> rangesInBox(const TriangleBlocks& blocks, const std::
   for (std::size_t k = 0; k < blocks.blocks.size(); ++k) {
     if (!mayCover(bounds[k], to_clip, viewport, box)) continue;
     const TriangleRange& b = blocks.blocks[k];
-    if (!out.empty() && out.back().first + out.back().count == b.first && out.back().group == b.group)
+    if (!out.empty() && out.back().first + out.back().count == b.first && out.back().one_sided == b.one_sided)
       out.back().count += b.count;
     else
       out.push_back(b);
@@ -138,7 +128,7 @@ std::vector<TriangleRange> rangesInBox(const TriangleBlocks& blocks, const std::
 std::vector<TriangleRange> allRanges(const TriangleBlocks& blocks) {
   std::vector<TriangleRange> out;
   for (const TriangleRange& b : blocks.blocks)
-    if (!out.empty() && out.back().group == b.group)
+    if (!out.empty() && out.back().one_sided == b.one_sided)
       out.back().count += b.count;
     else
       out.push_back(b);

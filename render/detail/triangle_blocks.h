@@ -4,13 +4,12 @@
 // before the scissor rejects it; most of a talking face (the skull, the hair, the
 // shoulders) lies outside the mouth's box and need not be given at all.
 //
-// The order: the triangles in groups drawn with their own state (the face's: those with no
-// two-sided material, drawn with back faces culled, then the rest; a look of its own: its
-// runs, by texture and culling); within each group in Morton (Z-curve) order of their
-// centroids, so that consecutive triangles lie near each other; each group cut into blocks
-// of at most kBlockTriangles. A block is drawn when the screen rectangle of its bounding
-// box (its 8 corners projected) meets the box, or when a corner lies behind the camera: it
-// is never left out where it could cover a pixel of the box.
+// The order: the triangles with no two-sided material first (drawn with back faces culled),
+// then the rest; within each group in Morton (Z-curve) order of their centroids, so that
+// consecutive triangles lie near each other; each group cut into blocks of at most
+// kBlockTriangles. A block is drawn when the screen rectangle of its bounding box (its 8
+// corners projected) meets the box, or when a corner lies behind the camera: it is never
+// left out where it could cover a pixel of the box.
 #pragma once
 
 #include <glm/mat4x4.hpp>
@@ -25,10 +24,10 @@ namespace phonoscope::render {
 
 inline constexpr std::size_t kBlockTriangles = 64;
 
-// Triangles [first, first + count) of a group.
+// Triangles [first, first + count) of the drawing order, all one-sided or all two-sided.
 struct TriangleRange {
   std::size_t first = 0, count = 0;
-  int group = 0;
+  bool one_sided = true;
 };
 
 struct TriangleBlocks {
@@ -41,13 +40,8 @@ struct BlockBounds {
   glm::vec3 lo{0.f}, hi{0.f};
 };
 
-// `triangles` (indices into `positions`) lying in consecutive `groups` (ranges covering
-// them, in order) in drawing order and blocks, each block within its group.
-TriangleBlocks blockGroups(const std::vector<glm::uvec3>& triangles, const std::vector<TriangleRange>& groups,
-                           const std::vector<glm::vec3>& positions);
-
-// The face's groups: 0 the triangles with no two-sided vertex (`two_sided[v]`: whether
-// vertex v's material is drawn from both sides), 1 the rest; then blockGroups.
+// `triangles` (indices into `positions`) in drawing order and blocks; `two_sided[v]` says
+// whether vertex v's material is drawn from both sides (a triangle touching one is).
 TriangleBlocks blockTriangles(const std::vector<glm::uvec3>& triangles, const std::vector<char>& two_sided,
                               const std::vector<glm::vec3>& positions);
 
@@ -64,7 +58,7 @@ glm::ivec4 pixelBox(const glm::ivec4& viewport, const glm::vec2& lo, const glm::
 std::vector<TriangleRange> rangesInBox(const TriangleBlocks& blocks, const std::vector<BlockBounds>& bounds,
                                        const glm::mat4& to_clip, const glm::ivec4& viewport, const glm::ivec4& box);
 
-// Every triangle: one range per group.
+// Every triangle: at most two ranges (the one-sided ones, then the two-sided ones).
 std::vector<TriangleRange> allRanges(const TriangleBlocks& blocks);
 
 }  // namespace phonoscope::render

@@ -60,12 +60,11 @@ TEST(TriangleBlocks, ArePermutationOfTheTrianglesOneSidedFirst) {
     EXPECT_GT(b.count, 0u);
     EXPECT_LE(b.count, kBlockTriangles);
     next += b.count;
-    ASSERT_TRUE(b.group == 0 || b.group == 1);
-    twoSidedSeen = twoSidedSeen || b.group == 1;
-    EXPECT_FALSE(twoSidedSeen && b.group == 0) << "a one-sided block after a two-sided one";
+    twoSidedSeen = twoSidedSeen || !b.one_sided;
+    EXPECT_FALSE(twoSidedSeen && b.one_sided) << "a one-sided block after a two-sided one";
     for (std::size_t i = b.first; i < b.first + b.count; ++i) {
       const glm::uvec3& t = blocks.triangles[i];
-      EXPECT_EQ(b.group == 1, two[t.x] || two[t.y] || two[t.z]);
+      EXPECT_EQ(!b.one_sided, two[t.x] || two[t.y] || two[t.z]);
     }
   }
   EXPECT_EQ(next, mesh.triangles.size());
