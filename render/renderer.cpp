@@ -5,7 +5,6 @@
 // drawing fills the other's waits.
 #include "render/detail/context.h"
 #include "render/detail/own_look.h"
-#include "render/detail/triangle_blocks.h"
 #include "render/render.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -183,12 +182,18 @@ void setLightUniforms(const gl::Functions& gl, GLuint program, const Lighting& l
 // seen from within or on both sides) are not.
 bool twoSided(Material m) { return face::materialLook(m).two_sided; }
 
-// Per vertex, whether its material is two-sided.
-std::vector<char> twoSidedVertices(const std::vector<Material>& materials) {
-  std::vector<char> out;
-  out.reserve(materials.size());
-  for (Material m : materials) out.push_back(twoSided(m));
-  return out;
+// The triangles reordered: one-sided first (`oneSided` of them), then two-sided.
+std::vector<glm::uvec3> cullingOrder(const std::vector<glm::uvec3>& triangles,
+                                     const std::vector<Material>& materials, std::size_t& oneSided) {
+  std::vector<glm::uvec3> ordered, rest;
+  ordered.reserve(triangles.size());
+  for (const glm::uvec3& t : triangles) {
+    bool two = twoSided(materials[t.x]) || twoSided(materials[t.y]) || twoSided(materials[t.z]);
+    (two ? rest : ordered).push_back(t);
+  }
+  oneSided = ordered.size();
+  ordered.insert(ordered.end(), rest.begin(), rest.end());
+  return ordered;
 }
 
 // The inverse of the shaders' toDisplay (c -> sqrt(c), gamma 2): a material's authored
@@ -237,8 +242,7 @@ class Canvas {
   // llvmpipe's cost lies in each triangle's set-up and in the multisampled pixels, and a
   // talking face moves only around the mouth. So a canvas keeps its last frame and redraws
   // only the box, per camera, that the triangles touching changed vertices cover before
-  // and after the change (scissored), and gives GL only the blocks of triangles that may
-  // cover the box (render/detail/triangle_blocks.h).
+  // and after the change (scissored: triangles outside it are rejected before set-up).
   // Outside the box the geometry is what was drawn there already, so the pixels are those
   // a full redraw gives. New triangles or materials redraw everything.
   // A mesh with a look of its own (render/detail/own_look.h) is drawn by its own program
@@ -257,7 +261,7 @@ class Canvas {
       last_.width = options_.width, last_.height = options_.height;
       last_.rgb.assign(std::size_t(options_.width) * options_.height * 3, 0);
     }
-    drawCameras(boxes, full, own, mesh.positions);
+    drawCameras(boxes, full, own);
     if (full) boxes = {{0, 0, options_.width, options_.height}};  // the parts no camera covers too
     if (resolveFbo_ != drawFbo_) {
       gl_->BindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo_);
@@ -280,9 +284,7 @@ class Canvas {
 
   // Draws the mesh uploaded last into each camera's box of `boxes` (all of it when `full`),
   // by the face's program or, for a look of its own, its own.
-  void drawCameras(const std::vector<glm::ivec4>& boxes, bool full, bool own,
-                   const std::vector<glm::vec3>& positions) {
-    const std::vector<BlockBounds> bounds = full || own ? std::vector<BlockBounds>() : blockBounds(blocks_, positions);
+  void drawCameras(const std::vector<glm::ivec4>& boxes, bool full, bool own) {
     gl_->BindFramebuffer(GL_FRAMEBUFFER, drawFbo_);
     if (full) gl_->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl_->UseProgram(own ? own_->program : program_);
@@ -305,23 +307,16 @@ class Canvas {
         drawOwnLook();
         continue;
       }
-      const glm::ivec4 viewport(c.x, c.y, c.width, c.height);
-      drawRanges(full ? allRanges(blocks_) : rangesInBox(blocks_, bounds, c.projection * c.view, viewport, b));
+      gl_->Enable(GL_CULL_FACE);
+      if (oneSided_ > 0) gl_->DrawElements(GL_TRIANGLES, GLsizei(oneSided_ * 3), GL_UNSIGNED_INT, nullptr);
+      gl_->Disable(GL_CULL_FACE);
+      if (triangles_.size() > oneSided_)
+        gl_->DrawElements(GL_TRIANGLES, GLsizei((triangles_.size() - oneSided_) * 3), GL_UNSIGNED_INT,
+                          reinterpret_cast<const void*>(oneSided_ * sizeof(glm::uvec3)));
     }
-    gl_->Disable(GL_CULL_FACE);
     gl_->Disable(GL_SCISSOR_TEST);
     gl_->BindVertexArray(0);
   }
-  // Draws ranges of the uploaded drawing order, back faces culled in the one-sided ones.
-  void drawRanges(const std::vector<TriangleRange>& ranges) {
-    for (const TriangleRange& r : ranges) {
-      if (r.one_sided) gl_->Enable(GL_CULL_FACE);
-      else gl_->Disable(GL_CULL_FACE);
-      gl_->DrawElements(GL_TRIANGLES, GLsizei(r.count * 3), GL_UNSIGNED_INT,
-                        reinterpret_cast<const void*>(r.first * sizeof(glm::uvec3)));
-    }
-  }
-
   // Per camera, the pixel box (x, y, width, height; rows from the top, as drawn) covered by
   // the triangles with a vertex whose position or normal changed since the last frame, at
   // their old and new places, a pixel wider each side; empty when nothing changed.
@@ -350,7 +345,12 @@ class Canvas {
           lo = glm::min(lo, ndc), hi = glm::max(hi, ndc);
         }
       }
-      boxes.push_back(pixelBox({c.x, c.y, c.width, c.height}, lo, hi));
+      // NDC to pixels; the y-flip puts NDC +1 at the viewport's first row.
+      const int x0 = std::max(c.x, c.x + int(std::floor((lo.x * 0.5f + 0.5f) * c.width)) - 1);
+      const int x1 = std::min(c.x + c.width, c.x + int(std::ceil((hi.x * 0.5f + 0.5f) * c.width)) + 1);
+      const int y0 = std::max(c.y, c.y + int(std::floor((0.5f - hi.y * 0.5f) * c.height)) - 1);
+      const int y1 = std::min(c.y + c.height, c.y + int(std::ceil((0.5f - lo.y * 0.5f) * c.height)) + 1);
+      boxes.push_back(x1 > x0 && y1 > y0 ? glm::ivec4(x0, y0, x1 - x0, y1 - y0) : glm::ivec4(c.x, c.y, 0, 0));
     }
     return boxes;
   }
@@ -525,9 +525,8 @@ class Canvas {
     if (reshaped) {
       std::size_t oldBytes = triangles_.size() * sizeof(glm::uvec3);
       triangles_ = mesh.triangles;
-      blocks_ = blockTriangles(triangles_, twoSidedVertices(materialData_), mesh.positions);
-      fill(GL_ELEMENT_ARRAY_BUFFER, indices_, blocks_.triangles.size() * sizeof(glm::uvec3), oldBytes,
-           blocks_.triangles.data());
+      std::vector<glm::uvec3> ordered = cullingOrder(triangles_, materialData_, oneSided_);
+      fill(GL_ELEMENT_ARRAY_BUFFER, indices_, ordered.size() * sizeof(glm::uvec3), oldBytes, ordered.data());
     }
     const bool tintsChanged = uploadTints(mesh);
     vertices_ = n;
@@ -695,8 +694,8 @@ class Canvas {
   std::vector<GLuint> renderbuffers_;
   GLuint vao_ = 0, positions_ = 0, normals_ = 0, materials_ = 0, indices_ = 0, tints_ = 0;
   std::size_t vertices_ = 0;
-  std::vector<glm::uvec3> triangles_;  // as given; uploaded in blocks_' order
-  TriangleBlocks blocks_;              // the triangles uploaded, in drawing order and blocks
+  std::vector<glm::uvec3> triangles_;  // as given; uploaded in culling order
+  std::size_t oneSided_ = 0;           // the first triangles uploaded, drawn back-face culled
   std::vector<Material> materialData_;
   std::vector<glm::vec3> tintData_;  // the mesh's skin_tints uploaded last (empty: ones)
   std::vector<glm::vec3> normalScratch_;

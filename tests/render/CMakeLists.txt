@@ -2,7 +2,7 @@
 # checked with ffprobe, tension tracks, the render command and its bad input.
 phonoscope_test(render_tests
   SOURCES render_test.cpp face_render_test.cpp clip_test.cpp cli_test.cpp variation_test.cpp own_look_test.cpp
-          gaze_test.cpp triangle_blocks_test.cpp
+          gaze_test.cpp
   LIBS phonoscope_render phonoscope_face nlohmann_json::nlohmann_json)
 add_dependencies(render_tests phonoscope)
 
