@@ -2,6 +2,7 @@
 // opening jaw shows more of the dark mouth cavity, every view shows the face, and its
 // cheeks read redder than its forehead (the skin tint).
 #include "face/face_model.h"
+#include "face/material.h"
 #include "face/skin_tint.h"
 #include "render/render.h"
 #include "test_meshes.h"
@@ -136,9 +137,25 @@ TEST(FaceRender, GouraudAndPhongAgreeOnTheWholeButNotInDetail) {
   EXPECT_LT(d, 3.0);
 }
 
+namespace {
+
+// The face posed, with a look of its own when `own` (each vertex its material's colour:
+// drawn by the own-look path).
+face::TriangleMesh posedFace(const face::Pose& pose, bool own) {
+  face::TriangleMesh mesh = face::poseMesh(test::defaultModel(), pose);
+  if (own)
+    for (face::Material m : mesh.materials) {
+      const glm::dvec3 c = face::linearRgb(m);
+      mesh.vertex_colours.emplace_back(c.r, c.g, c.b, 1.0);
+    }
+  return mesh;
+}
+
+}  // namespace
+
 // A renderer redraws only where the mesh changed since its last frame; each frame of a
 // talking sequence (held frames, rest, other views among them) must still be the frame a
-// renderer drawing it afresh gives.
+// renderer drawing it afresh gives, by either path.
 TEST(FaceRender, RedrawingWhatChangedGivesTheFramesDrawnAfresh) {
   std::vector<face::Pose> poses;
   for (int i = 0; i < 10; ++i)
@@ -147,22 +164,22 @@ TEST(FaceRender, RedrawingWhatChangedGivesTheFramesDrawnAfresh) {
   poses.insert(poses.begin() + 4, poses[3]);  // a held frame
   poses.push_back({});                        // back to rest
   poses.push_back(face::expressionPose("surprise"));
-  for (View view : {View::Front, View::Split}) {
+  for (const auto& [view, own] : {std::pair{View::Front, false}, {View::Split, false}, {View::Front, true}}) {
     RenderOptions o = frontOptions();
     o.view = view;
     Renderer sequence(o);
     std::vector<Image> frames;
     for (const face::Pose& p : poses) {
       if (sequence.pending() == sequence.capacity()) frames.push_back(sequence.collect());
-      sequence.submit(face::poseMesh(test::defaultModel(), p));
+      sequence.submit(posedFace(p, own));
     }
     while (sequence.pending() > 0) frames.push_back(sequence.collect());
     ASSERT_EQ(frames.size(), poses.size());
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      SCOPED_TRACE(std::string(viewName(view)) + " frame " + std::to_string(k));
+      SCOPED_TRACE(std::string(viewName(view)) + (own ? " own look" : "") + " frame " + std::to_string(k));
       RenderOptions one = o;
       one.threads = 1;
-      const Image afresh = Renderer(one).render(face::poseMesh(test::defaultModel(), poses[k]));
+      const Image afresh = Renderer(one).render(posedFace(poses[k], own));
       int worst = 0, differing = 0;
       for (int y = 0; y < afresh.height; ++y)
         for (int x = 0; x < afresh.width; ++x) {
