@@ -1,6 +1,8 @@
 // The skin's tint (face/skin_tint.h).
 #include "face/skin_tint.h"
 
+#include "face/detail/deformer.h"
+
 #include <glm/common.hpp>
 
 #include <algorithm>
@@ -18,11 +20,6 @@ const Vec3& landmark(const std::map<std::string, Vec3>& landmarks, const char* n
   const auto it = landmarks.find(name);
   if (it == landmarks.end()) throw std::invalid_argument(std::string("skin tint: no landmark '") + name + "'");
   return it->second;
-}
-
-double smoothstep(double e0, double e1, double x) {
-  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
-  return t * t * (3 - 2 * t);
 }
 
 // SplitMix64's finaliser (Steele, Lea and Flood 2014): a well-mixed 64-bit hash.
