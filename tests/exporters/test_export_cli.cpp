@@ -375,6 +375,15 @@ double maxDistance_mm(const json& blend, const face::TriangleMesh& exact) {
 }
 
 // Validator counts from validate_gltf.js; fails the test when it could not run.
+// The characters' test head: a 6-sample mouth ring and lip patches, `face_width` times the
+// default's width, without teeth or cavity (test_head.h).
+test::TestHead coarseHead(double face_width = 1) {
+  face::HeadOptions options;
+  options.mouth_ring_samples = 6;
+  options.proportions.face_width = face_width;
+  return test::headWithoutMouthInterior(options, 6);
+}
+
 void expectValid(const fs::path& glb, const std::string& validator) {
   Result v = run(std::string(PHONOSCOPE_NODE) + " " + quote(fs::path(PHONOSCOPE_EXPORT_TESTS) / "validate_gltf.js") +
                  " " + quote(validator) + " " + quote(glb));
@@ -499,10 +508,7 @@ TEST_F(ExportCli, GltfOfACharacterValidatesAndFollowsTheCharacter) {
   std::string problem;
   std::string validator = validatorDir(problem);
   ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
-  face::HeadOptions options;
-  options.mouth_ring_samples = 6;
-  options.proportions.face_width = 1.1;
-  const test::TestHead head = test::headWithoutMouthInterior(options, 6);
+  const test::TestHead head = coarseHead(1.1);
   face::writeMesh(head.mesh, path("head.obj").string());
   json landmarks = json::object();
   for (const auto& [name, p] : head.landmarks) landmarks["landmarks"][name] = {p.x(), p.y(), p.z()};
@@ -648,9 +654,7 @@ TEST_F(ExportCli, GltfOfATexturedCharacterKeepsItsUvsMaterialAndImage) {
   std::string problem;
   std::string validator = validatorDir(problem);
   ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
-  face::HeadOptions options;
-  options.mouth_ring_samples = 6;
-  const test::TestHead head = test::headWithoutMouthInterior(options, 6);
+  const test::TestHead head = coarseHead();
   glm::vec3 lo, hi;
   face::bounds(head.mesh, lo, hi);
   // Planar UVs, per corner, with no seam: the head is stored in one piece.
@@ -717,9 +721,7 @@ TEST_F(ExportCli, GltfOfAVertexColouredCharacterWritesItsColoursAsColor0) {
   std::string problem;
   std::string validator = validatorDir(problem);
   ASSERT_FALSE(validator.empty()) << "glTF validator unavailable: " << problem;
-  face::HeadOptions options;
-  options.mouth_ring_samples = 6;
-  const test::TestHead head = test::headWithoutMouthInterior(options, 6);
+  const test::TestHead head = coarseHead();
   std::ostringstream obj;
   obj.precision(9);
   std::vector<glm::vec3> srgb;
