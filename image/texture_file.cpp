@@ -2,7 +2,6 @@
 
 #include <stb_image.h>
 
-#include <climits>
 #include <memory>
 #include <stdexcept>
 

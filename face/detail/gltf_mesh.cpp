@@ -1,6 +1,7 @@
 #include "face/detail/gltf_mesh.h"
 
 #include "face/detail/character_rigging.h"
+#include "image/image.h"
 
 #include <tiny_gltf.h>
 
@@ -95,12 +96,6 @@ bool keepImageFile(tinygltf::Image* image, const int, std::string*, std::string*
   return true;
 }
 
-std::string imageMime(const std::vector<unsigned char>& file) {
-  if (file.size() > 8 && file[0] == 0x89 && file[1] == 'P' && file[2] == 'N' && file[3] == 'G') return "image/png";
-  if (file.size() > 3 && file[0] == 0xFF && file[1] == 0xD8) return "image/jpeg";
-  return "";
-}
-
 // The file's materials: base colour factor and, when PNG or JPEG, the base colour texture.
 std::vector<SurfaceMaterial> surfaceMaterials(const tinygltf::Model& model) {
   std::vector<SurfaceMaterial> out;
@@ -114,9 +109,10 @@ std::vector<SurfaceMaterial> surfaceMaterials(const tinygltf::Model& model) {
     if (texture >= 0 && texture < int(model.textures.size())) {
       const int source = model.textures[texture].source;
       if (source >= 0 && source < int(model.images.size())) {
-        const std::vector<unsigned char>& file = model.images[source].image;
-        s.image_mime = imageMime(file);
-        if (!s.image_mime.empty()) s.image.assign(file.begin(), file.end());
+        const std::vector<unsigned char>& bytes = model.images[source].image;
+        const std::string file(bytes.begin(), bytes.end());
+        s.image_mime = image::textureFileMime(file);
+        if (!s.image_mime.empty()) s.image = file;
       }
     }
     out.push_back(std::move(s));
