@@ -1,5 +1,6 @@
 #include "face/detail/obj_mesh.h"
 
+#include "common/text.h"
 #include "image/image.h"
 
 #include <tiny_obj_loader.h>
@@ -12,7 +13,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -38,11 +38,7 @@ fs::path inFolder(const fs::path& folder, const std::string& name, const char* w
 
 // A texture's file, checked (PNG or JPEG, within the size limits) before it is kept.
 std::string readTexture(const fs::path& file) {
-  if (fs::file_size(file) > image::kMaxTextureFileBytes)
-    throw std::runtime_error(file.string() + ": image file over " + std::to_string(image::kMaxTextureFileBytes >> 20) + " MiB");
-  std::ifstream in(file, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) throw std::runtime_error(file.string() + ": cannot read the image");
+  std::string bytes = common::readTextFile(file.string(), "texture image", image::kMaxTextureFileBytes);
   image::textureFileSize(bytes, file.string());
   return bytes;
 }
