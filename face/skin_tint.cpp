@@ -78,7 +78,7 @@ double frontWeight(double z, double eye_z) { return smoothstep(eye_z - 35, eye_z
 
 double valueNoise(const glm::dvec3& q, std::uint64_t seed) {
   const glm::dvec3 cell = glm::floor(q), t = q - cell;
-  const glm::dvec3 f = t * t * (3.0 - 2.0 * t);
+  const glm::dvec3 f = glm::smoothstep(glm::dvec3(0.0), glm::dvec3(1.0), t);
   const auto i = std::int64_t(cell.x), j = std::int64_t(cell.y), k = std::int64_t(cell.z);
   double sum = 0;
   for (int c = 0; c < 8; ++c) {
