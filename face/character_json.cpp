@@ -165,11 +165,13 @@ std::map<std::string, Vec3> readLandmarks(const std::string& path) {
     const json j = json::parse(common::readTextFile(path, "landmarks file"));
     const json& points = j.at("landmarks");
     if (!points.is_object()) throw std::runtime_error(path + ": \"landmarks\" must be an object of NAME: [x,y,z]");
-    const std::map<std::string, Vec3> known = defaultRig().landmarks;
-    std::string names;
-    for (const auto& entry : known) names += (names.empty() ? "" : ", ") + entry.first;
+    static const std::map<std::string, Vec3> known = defaultRig().landmarks;
     for (const auto& [name, p] : points.items()) {
-      if (!known.count(name)) throw std::runtime_error(path + ": '" + name + "' is not a rig landmark (" + names + ")");
+      if (!known.count(name)) {
+        std::string names;
+        for (const auto& entry : known) names += (names.empty() ? "" : ", ") + entry.first;
+        throw std::runtime_error(path + ": '" + name + "' is not a rig landmark (" + names + ")");
+      }
       out[name] = vecOf(p, path + ": " + name);
     }
   } catch (const json::exception& e) {
