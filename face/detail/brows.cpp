@@ -109,7 +109,6 @@ SkinLayer buildBrows(const TriangleMesh& skin, const Eyes& eyes) {
     addBrowRings(skin, glm::vec3(centre.x(), centre.y(), centre.z()), brows);
     addBrowTriangles(base, brows.mesh);
   }
-  computeNormals(brows.mesh);
   return brows;
 }
 

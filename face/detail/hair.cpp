@@ -87,7 +87,6 @@ SkinLayer buildHair(const TriangleMesh& skin) {
     tris.emplace_back(outer[b], outer[a], inner[a]);
     tris.emplace_back(outer[b], inner[a], inner[b]);
   }
-  computeNormals(hair.mesh);
   return hair;
 }
 
