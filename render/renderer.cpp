@@ -327,7 +327,7 @@ class Canvas {
     for (std::size_t i = 0; i < positions.size(); ++i)
       changed[i] = positions[i] != lastPositions_[i] || normals[i] != lastNormals_[i];
     bool any = false;
-    for (const glm::uvec3& t : drewOwnLook_ ? own_->key.triangles : triangles_)
+    for (const glm::uvec3& t : mesh.triangles)  // those last drawn: a change of triangles redraws everything
       if (changed[t.x] || changed[t.y] || changed[t.z]) touched[t.x] = touched[t.y] = touched[t.z] = any = true;
     std::vector<glm::ivec4> boxes;
     for (const ViewCamera& c : cameras_) {
