@@ -323,10 +323,12 @@ class GltfExporter : public Exporter {
     ordered_json primitives = ordered_json::array(), materials = ordered_json::array();
     ordered_json images = ordered_json::array(), textures = ordered_json::array();
     const int surfaces = int(b.surface_materials.size());
+    std::vector<int> primitive(b.triangles.size());
+    for (std::size_t t = 0; t < b.triangles.size(); ++t) primitive[t] = primitiveOf(b, t);
     for (int m = 0; m < face::kMaterialCount + surfaces + (b.colours.empty() ? 0 : 1); ++m) {
       std::vector<std::uint32_t> corners;
       for (std::size_t t = 0; t < b.triangles.size(); ++t)
-        if (primitiveOf(b, t) == m) corners.insert(corners.end(), {b.triangles[t].x, b.triangles[t].y, b.triangles[t].z});
+        if (primitive[t] == m) corners.insert(corners.end(), {b.triangles[t].x, b.triangles[t].y, b.triangles[t].z});
       if (corners.empty()) continue;
       primitives.push_back({{"attributes", attributes},
                             {"indices", g.indices(corners, wide)},
