@@ -17,7 +17,7 @@ Head buildHead(const HeadOptions& options, const Rig& rig) {
   head.eyes.centres = {shape.landmarks().at("eye_l"), shape.landmarks().at("eye_r")};
   head.eyes.radius = shape.eyeRadius();
   head.brows = buildBrows(head.skin.mesh, head.eyes);
-  head.hair = buildHair(head.skin.mesh);
+  head.hair = buildHair(head.skin.mesh, options.proportions.face_length);
   head.shoulders = buildShoulders(shape);
   head.teeth = buildTeeth(rig);
   head.tongue = buildTongue(rig);

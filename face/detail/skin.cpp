@@ -449,18 +449,6 @@ void shareMuscles(const Rig& rig, Skin& skin) {
     skin.weights.muscle_share.push_back(smoothstep(jointZ - 20, jointZ + 10, pos[v].z));
 }
 
-// Hair on the scalp, so the skull reads as a head: skin above a hairline (canonical mm, y
-// scaled by the face length) 128 mm up over the forehead (about 55 mm above the brows),
-// falling behind the temples to 80 mm over the ears and 30 mm at the nape.
-void coverScalp(double face_length, Skin& skin) {
-  const auto& pos = skin.mesh.positions;
-  for (unsigned v = 0; v < pos.size(); ++v) {
-    const double z = pos[v].z, y = pos[v].y / face_length;
-    const double hairline = 128 - 48 * smoothstep(-45, -105, z) - 50 * smoothstep(-130, -175, z);
-    if (y > hairline) skin.mesh.materials[v] = Material::Hair;
-  }
-}
-
 Skin GridBuilder::build() {
   const int m = options_.mouth_ring_samples;
   Skin skin;
@@ -482,7 +470,6 @@ Skin GridBuilder::build() {
     eye.forward = hasDirectedEdge(skin.mesh.triangles, eye.upper[0], eye.upper[1]);
   findMouthBand(skin);
   shareMuscles(rig_, skin);
-  coverScalp(options_.proportions.face_length, skin);
   computeNormals(skin.mesh);
   return skin;
 }

@@ -10,6 +10,8 @@
 #include <Eigen/Geometry>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <unistd.h>
@@ -282,6 +284,30 @@ TEST(Hair, ShellOverTheScalp) {
   EXPECT_EQ(firstHit(m, {-300, 50, -100}, {1, 0, 0}), Material::Skin);
   const EdgeCounts c = countEdges(m.triangles);
   EXPECT_EQ(c.boundary + c.non_manifold + c.repeated_directed, 0);
+}
+
+// The hair's edge is the hairline curve (face/detail/hair.h) on the skin, not the skin
+// grid's steps: seen from the side, where the hairline falls behind the temple, and from
+// the front over the forehead, hair gives way to skin within 1 mm of the curve's height.
+TEST(Hair, EdgeFollowsTheHairline) {
+  const TriangleMesh m = poseMesh(face(), {});
+  auto hairline = [](double z) {  // the default face's, as the header writes it
+    auto step = [](double e0, double e1, double x) {
+      const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+      return t * t * (3 - 2 * t);
+    };
+    return 128 - 48 * step(-45, -105, z) - 50 * step(-130, -175, z);
+  };
+  auto edge = [&](const glm::vec3& origin, const glm::vec3& dir) {  // highest y with skin
+    for (float y = 160; y > 40; y -= 0.1f)
+      if (firstHit(m, {origin.x, y, origin.z}, dir) == Material::Skin) return double(y);
+    return 0.0;
+  };
+  double worst = 0;
+  for (float z = -50; z >= -100; z -= 2.5f)
+    for (float side : {1.f, -1.f}) worst = std::max(worst, std::abs(edge({side * 300, 0, z}, {-side, 0, 0}) - hairline(z)));
+  for (float x = -40; x <= 40; x += 5) worst = std::max(worst, std::abs(edge({x, 0, 300}, {0, 0, -1}) - hairline(100)));
+  EXPECT_LT(worst, 1.0);
 }
 
 // The neck joins clothed shoulders: beside the neck there is skin, below and beside it at
