@@ -20,9 +20,10 @@ const ToothSize kLower[7] = {{5.5, 9, 6}, {6, 9, 6},      {7, 10, 7}, {7, 8, 8},
                              {7, 8, 8},   {11, 7.5, 10.5}, {10.5, 7, 10}};
 
 // The arch's front (labial) curve: a quarter ellipse from the midline, then straight back.
-// The front teeth can be lifted and set back (inward) from it (the lower incisors' overbite
-// behind the upper): by `front_lift` and `front_setback` (mm) over the first `front_length` of arc
-// from the midline, fading to none (a half cosine) over the next `fade_length`.
+// The front teeth can be lifted and set back (inward) from it (the lower incisors' and
+// canines' overbite behind the upper): by `front_lift` and `front_setback` (mm) over the
+// first `front_length` of arc from the midline, fading to none (a half cosine) over the
+// next `fade_length`.
 struct Arch {
   double half_width, depth, front_z, edge_y, mid_x, scale, side;
   double front_lift = 0, front_setback = 0, front_length = 0, fade_length = 1;
@@ -187,12 +188,13 @@ Teeth buildTeeth(const Rig& rig) {
   const double midX = 0.5 * (l.x() + r.x());
   Teeth teeth;
   teeth.upper = arch({26, 30, line.z() - 5.5, line.y() - 3.0, midX, scale, 1}, kUpper, true);
-  // The lower incisors' edges 3.7 mm above the rest of the arch's: 0.5 mm above the lip
-  // line, a 3.5 mm overbite (2-4 mm is normal) 5 mm behind the upper incisors' front; the
-  // canines stay below the upper canines.
+  // The lower incisors' and canines' edges 3.7 mm above the rest of the arch's: 0.5 mm
+  // above the lip line, a 3.5 mm overbite (2-4 mm is normal) 5 mm behind the upper
+  // incisors' front, the canines inside the upper canines as in a normal bite.
   Arch lower{24, 29, line.z() - 6.8, line.y() - 3.2, midX, scale, 1};
   lower.front_lift = 3.7, lower.front_setback = 5.0;
-  lower.front_length = (kLower[0].width + kLower[1].width) * scale, lower.fade_length = 1.5 * scale;
+  lower.front_length = (kLower[0].width + kLower[1].width + kLower[2].width) * scale;
+  lower.fade_length = 1.5 * scale;
   teeth.lower = arch(lower, kLower, false);
   return teeth;
 }

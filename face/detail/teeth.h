@@ -4,9 +4,9 @@
 // strip from the labial margin, scalloped (highest over a crown's middle, its papillae
 // reaching down between crowns), over the crest to the lingual margin. The upper incisors'
 // edges sit 3 mm below the lip line behind the upper lip (the 2-3 mm an adult's show with
-// the lips apart), the lower incisors' 0.5 mm above the lip line, 5 mm behind the upper's
-// front (a 3.5 mm overbite), so both show as the jaw opens (the lower lip's inner edge turns
-// with the jaw as they do); the lower canines and the teeth behind stay below the upper.
+// the lips apart), the lower incisors' and canines' 0.5 mm above the lip line, 5 mm behind
+// the upper's front (a 3.5 mm overbite), so they show as the jaw opens (the lower lip's
+// inner edge turns with the jaw as they do); the lower teeth behind stay below the upper.
 // The upper arch and its gum are fixed to the skull, the lower turn with the jaw.
 #pragma once
 

@@ -164,10 +164,11 @@ size_t innerPartCrossings(const FaceModel& model, const Pose& pose) {
   std::vector<size_t> outer = trianglesOf(posed.skin), lips = trianglesOf(posed.lips);
   outer.insert(outer.end(), lips.begin(), lips.end());
   std::vector<size_t> cavity = trianglesOf(posed.cavity), teeth = trianglesOf(posed.upper_teeth);
-  std::vector<size_t> lower = trianglesOf(posed.lower_teeth);
+  const std::vector<size_t> lower = trianglesOf(posed.lower_teeth);
+  const size_t arches = intersections(posed.mesh, teeth, lower).size();
   teeth.insert(teeth.end(), lower.begin(), lower.end());
   return intersections(posed.mesh, cavity, outer).size() + intersections(posed.mesh, teeth, outer).size() +
-         intersections(posed.mesh, teeth, cavity).size();
+         intersections(posed.mesh, teeth, cavity).size() + arches;
 }
 
 std::map<Material, int> mouthView(const FaceModel& model, const Pose& pose) {

@@ -43,7 +43,7 @@ std::vector<size_t> trianglesOf(const PosedFace::Part& part);
 size_t lipSkinCrossings(const FaceModel& model, const Pose& pose, int lip_samples);
 
 // Crossing pairs between the inner parts and the outer: cavity and teeth against skin and
-// lips, teeth against the cavity.
+// lips, teeth against the cavity, the upper arch against the lower.
 size_t innerPartCrossings(const FaceModel& model, const Pose& pose);
 
 // What frontal rays on a 2 mm grid over the mouth (corner to corner, 20 below to 10 above

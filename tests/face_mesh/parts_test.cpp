@@ -77,6 +77,14 @@ TEST(Teeth, UpperIncisorsJustBelowTheLipLineLowerBehindThem) {
   EXPECT_GT(lowerTop, line.y());
   EXPECT_GT(lowerTop - lowest, 2);
   EXPECT_LT(lowerTop - lowest, 4);
+  // The lower canines (0.4-0.5 of the way from the midline to a mouth corner: the arch
+  // scales with the mouth) are level with the incisors' edges within 1 mm, so they show
+  // beside them as the jaw opens.
+  const double halfWidth = 0.5 * std::abs(lips.control[face().rig.corner_l].x() - lips.control[face().rig.corner_r].x());
+  float canineTop = -1e9f;
+  for (const auto& p : face().head.teeth.lower.positions)
+    if (std::abs(p.x) > 0.4 * halfWidth && std::abs(p.x) < 0.5 * halfWidth) canineTop = std::max(canineTop, p.y);
+  EXPECT_NEAR(canineTop, lowerTop, 1.0);
   // Behind the upper arch: the two arches do not cross, closed or opening.
   for (double jaw : {0.0, 0.05, 0.15}) {
     const PosedFace posed = poseFace(face(), {{"jaw", jaw}});
