@@ -141,10 +141,29 @@ void appendCavity(const Posing& p, PosedFace& posed) {
   posed.cavity_seam.end_triangle = out.triangles.size();
 }
 
+// A part of `out` begun: its first vertex and triangle, before its positions are appended.
+PosedFace::Part beginPart(const TriangleMesh& out) {
+  return {unsigned(out.positions.size()), 0, out.triangles.size(), 0};
+}
+
+// The part's ends: all of `out` appended since it began.
+void finishPart(const TriangleMesh& out, PosedFace::Part& part) {
+  part.end_vertex = unsigned(out.positions.size());
+  part.end_triangle = out.triangles.size();
+}
+
+// Ends `part` once its positions are in `out`: `shape`'s materials and triangles (indices
+// from the part's first vertex) appended, and the part's ends set.
+void endPart(const TriangleMesh& shape, PosedFace::Part& part, TriangleMesh& out) {
+  out.materials.insert(out.materials.end(), shape.materials.begin(), shape.materials.end());
+  for (const auto& t : shape.triangles) out.triangles.push_back(t + glm::uvec3(part.first_vertex));
+  finishPart(out, part);
+}
+
 // The eye sockets' linings behind the lid margins (skin: the skin's indices in the mesh).
 void appendSocketLinings(const Head& head, const std::vector<unsigned>& skin, PosedFace& posed) {
   TriangleMesh& out = posed.mesh;
-  posed.linings = {unsigned(out.positions.size()), 0, out.triangles.size(), 0};
+  posed.linings = beginPart(out);
   for (int e = 0; e < 2; ++e) {
     const EyeOpening& eye = head.skin.eye_openings[e];
     posed.upper_margin[e] = mapped(eye.upper, skin);
@@ -152,16 +171,13 @@ void appendSocketLinings(const Head& head, const std::vector<unsigned>& skin, Po
     addSocketLining(head.eyes.centres[e], posed.upper_margin[e], posed.lower_margin[e], eye.forward,
                     head.eyes.radius + 0.35, out);
   }
-  posed.linings.end_vertex = unsigned(out.positions.size());
-  posed.linings.end_triangle = out.triangles.size();
+  finishPart(out, posed.linings);
 }
 
 // Appends `rest` moved by a deformer (or as it is) and its triangles; returns the part.
 PosedFace::Part appendMoved(const TriangleMesh& rest, const Deformer* deformer, const double* params,
                             TriangleMesh& out) {
-  PosedFace::Part part;
-  part.first_vertex = static_cast<unsigned>(out.positions.size());
-  part.first_triangle = out.triangles.size();
+  PosedFace::Part part = beginPart(out);
   if (deformer) {
     std::vector<Vec3> moved(deformer->size());
     deformer->deform(params, moved.data());
@@ -169,10 +185,7 @@ PosedFace::Part appendMoved(const TriangleMesh& rest, const Deformer* deformer, 
   } else {
     out.positions.insert(out.positions.end(), rest.positions.begin(), rest.positions.end());
   }
-  out.materials.insert(out.materials.end(), rest.materials.begin(), rest.materials.end());
-  for (const auto& t : rest.triangles) out.triangles.push_back(t + glm::uvec3(part.first_vertex));
-  part.end_vertex = static_cast<unsigned>(out.positions.size());
-  part.end_triangle = out.triangles.size();
+  endPart(rest, part, out);
   return part;
 }
 
@@ -187,44 +200,36 @@ void appendTongue(const Posing& p, PosedFace& posed) {
   if (up > 0) r.tongue_tip_up.deform(p.params.data(), raised.data());
   if (out > 0) r.tongue_out.deform(p.params.data(), pushed.data());
   TriangleMesh& mesh = posed.mesh;
-  const TriangleMesh& shape = p.head.tongue.rest;
-  posed.tongue = {unsigned(mesh.positions.size()), 0, mesh.triangles.size(), 0};
+  posed.tongue = beginPart(mesh);
   for (size_t i = 0; i < rest.size(); ++i) {
     Vec3 q = rest[i];
     if (up > 0) q += up * (raised[i] - rest[i]);
     if (out > 0) q += out * (pushed[i] - rest[i]);
     mesh.positions.push_back(toGlm(q));
   }
-  mesh.materials.insert(mesh.materials.end(), shape.materials.begin(), shape.materials.end());
-  for (const auto& t : shape.triangles) mesh.triangles.push_back(t + glm::uvec3(posed.tongue.first_vertex));
-  posed.tongue.end_vertex = unsigned(mesh.positions.size());
-  posed.tongue.end_triangle = mesh.triangles.size();
+  endPart(p.head.tongue.rest, posed.tongue, mesh);
 }
 
 // A layer on the posed skin (the brows, the hair).
 PosedFace::Part appendLayer(const SkinLayer& layer, const TriangleMesh& skin, const PosedSkin& posed_skin,
                             TriangleMesh& out) {
-  PosedFace::Part part{unsigned(out.positions.size()), 0, out.triangles.size(), 0};
+  PosedFace::Part part = beginPart(out);
   for (const SkinAnchor& a : layer.anchors) out.positions.push_back(anchoredPosition(a, skin.triangles, posed_skin.positions));
-  out.materials.insert(out.materials.end(), layer.mesh.materials.begin(), layer.mesh.materials.end());
-  for (const auto& t : layer.mesh.triangles) out.triangles.push_back(t + glm::uvec3(part.first_vertex));
-  part.end_vertex = unsigned(out.positions.size());
-  part.end_triangle = out.triangles.size();
+  endPart(layer.mesh, part, out);
   return part;
 }
 
 // Both eyeballs turned toward the focus, the pupils dilated.
 void appendEyeballs(const Posing& p, const glm::vec3& focus, PosedFace& posed) {
   TriangleMesh& out = posed.mesh;
-  posed.eyeballs = {unsigned(out.positions.size()), 0, out.triangles.size(), 0};
+  posed.eyeballs = beginPart(out);
   EyeballOptions options;
   options.radius = p.head.eyes.radius;
   for (int e = 0; e < 2; ++e) {
     posed.pupil[e] = static_cast<unsigned>(out.positions.size());
     append(out, eyeball(p.head.eyes.centres[e], Vec3(focus.x, focus.y, focus.z), p.params[p.rigging.pupil], options));
   }
-  posed.eyeballs.end_vertex = unsigned(out.positions.size());
-  posed.eyeballs.end_triangle = out.triangles.size();
+  finishPart(out, posed.eyeballs);
 }
 
 // The head's rigging; throws when it has none.
