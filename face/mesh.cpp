@@ -70,10 +70,17 @@ void append(TriangleMesh& mesh, const TriangleMesh& part) {
   }
 }
 
-bool materialOfLabel(const std::array<std::uint8_t, 3>& colour, Material& material) {
+void MaterialLabels::see(std::size_t vertex, const std::array<std::uint8_t, 3>& colour, bool exact) {
+  if (labels_.size() != vertex || !exact) return;
   for (int k = 0; k < kMaterialCount; ++k)
-    if (materialLook(static_cast<Material>(k)).ply_colour == colour) return material = static_cast<Material>(k), true;
-  return false;
+    if (materialLook(static_cast<Material>(k)).ply_colour == colour) return labels_.push_back(static_cast<Material>(k));
+}
+
+bool MaterialLabels::apply(TriangleMesh& mesh) {
+  if (labels_.size() != mesh.positions.size()) return false;
+  mesh.vertex_colours.clear();
+  mesh.materials = std::move(labels_);
+  return true;
 }
 
 void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi) {
@@ -107,15 +114,13 @@ namespace {
 // A PLY's vertex colours: our material labels when every vertex has one, else its own
 // colours (sRGB bytes decoded to linear).
 void readPlyColours(const OMesh& om, TriangleMesh& mesh) {
-  std::vector<Material> labels;
+  MaterialLabels labels;
   for (auto vh : om.vertices()) {
     const auto c = om.color(vh);
-    const std::array<std::uint8_t, 3> byte{c[0], c[1], c[2]};
-    Material m;
-    if (labels.size() == size_t(vh.idx()) && materialOfLabel(byte, m)) labels.push_back(m);
+    labels.see(size_t(vh.idx()), {c[0], c[1], c[2]});
     mesh.vertex_colours.emplace_back(srgbToLinear(c[0] / 255.0), srgbToLinear(c[1] / 255.0), srgbToLinear(c[2] / 255.0), 1.0);
   }
-  if (labels.size() == mesh.positions.size()) mesh.vertex_colours.clear(), mesh.materials = std::move(labels);
+  labels.apply(mesh);
 }
 
 }  // namespace

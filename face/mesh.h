@@ -75,7 +75,20 @@ void bounds(const TriangleMesh& mesh, glm::vec3& lo, glm::vec3& hi);
 void writeMesh(const TriangleMesh& mesh, const std::string& path, bool obj_materials_file = true);
 TriangleMesh readMesh(const std::string& path);
 
-// The material a vertex colour labels (materialLook's ply_colour), if any.
-bool materialOfLabel(const std::array<std::uint8_t, 3>& colour, Material& material);
+// How the mesh readers take a file's vertex colours: as our material labels
+// (materialLook's ply_colour) when every vertex has one, else as the file's own colours.
+// Each vertex's colour is seen in order, then `apply` decides.
+class MaterialLabels {
+ public:
+  // Vertex `vertex`'s colour as bytes; `exact` when the file held it as whole bytes (a
+  // label is written so).
+  void see(std::size_t vertex, const std::array<std::uint8_t, 3>& colour, bool exact = true);
+  // When all `mesh`'s vertices were labels: its materials set to them, its vertex colours
+  // dropped; true then. Else `mesh` is left as it is.
+  bool apply(TriangleMesh& mesh);
+
+ private:
+  std::vector<Material> labels_;  // the labels of the first vertices, while each had one
+};
 
 }  // namespace phonoscope::face

@@ -86,7 +86,7 @@ SurfaceMaterial surfaceMaterial(const tinyobj::material_t& m, const fs::path& fo
 // the file's own colours.
 void addVertices(const tinyobj::attrib_t& attrib, const std::string& path, TriangleMesh& mesh) {
   const size_t n = attrib.vertices.size() / 3;
-  std::vector<Material> labels;
+  MaterialLabels labels;
   const bool coloured = attrib.colors.size() == 3 * n;
   for (size_t i = 0; i < n; ++i) {
     const glm::vec3 p(attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]);
@@ -95,18 +95,16 @@ void addVertices(const tinyobj::attrib_t& attrib, const std::string& path, Trian
     mesh.positions.push_back(p);
     if (!coloured) continue;
     const float* c = &attrib.colors[3 * i];
-    Material m;
     std::array<std::uint8_t, 3> byte;
     bool whole = true;  // a label is written as byte / 255
     for (int k = 0; k < 3; ++k) {
       byte[k] = std::uint8_t(std::lround(std::clamp(c[k], 0.f, 1.f) * 255));
       whole = whole && std::abs(byte[k] - c[k] * 255) < 1e-3f;
     }
-    if (labels.size() == i && whole && materialOfLabel(byte, m)) labels.push_back(m);
+    labels.see(i, byte, whole);
     mesh.vertex_colours.emplace_back(linear(c[0]), linear(c[1]), linear(c[2]), 1.f);
   }
-  if (coloured && labels.size() == n) mesh.vertex_colours.clear(), mesh.materials = std::move(labels);
-  else mesh.materials.assign(n, Material::Skin);
+  if (!coloured || !labels.apply(mesh)) mesh.materials.assign(n, Material::Skin);
 }
 
 // The faces (triangulated by tinyobjloader) with their corners' UVs and usemtl groups.
