@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 namespace phonoscope::face {
@@ -129,14 +130,19 @@ TriangleMesh readMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": mesh file not found");
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".glb" || ext == ".gltf") return readGltfMesh(path);
-  if (ext == ".ply") checkPly(path);
   if (ext == ".obj") return readObjMesh(path);
   silenceOpenMesh();
   OMesh om;
   om.request_vertex_colors();
   OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexColor;
-  if (!OpenMesh::IO::read_mesh(om, path, options) || om.n_vertices() == 0)
-    throw std::runtime_error(path + ": not a readable OBJ/PLY mesh");
+  bool read = false;
+  if (ext == ".ply") {
+    std::istringstream checked(readCheckedPly(path));
+    read = OpenMesh::IO::read_mesh(om, checked, ext, options);
+  } else {
+    read = OpenMesh::IO::read_mesh(om, path, options);
+  }
+  if (!read || om.n_vertices() == 0) throw std::runtime_error(path + ": not a readable OBJ/PLY mesh");
   TriangleMesh mesh;
   om.triangulate();
   for (auto vh : om.vertices()) {

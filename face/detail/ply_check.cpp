@@ -244,13 +244,13 @@ std::uintmax_t vertexCount(const Header& header) {
 
 }  // namespace
 
-std::uintmax_t checkPly(const std::string& path) {
+std::string readCheckedPly(const std::string& path) {
   const std::string fail = path + ": PLY: ";
-  const std::string file = readBytes(path);
+  std::string file = readBytes(path);
   const Header header = readHeader(file, fail);
   checkCounts(header, file.size() - header.bytes, fail);
   walkBody(header, file, vertexCount(header), fail);
-  return vertexCount(header);
+  return file;
 }
 
 std::uintmax_t plyVertexCount(const std::string& path) {

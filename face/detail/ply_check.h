@@ -27,12 +27,13 @@ namespace phonoscope::face {
 
 inline constexpr std::uintmax_t kMaxPlyListLength = 65536;  // corners of one face
 
-// The count of the "vertex" element (0 without one). Throws "path: PLY: problem" unless the
+// The file's bytes, read once, checked (the reader then parses these bytes, not the file
+// again, so what it reads is what was checked). Throws "path: PLY: problem" unless the
 // file is as above.
-std::uintmax_t checkPly(const std::string& path);
+std::string readCheckedPly(const std::string& path);
 
 // The count of the "vertex" element as the header declares it (0 without one), the header
-// alone read and checked: for limits checked before the file is read. Throws as checkPly.
+// alone read and checked: for limits checked before the file is read. Throws as readCheckedPly.
 std::uintmax_t plyVertexCount(const std::string& path);
 
 }  // namespace phonoscope::face

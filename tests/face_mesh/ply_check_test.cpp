@@ -31,7 +31,7 @@ std::string tetraHeader(const std::string& vertex_element) {
 
 std::string refusal(const std::string& path) {
   try {
-    checkPly(path);
+    readCheckedPly(path);
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -65,7 +65,10 @@ TEST(PlyCheck, ABinaryFileReads) {
   }
   const std::string path = writeFile("binary.ply", bytes);
   EXPECT_EQ(refusal(path), "");
-  EXPECT_EQ(readMesh(path).positions.size(), 4u);
+  const TriangleMesh mesh = readMesh(path);  // from the checked bytes
+  ASSERT_EQ(mesh.positions.size(), 4u);
+  EXPECT_EQ(mesh.positions[3], glm::vec3(0, 0, 1));
+  EXPECT_EQ(mesh.triangles.size(), 4u);
   EXPECT_NE(refusal(writeFile("short.ply", bytes.substr(0, bytes.size() - 60))), "");
 }
 
