@@ -154,12 +154,12 @@ void makeClip(const ClipRequest& clip, const fs::path& folder) {
   std::optional<common::AtomicOutput> mouth;
   if (!clip.mouth_crop.empty()) {
     mouth.emplace(mouthClipPath(folder, clip.id), true);
-    const render::ClipFrames frames = render::clipFrames(render.clip);
-    const glm::ivec2 size = render::parseSize(clip.size), crop_size = render::parseSize(clip.mouth_crop);
-    const image::Crop crop = detail::mouthCrop(meta["frames"], size, crop_size);
-    detail::writeMouthClip(video.temporary(), crop, crop_size, frames.output, mouth->temporary());
+    const glm::ivec2 crop_size = render::parseSize(clip.mouth_crop);
+    const std::vector<detail::MouthWindow> windows = detail::mouthWindows(meta["frames"], render, crop_size);
+    detail::writeMouthClip(video.temporary(), render.clip, windows, crop_size, mouth->temporary());
     meta["mouth_clip"] = mouthClipPath(folder, clip.id).filename().string();
-    meta["mouth_crop"] = {{"x", crop.x}, {"y", crop.y}, {"width", crop.width}, {"height", crop.height}};
+    meta["mouth_crop"] = {{"width", windows.front().width}, {"height", windows.front().height}};
+    for (std::size_t j = 0; j < windows.size(); ++j) meta["frames"][j]["mouth_crop"] = {windows[j].x, windows[j].y};
   }
   out.write(meta.dump() + "\n");
   commitTogether(video, mouth ? &*mouth : nullptr, out);

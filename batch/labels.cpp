@@ -2,16 +2,21 @@
 #include "batch/detail/labels.h"
 
 #include "common/frames.h"
-#include "common/subprocess.h"
 #include "face/identity.h"
 #include "face/measurements.h"
 #include "face/mouth_model.h"
 #include "face/rig.h"
+#include "image/image.h"
+#include "image/video.h"
 #include "render/variation.h"
+
+#include <glm/common.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace phonoscope::batch::detail {
 namespace {
@@ -47,6 +52,31 @@ nlohmann::json frameLabel(int frame, const face::MouthMeasures& mouth, const ren
   return {{"frame", frame}, {"mouth", points}, {"box", {hundredths(x0), hundredths(y0), hundredths(x1), hundredths(y1)}}};
 }
 
+// What the labels see the mouth through: the mouth model of the request's character or
+// identity, the front camera of its view with the variation's offset, and per output frame
+// its source frame (floor(j * speed)) and the head motion at that frame's time.
+struct LabelView {
+  face::MouthModel model;
+  render::ViewCamera camera;
+  std::vector<int> sources;
+  std::vector<glm::mat4> motions;
+};
+
+LabelView labelView(const pipeline::RenderRequest& request) {
+  const render::ClipOptions& clip = request.clip;
+  render::RenderOptions options = clip.render;
+  render::applyVariation(request.variation, options);
+  LabelView view{face::MouthModel(request.character ? request.character->rig : face::identityRig(request.identity)),
+                 render::viewCameras(options).front(), {}, {}};
+  const render::ClipFrames frames = render::clipFrames(clip);
+  for (int j = 0; j < frames.output; ++j) {
+    const int source = std::min(frames.source - 1, int(std::floor(j * clip.speed + 1e-9)));
+    view.sources.push_back(source);
+    view.motions.push_back(render::headMotionAt(request.variation, source / clip.fps));
+  }
+  return view;
+}
+
 }  // namespace
 
 double microseconds(double time_s) { return std::round(time_s * 1e6) / 1e6; }
@@ -63,53 +93,70 @@ nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps) {
 }
 
 nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const pipeline::RenderRequest& request) {
-  const render::ClipOptions& clip = request.clip;
-  const face::MouthModel model(request.character ? request.character->rig : face::identityRig(request.identity));
-  render::RenderOptions options = clip.render;
-  render::applyVariation(request.variation, options);
-  const render::ViewCamera camera = render::viewCameras(options).front();
-  const render::ClipFrames frames = render::clipFrames(clip);
+  const LabelView view = labelView(request);
   nlohmann::json labels = nlohmann::json::array();
-  for (int j = 0; j < frames.output; ++j) {
-    const int source = std::min(frames.source - 1, int(std::floor(j * clip.speed + 1e-9)));
-    const glm::mat4 motion = render::headMotionAt(request.variation, source / clip.fps);
-    labels.push_back(frameLabel(j, face::measureMouth(model, speechmap::snapshot(tracks, source)), camera, motion));
-  }
+  for (std::size_t j = 0; j < view.sources.size(); ++j)
+    labels.push_back(frameLabel(int(j), face::measureMouth(view.model, speechmap::snapshot(tracks, view.sources[j])),
+                                view.camera, view.motions[j]));
   return labels;
 }
 
-image::Crop mouthCrop(const nlohmann::json& frames, const glm::ivec2& frame_size, const glm::ivec2& crop_size) {
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, widest = 0;
-  for (const nlohmann::json& f : frames) {
-    const auto& b = f["box"];
-    x0 = std::min(x0, b[0].get<double>()), y0 = std::min(y0, b[1].get<double>());
-    x1 = std::max(x1, b[2].get<double>()), y1 = std::max(y1, b[3].get<double>());
+std::vector<MouthWindow> mouthWindows(const nlohmann::json& frames, const pipeline::RenderRequest& request,
+                                      const glm::ivec2& crop_size) {
+  const LabelView view = labelView(request);
+  const face::MouthMeasures rest = face::measureMouth(view.model, {});
+  face::Vec3 centre = face::Vec3::Zero();
+  for (const std::string& name : mouthPointNames()) centre += rest.points.at(name) / 20.0;
+  std::vector<glm::dvec2> head;  // the head's displacement of the rest mouth's centre, per frame
+  for (const glm::mat4& motion : view.motions) {
+    const glm::vec4 moved = motion * glm::vec4(float(centre.x()), float(centre.y()), float(centre.z()), 1.f);
+    head.push_back(glm::dvec2(render::projectToImage(view.camera, glm::vec3(moved)) -
+                              render::projectToImage(view.camera, glm::vec3(centre.x(), centre.y(), centre.z()))));
+  }
+  // The boxes as seen from the head (each less its frame's displacement): their union and
+  // widest box.
+  glm::dvec2 lo(1e300), hi(-1e300);
+  double widest = 0;
+  for (std::size_t j = 0; j < frames.size() && j < head.size(); ++j) {
+    const auto& b = frames[j]["box"];
+    lo = glm::min(lo, glm::dvec2(b[0].get<double>(), b[1].get<double>()) - head[j]);
+    hi = glm::max(hi, glm::dvec2(b[2].get<double>(), b[3].get<double>()) - head[j]);
     widest = std::max(widest, b[2].get<double>() - b[0].get<double>());
   }
+  const glm::dvec2 frame(request.clip.render.width, request.clip.render.height);
   const double aspect = double(crop_size.y) / crop_size.x;
-  int width = std::max(crop_size.x, int(std::lround(1.8 * widest)));
-  width = std::min({width, frame_size.x, int(frame_size.y / aspect)});
-  const int height = std::min(frame_size.y, int(std::lround(width * aspect)));
-  const auto place = [](double centre, int size, int frame) {
-    return std::clamp(int(std::lround(centre - size / 2.0)), 0, frame - size);
-  };
-  return {place(0.5 * (x0 + x1), width, frame_size.x), place(0.5 * (y0 + y1), height, frame_size.y), width, height};
+  const double width = std::min({std::max(double(crop_size.x), 1.8 * widest), frame.x, frame.y / aspect});
+  const glm::dvec2 size(width, std::min(frame.y, width * aspect));
+  std::vector<MouthWindow> windows;
+  for (const glm::dvec2& d : head) {
+    const glm::dvec2 corner = glm::clamp(0.5 * (lo + hi) + d - 0.5 * size, glm::dvec2(0), frame - size);
+    windows.push_back({hundredths(corner.x), hundredths(corner.y), hundredths(size.x), hundredths(size.y)});
+  }
+  return windows;
 }
 
-void writeMouthClip(const std::string& clip, const image::Crop& crop, const glm::ivec2& crop_size,
-                    int frame_count, const std::string& path) {
-  const std::string filter = "crop=" + std::to_string(crop.width) + ":" + std::to_string(crop.height) + ":" +
-                             std::to_string(crop.x) + ":" + std::to_string(crop.y) + ",scale=" +
-                             std::to_string(crop_size.x) + ":" + std::to_string(crop_size.y) + ":flags=area";
-  std::vector<std::string> argv{"ffmpeg", "-hide_banner", "-loglevel", "error", "-y", "-i", clip, "-map", "0:v:0",
-                                "-map", "0:a?", "-vf", filter, "-frames:v", std::to_string(frame_count)};
-  const std::vector<std::string> video = render::h264Arguments();  // the clip's own encoding
-  argv.insert(argv.end(), video.begin(), video.end());
-  argv.insert(argv.end(), {"-c:a", "copy", "-movflags", "+faststart", "-f", "mp4", path});
-  const common::ProgramResult r = common::runProgram(argv, "Debian's ffmpeg");
-  if (r.status != 0) {
-    const std::string line = r.err.substr(0, r.err.find('\n'));  // its last part: no temporary name
-    throw std::runtime_error("the mouth clip could not be made: ffmpeg: " + line.substr(line.rfind(": ") + 1));
+void writeMouthClip(const std::string& clip, const render::ClipOptions& made_with, const std::vector<MouthWindow>& windows,
+                    const glm::ivec2& crop_size, const std::string& path) {
+  render::ClipOptions options;
+  options.render.width = crop_size.x, options.render.height = crop_size.y;
+  options.fps = made_with.fps;
+  options.frame_count = int(windows.size());
+  options.audio = clip, options.silent = !render::clipHasSound(made_with), options.copy_sound = true;
+  try {
+    image::VideoReader frames(clip);
+    image::Image frame;
+    render::writeImageClip(
+        [&](int j) {
+          if (!frames.next(frame)) throw std::runtime_error("the clip ends at frame " + std::to_string(j));
+          const MouthWindow& w = windows[std::size_t(j)];
+          return image::resampled(frame, crop_size.x, crop_size.y, w.x, w.y, w.width / crop_size.x);
+        },
+        options, path);
+  } catch (const std::exception& e) {
+    std::string problem = e.what();
+    for (const std::string& file : {clip, path})
+      if (problem.rfind(file + ": ", 0) == 0) problem.erase(0, file.size() + 2);
+    throw std::runtime_error("the mouth clip could not be made: " + problem);
   }
 }
 

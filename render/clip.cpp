@@ -44,11 +44,9 @@ std::string atempoChain(double speed) {
   return chain + "atempo=" + number(speed);
 }
 
-bool withSound(const ClipOptions& o) {
-  return !o.audio.empty() && !o.silent && (o.speed == 1.0 || o.slowed_sound);
-}
-
 }  // namespace
+
+bool clipHasSound(const ClipOptions& o) { return !o.audio.empty() && !o.silent && (o.speed == 1.0 || o.slowed_sound); }
 
 std::vector<std::string> h264Arguments() {
   // A fixed encoder thread count and bit-exact muxing: the same frames give the same bytes
@@ -65,11 +63,13 @@ std::vector<std::string> ffmpegArguments(const ClipOptions& o, const std::string
                              "-f", "rawvideo", "-pix_fmt", "rgb24",
                              "-s", std::to_string(r.width) + "x" + std::to_string(r.height),
                              "-framerate", number(o.fps), "-i", "-"};
-  bool sound = withSound(o);
+  bool sound = clipHasSound(o);
   if (sound) a.insert(a.end(), {"-i", o.audio, "-map", "0:v:0", "-map", "1:a:0"});
   const std::vector<std::string> video = h264Arguments();
   a.insert(a.end(), video.begin(), video.end());
-  if (sound) {
+  if (sound && o.copy_sound) {
+    a.insert(a.end(), {"-c:a", "copy"});
+  } else if (sound) {
     a.insert(a.end(), {"-c:a", "aac", "-b:a", "160k", "-flags:a", "+bitexact"});
     if (o.speed != 1.0) a.insert(a.end(), {"-filter:a", atempoChain(o.speed)});
   }

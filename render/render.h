@@ -149,9 +149,15 @@ struct ClipOptions {
   double speed = 1;                // < 1 slow motion: every source frame held 1/speed as long
   bool slowed_sound = false;       // with speed != 1, keep the sound, stretched to match
                                    // (ffmpeg atempo, pitch kept); otherwise it is dropped
+  bool copy_sound = false;         // the sound is copied as it is (another clip's AAC
+                                   // track: a mouth clip's), not encoded; speed 1 only
   ClipFormat format = ClipFormat::Video;
   std::function<void(double)> progress;  // 0..1, called on the caller's thread
 };
+
+// Whether a clip made with these options carries sound: an audio file, not silent, and at
+// speed 1 or with the sound slowed to match.
+bool clipHasSound(const ClipOptions& options);
 
 // Source frames and output frames of a clip (ceil(source / speed)). Throws on bad options
 // (fps, speed, no frames, more output frames than common::kMaxFrames).

@@ -6,13 +6,16 @@
 #pragma once
 
 #include "face/rig.h"
-#include "image/video.h"
 #include "pipeline/pipeline.h"
 #include "recognition/align.h"
 #include "render/render.h"
 #include "speechmap/tracks.h"
 
+#include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
 
 namespace phonoscope::batch::detail {
 
@@ -32,15 +35,30 @@ nlohmann::json timeLabels(const recognition::Alignment& alignment, double fps);
 // top-left origin, rounded to 0.01.
 nlohmann::json mouthLabels(const speechmap::FrameTracks& tracks, const pipeline::RenderRequest& request);
 
-// The crop of a mouth clip: one window for the whole clip (so it is steady), centred on
-// the mouth boxes' union, 1.8 times their widest box wide (the compare video's mouth view),
-// of the aspect of `crop_size`, inside the frame of `frame_size`. `frames` as mouthLabels.
-image::Crop mouthCrop(const nlohmann::json& frames, const glm::ivec2& frame_size, const glm::ivec2& crop_size);
+// A mouth clip's window in one output frame: its top left corner and its size in the
+// clip's pixels (sub-pixel, rounded to 0.01; the same size in every frame). A point p of
+// the clip is at (p - (x, y)) * crop width / width in the mouth clip.
+struct MouthWindow {
+  double x = 0, y = 0, width = 0, height = 0;
+};
 
-// Writes `clip`'s `frame_count` frames cropped to `crop` and scaled to `crop_size` (ffmpeg,
-// H.264, the sound copied) to `path`. Throws when ffmpeg fails (naming neither file: the
-// paths are temporaries).
-void writeMouthClip(const std::string& clip, const image::Crop& crop, const glm::ivec2& crop_size,
-                    int frame_count, const std::string& path);
+// The windows of a mouth clip, one per output frame of request.clip (`frames` as
+// mouthLabels gives them). Each frame's window moves as a point fixed to the head (the rest
+// mouth's centre) moves under the variation's head motion, so the mouth stays put in the
+// crop while the head moves; the jaw and lips move within it. Its size: 1.8 times the
+// widest mouth box (the compare video's mouth view), at least `crop_size`, of its aspect,
+// within the frame; centred on the union of the boxes as the head sees them (each less its
+// frame's head displacement), clamped inside the frame. Without head motion every frame's
+// window is the same.
+std::vector<MouthWindow> mouthWindows(const nlohmann::json& frames, const pipeline::RenderRequest& request,
+                                      const glm::ivec2& crop_size);
+
+// Writes the mouth clip to `path`: each frame of `clip` (decoded; made with `made_with`)
+// resampled from its window (bilinear, image::resampled) to `crop_size`, H.264 as every
+// clip, at the clip's rate, with its sound copied if it has one. Throws "the mouth clip
+// could not be made: problem" when the clip has fewer frames than windows or ffmpeg fails
+// (naming neither file: the paths are temporaries).
+void writeMouthClip(const std::string& clip, const render::ClipOptions& made_with, const std::vector<MouthWindow>& windows,
+                    const glm::ivec2& crop_size, const std::string& path);
 
 }  // namespace phonoscope::batch::detail

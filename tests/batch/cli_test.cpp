@@ -437,11 +437,17 @@ TEST_F(BatchCommand, MouthCropClipsShowTheLabelledMouthAtAFixedSize) {
     EXPECT_EQ(mouth.height, h) << id;
     EXPECT_EQ(mouth.frames, probe(root_ / "crop" / (std::string(id) + ".mp4")).frames) << id;
     EXPECT_EQ(meta["mouth_clip"], std::string(id) + ".mouth.mp4");
-    // One window for the clip, of the crop's aspect, holding every frame's mouth box.
-    const double x = meta["mouth_crop"]["x"], y = meta["mouth_crop"]["y"];
+    // A window of one size for the clip, of the crop's aspect, in the frame; each frame's
+    // holds that frame's mouth box (no head motion here: every frame's is the same).
     const double cw = meta["mouth_crop"]["width"], ch = meta["mouth_crop"]["height"];
     EXPECT_NEAR(ch / cw, double(h) / w, 0.05) << id;
     for (const json& f : meta["frames"]) {
+      const double x = f["mouth_crop"][0], y = f["mouth_crop"][1];
+      EXPECT_EQ(f["mouth_crop"], meta["frames"][0]["mouth_crop"]) << id;
+      EXPECT_GE(x, 0) << id;
+      EXPECT_GE(y, 0) << id;
+      EXPECT_LE(x + cw, 160) << id;
+      EXPECT_LE(y + ch, 120) << id;
       EXPECT_GE(double(f["box"][0]), x) << id;
       EXPECT_GE(double(f["box"][1]), y) << id;
       EXPECT_LE(double(f["box"][2]), x + cw) << id;

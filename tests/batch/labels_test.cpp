@@ -1,9 +1,11 @@
 // The batch's per-frame mouth labels against the frames the renderer drew: with an identity
 // and a variation (camera, light, head motion) the projected mouth box still holds the dark
 // opening of an open mouth, frame by frame, and the opening is where the head motion took
-// the labels, not where the head would be without it.
+// the labels, not where the head would be without it; the mouth clip's window follows the
+// head, so the opening stays put in it.
 #include "batch/detail/labels.h"
 #include "image/image.h"
+#include "image/video.h"
 #include "pipeline/pipeline.h"
 
 #include <gtest/gtest.h>
@@ -150,4 +152,53 @@ TEST(MouthLabels, TheHeadMotionMovesTheLabels) {
   // Still: the closed frames' boxes are all one; moving, they differ from frame to frame.
   EXPECT_EQ(a[0]["box"], a[5]["box"]);
   EXPECT_NE(b[0]["box"], b[5]["box"]);
+}
+
+// The mouth clip follows the head: with the mouth held open (frames 10-40) while the head
+// moves it across the clip, the rendered opening stays put in the mouth clip (seen in its
+// decoded frames, front view at 640x480), where one window for the whole clip would let it
+// drift as far as the head takes it.
+TEST(MouthLabels, TheMouthClipHoldsTheMouthStillAsTheHeadMoves) {
+  const fs::path folder = fs::temp_directory_path() / ("phonoscope_crop_" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const speechmap::FrameTracks tracks = openingTracks();
+  pipeline::RenderRequest r = request(12, 31);
+  r.clip.render.width = 640, r.clip.render.height = 480;
+  r.clip.format = render::ClipFormat::Video;
+  const std::string clip = (folder / "clip.mp4").string(), mouth = (folder / "mouth.mp4").string();
+  pipeline::renderTracks(tracks, r, clip);
+  r.clip.frame_count = tracks.frame_count;
+  const nlohmann::json labels = batch::detail::mouthLabels(tracks, r);
+  const glm::ivec2 crop(96, 96);
+  const std::vector<batch::detail::MouthWindow> windows = batch::detail::mouthWindows(labels, r, crop);
+  ASSERT_EQ(windows.size(), 50u);
+  batch::detail::writeMouthClip(clip, r.clip, windows, crop, mouth);
+  image::VideoReader clipFrames(clip), mouthFrames(mouth);
+  ASSERT_EQ(mouthFrames.width(), 96);
+  ASSERT_EQ(mouthFrames.height(), 96);
+  const nlohmann::json whole = {0, 0, 96, 96};
+  image::Image big, small;
+  glm::dvec2 firstInClip(0), firstInCrop(0);
+  double driftInClip = 0, driftInCrop = 0;
+  for (int frame = 0; frame < 50; ++frame) {
+    ASSERT_TRUE(clipFrames.next(big) && mouthFrames.next(small)) << "frame " << frame;
+    if (frame < 12 || frame > 38) continue;
+    const batch::detail::MouthWindow& w = windows[std::size_t(frame)];
+    EXPECT_DOUBLE_EQ(w.width, windows[0].width);
+    // The opening where the clip shows it, and where the mouth clip does (in the clip's
+    // pixels: its place in the window).
+    const glm::dvec2 inClip = openingCentre(big, labels[frame]["box"]);
+    const glm::dvec2 inCrop = openingCentre(small, whole) * (w.width / crop.x);
+    if (frame == 12) firstInClip = inClip, firstInCrop = inCrop;
+    driftInClip = std::max(driftInClip, glm::distance(inClip, firstInClip));
+    driftInCrop = std::max(driftInCrop, glm::distance(inCrop, firstInCrop));
+  }
+  std::printf("the held-open mouth moves %.2f px in the clip, %.2f px in the mouth clip (clip pixels)\n", driftInClip,
+              driftInCrop);
+  EXPECT_GT(driftInClip, 3.0);  // the head did move the mouth
+  // What is left (1.3 px of 4.6 here) is the opening's own look changing as the head
+  // pitches: the inside of the mouth seen from another angle, not the lips moving.
+  EXPECT_LT(driftInCrop, driftInClip / 3);
+  fs::remove_all(folder);
 }
