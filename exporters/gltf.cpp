@@ -345,8 +345,8 @@ class GltfExporter : public Exporter {
       }
       const face::SurfaceMaterial& s = b.surface_materials[m - face::kMaterialCount];
       int texture = -1;
-      if (!s.image.empty() && !b.uvs.empty()) {
-        images.push_back({{"bufferView", g.view(s.image.data(), s.image.size())}, {"mimeType", s.image_mime}});
+      if (s.image && !b.uvs.empty()) {
+        images.push_back({{"bufferView", g.view(s.image->data(), s.image->size())}, {"mimeType", s.image_mime}});
         textures.push_back({{"source", images.size() - 1}, {"sampler", 0}});
         texture = int(textures.size()) - 1;
       }

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,10 @@ struct SurfaceMaterial {
   std::string name;
   glm::vec4 base_colour{1, 1, 1, 1};  // linear RGBA (glTF's baseColorFactor)
   float metallic = 1, roughness = 1;  // glTF's factors (and its defaults)
-  std::string image;                  // the base colour texture's encoded file (PNG or JPEG), or empty
-  std::string image_mime;             // "image/png" or "image/jpeg" when `image` is set
+  // The base colour texture's encoded file (PNG or JPEG), or null: shared, so the meshes
+  // posed from one head (a clip's frames) hold one copy and tell it is the same by pointer.
+  std::shared_ptr<const std::string> image;
+  std::string image_mime;  // "image/png" or "image/jpeg" when `image` is set
 };
 
 struct TriangleMesh {

@@ -50,7 +50,7 @@ OwnLookVertices ownLookVertices(const TriangleMesh& mesh, bool (*two_sided)(face
     const glm::uvec3& tri = mesh.triangles[t];
     const int s = surfaceOf(mesh, t);
     const bool two = two_sided(material(tri.x)) || two_sided(material(tri.y)) || two_sided(material(tri.z));
-    order.push_back({two, s >= 0 && !mesh.surface_materials[s].image.empty() ? s : -1, t});
+    order.push_back({two, s >= 0 && mesh.surface_materials[s].image ? s : -1, t});
   }
   std::stable_sort(order.begin(), order.end(),
                    [](const Keyed& a, const Keyed& b) { return std::tie(a.two, a.texture) < std::tie(b.two, b.texture); });
@@ -77,7 +77,7 @@ OwnLookVertices ownLookVertices(const TriangleMesh& mesh, bool (*two_sided)(face
 
 bool sameLook(const TriangleMesh& a, const TriangleMesh& b) {
   const auto sameSurface = [](const face::SurfaceMaterial& x, const face::SurfaceMaterial& y) {
-    return x.base_colour == y.base_colour && x.image == y.image;
+    return x.base_colour == y.base_colour && (x.image == y.image || (x.image && y.image && *x.image == *y.image));
   };
   return a.positions.size() == b.positions.size() && a.triangles == b.triangles && a.materials == b.materials &&
          a.corner_uvs == b.corner_uvs && a.triangle_surfaces == b.triangle_surfaces &&

@@ -627,11 +627,11 @@ class Canvas {
     GLint largest = 0;
     gl_->GetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
     for (const face::SurfaceMaterial& s : mesh.surface_materials) {
-      if (s.image.empty()) {
+      if (!s.image) {
         own_->textures.push_back(0);
         continue;
       }
-      const Image image = image::decodeTextureFile(s.image, "the texture of surface material '" + s.name + "'");
+      const Image image = image::decodeTextureFile(*s.image, "the texture of surface material '" + s.name + "'");
       if (image.width > largest || image.height > largest)
         throw std::runtime_error("OpenGL: the texture of surface material '" + s.name + "' is larger than " +
                                  std::to_string(largest) + " pixels a side");

@@ -112,7 +112,7 @@ std::vector<SurfaceMaterial> surfaceMaterials(const tinygltf::Model& model) {
         const std::vector<unsigned char>& bytes = model.images[source].image;
         const std::string file(bytes.begin(), bytes.end());
         s.image_mime = image::textureFileMime(file);
-        if (!s.image_mime.empty()) s.image = file;
+        if (!s.image_mime.empty()) s.image = std::make_shared<const std::string>(file);
       }
     }
     out.push_back(std::move(s));

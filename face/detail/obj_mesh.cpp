@@ -76,8 +76,9 @@ SurfaceMaterial surfaceMaterial(const tinyobj::material_t& m, const fs::path& fo
   s.base_colour = glm::vec4(linear(m.diffuse[0]), linear(m.diffuse[1]), linear(m.diffuse[2]), std::clamp(m.dissolve, 0.f, 1.f));
   s.metallic = 0, s.roughness = 1;
   if (!m.diffuse_texname.empty()) {
-    s.image = readTexture(inFolder(folder, m.diffuse_texname, "texture image"));
-    s.image_mime = image::textureFileMime(s.image);
+    std::string file = readTexture(inFolder(folder, m.diffuse_texname, "texture image"));
+    s.image_mime = image::textureFileMime(file);
+    s.image = std::make_shared<const std::string>(std::move(file));
   }
   return s;
 }

@@ -76,12 +76,13 @@ TEST(ObjFiles, UvsGroupsAndMtlMaterialsReadExactly) {
   EXPECT_FLOAT_EQ(painted.base_colour.g, float(srgbToLinear(0.25)));
   EXPECT_FLOAT_EQ(painted.base_colour.b, 1.f);
   EXPECT_FLOAT_EQ(painted.base_colour.a, 0.75f);
-  EXPECT_EQ(painted.image, readFile(folder() / "skin.png"));
+  ASSERT_TRUE(painted.image);
+  EXPECT_EQ(*painted.image, readFile(folder() / "skin.png"));
   EXPECT_EQ(painted.image_mime, "image/png");
   const SurfaceMaterial& glass = m.surface_materials[m.triangle_surfaces[1]];
   EXPECT_FLOAT_EQ(glass.base_colour.g, float(srgbToLinear(0.4)));
   EXPECT_FLOAT_EQ(glass.base_colour.a, 0.75f);  // Tr 0.25: opacity 1 - 0.25
-  EXPECT_TRUE(glass.image.empty());
+  EXPECT_FALSE(glass.image);
   EXPECT_TRUE(m.vertex_colours.empty());
 }
 

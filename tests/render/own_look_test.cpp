@@ -86,7 +86,8 @@ TEST(OwnLook, TexturedSquareShowsEachQuadrantsColourLitAsAPlainSquareIs) {
   face::TriangleMesh q = texturedSquare();
   face::SurfaceMaterial s;
   s.name = "quadrants";
-  s.image = quadrantsPng({image::Rgb{255, 0, 0}, image::Rgb{0, 255, 0}, image::Rgb{128, 128, 128}, image::Rgb{0, 0, 0}});
+  s.image = std::make_shared<const std::string>(
+      quadrantsPng({image::Rgb{255, 0, 0}, image::Rgb{0, 255, 0}, image::Rgb{128, 128, 128}, image::Rgb{0, 0, 0}}));
   s.image_mime = "image/png";
   q.surface_materials = {s};
   q.triangle_surfaces = {0, 0};
@@ -108,7 +109,8 @@ TEST(OwnLook, TexturedSquareShowsEachQuadrantsColourLitAsAPlainSquareIs) {
 TEST(OwnLook, BaseColourAndVertexColoursMultiplyTheTexture) {
   face::TriangleMesh q = texturedSquare();
   face::SurfaceMaterial s;
-  s.image = quadrantsPng({image::Rgb{255, 255, 255}, image::Rgb{255, 255, 255}, image::Rgb{255, 255, 255}, image::Rgb{255, 255, 255}});
+  s.image = std::make_shared<const std::string>(quadrantsPng(
+      {image::Rgb{255, 255, 255}, image::Rgb{255, 255, 255}, image::Rgb{255, 255, 255}, image::Rgb{255, 255, 255}}));
   s.base_colour = {0.5f, 1, 1, 1};
   q.surface_materials = {s};
   q.triangle_surfaces = {0, 0};
