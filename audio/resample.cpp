@@ -17,6 +17,7 @@ Audio resample(const Audio& audio, double rate_hz) {
   out.rate_hz = rate_hz;
   out.samples.resize(
       static_cast<size_t>(std::llround(audio.samples.size() * rate_hz / audio.rate_hz)));
+  if (out.samples.empty()) return out;  // too short to give a sample (soxr takes no empty output)
   soxr_io_spec_t io = soxr_io_spec(SOXR_FLOAT32_I, SOXR_FLOAT32_I);
   soxr_quality_spec_t quality = soxr_quality_spec(SOXR_HQ, 0);
   soxr_runtime_spec_t runtime = soxr_runtime_spec(1);

@@ -71,6 +71,13 @@ struct Reader {
     if (!j.contains(key) || !j[key].is_string()) fail(where + "." + key, "missing string");
     return j[key].get<std::string>();
   }
+  // The string under `key`, `fallback` when there is none; fails for another type.
+  std::string text(const json& j, const char* key, const std::string& where, const std::string& fallback) const {
+    return j.is_object() && j.contains(key) ? text(j, key, where) : fallback;
+  }
+  // j[key] when j is an object holding it, else null (whose reader then says what is
+  // missing): json::value would throw its own type_error for a j that is not an object.
+  static json member(const json& j, const char* key) { return j.is_object() && j.contains(key) ? j[key] : json(); }
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
     throw std::runtime_error(source + ": " + where + ": " + what);
   }
@@ -127,9 +134,9 @@ void readLinear(const Reader& r, const json& j, std::vector<LinearMuscle>& out) 
     const std::string w = indexed("linear", n++);
     LinearMuscle x;
     x.name = r.text(m, "name", w);
-    x.parameter = m.value("parameter", x.name);
-    x.attachment = r.vec(m.value("attachment", json()), w + ".attachment");
-    x.insertion = r.vec(m.value("insertion", json()), w + ".insertion");
+    x.parameter = r.text(m, "parameter", w, x.name);
+    x.attachment = r.vec(Reader::member(m, "attachment"), w + ".attachment");
+    x.insertion = r.vec(Reader::member(m, "insertion"), w + ".insertion");
     x.zone_deg = r.number(m, "zone_deg", w, 1e-6, 180);
     x.fall_start = r.number(m, "fall_start", w, 1e-6, 1e4);
     x.fall_finish = r.number(m, "fall_finish", w, x.fall_start + 1e-6, 1e4);
@@ -146,10 +153,10 @@ void readSphincters(const Reader& r, const json& j, std::vector<SphincterMuscle>
     const std::string w = indexed("sphincter", n++);
     SphincterMuscle x;
     x.name = r.text(m, "name", w);
-    x.parameter = m.value("parameter", x.name);
-    x.centre = r.vec(m.value("centre", json()), w + ".centre");
-    x.axis_x = r.vec(m.value("axis_x", json()), w + ".axis_x").normalized();
-    x.axis_y = r.vec(m.value("axis_y", json()), w + ".axis_y").normalized();
+    x.parameter = r.text(m, "parameter", w, x.name);
+    x.centre = r.vec(Reader::member(m, "centre"), w + ".centre");
+    x.axis_x = r.vec(Reader::member(m, "axis_x"), w + ".axis_x").normalized();
+    x.axis_y = r.vec(Reader::member(m, "axis_y"), w + ".axis_y").normalized();
     x.semi_x = r.number(m, "semi_x", w, 1e-6, 1e4);
     x.semi_y = r.number(m, "semi_y", w, 1e-6, 1e4);
     x.spring = r.number(m, "spring", w, 0, 1);
@@ -163,9 +170,9 @@ void readSheets(const Reader& r, const json& j, std::vector<SheetMuscle>& out) {
     const std::string w = indexed("sheet", n++);
     SheetMuscle x;
     x.name = r.text(m, "name", w);
-    x.parameter = m.value("parameter", x.name);
-    x.attachment = r.vec(m.value("attachment", json()), w + ".attachment");
-    x.insertion = r.vec(m.value("insertion", json()), w + ".insertion");
+    x.parameter = r.text(m, "parameter", w, x.name);
+    x.attachment = r.vec(Reader::member(m, "attachment"), w + ".attachment");
+    x.insertion = r.vec(Reader::member(m, "insertion"), w + ".insertion");
     x.half_width = r.number(m, "half_width", w, 1e-6, 1e4);
     x.end_extension = r.number(m, "end_extension", w, 1e-6, 1e4);
     x.spring = r.number(m, "spring", w, 0, 1);
@@ -178,8 +185,8 @@ Jaw readJaw(const Reader& r, const json& j) {
   if (!j.contains("jaw") || !j["jaw"].is_object()) r.fail("jaw", "missing");
   const json& jaw = j["jaw"];
   Jaw x;
-  x.joint_l = r.vec(jaw.value("joint_l", json()), "jaw.joint_l");
-  x.joint_r = r.vec(jaw.value("joint_r", json()), "jaw.joint_r");
+  x.joint_l = r.vec(Reader::member(jaw, "joint_l"), "jaw.joint_l");
+  x.joint_r = r.vec(Reader::member(jaw, "joint_r"), "jaw.joint_r");
   if ((x.joint_l - x.joint_r).norm() < 1e-6) r.fail("jaw", "joints coincide");
   x.max_deg = r.number(jaw, "max_deg", "jaw", 0, 60);
   x.blend_mm = r.number(jaw, "blend_mm", "jaw", 1e-3, 1e3);
@@ -193,7 +200,7 @@ Protrusion readProtrusion(const Reader& r, const json& j) {
   if (!j.contains("protrusion")) return x;
   const json& p = j["protrusion"];
   x.gain = r.number(p, "gain", "protrusion", 0, 10);
-  x.centre = r.vec(p.value("centre", json()), "protrusion.centre");
+  x.centre = r.vec(Reader::member(p, "centre"), "protrusion.centre");
   x.radius_x = r.number(p, "radius_x", "protrusion", 1e-3, 1e4);
   x.radius_y = r.number(p, "radius_y", "protrusion", 1e-3, 1e4);
   return x;
@@ -204,14 +211,14 @@ void readLips(const Reader& r, const json& j, Rig& rig) {
   if (!j.contains("lips") || !j["lips"].is_object()) r.fail("lips", "missing");
   const json& lips = j["lips"];
   int n = 0;
-  for (const auto& c : lips.value("control", json::array())) {
+  for (const auto& c : items(lips, "control")) {
     const std::string w = indexed("lips.control", n++);
-    rig.lips.control.push_back(r.vec(c.value("position", json()), w + ".position"));
+    rig.lips.control.push_back(r.vec(Reader::member(c, "position"), w + ".position"));
     rig.lip_jaw_weight.push_back(r.number(c, "jaw_weight", w, 0, 1));
     rig.lip_protrusion_weight.push_back(r.number(c, "protrusion_weight", w, 0, 1));
   }
   const int count = static_cast<int>(rig.lips.control.size());
-  const json patches = lips.value("patches", json::array());
+  const json patches = items(lips, "patches");
   if (patches.size() != 4) r.fail("lips.patches", "expected 4 patches of 16 control indices");
   for (int p = 0; p < 4; ++p) {
     if (!patches[p].is_array() || patches[p].size() != 16)

@@ -28,6 +28,16 @@ TEST(Resample, KeepsFrequencyAndAmplitudeBelowNyquist) {
   }
 }
 
+// A sound too short to give one sample at the new rate gives none (soxr was handed an
+// empty output and read through a null pointer: the fuzzer's crash, a WAV of 2 samples at
+// 65536 Hz).
+TEST(Resample, ASoundTooShortForOneSampleGivesNone) {
+  const Audio out = resample({{0.1f, -0.1f}, 65536}, 16000);
+  EXPECT_EQ(out.rate_hz, 16000);
+  EXPECT_TRUE(out.samples.empty());
+  EXPECT_EQ(resample({{0.1f, -0.1f, 0.2f, 0.f, 0.1f}, 65536}, 16000).samples.size(), 1u);
+}
+
 TEST(Resample, RemovesContentAboveTheNewNyquistInsteadOfAliasing) {
   // 10 kHz at 44.1 kHz would fold to 6 kHz at 16 kHz if samples were just dropped.
   Audio out = resample(tone(10000, 44100), 16000);

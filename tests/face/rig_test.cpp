@@ -3,6 +3,7 @@
 #include "face/measurements.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 
@@ -64,6 +65,33 @@ TEST(Rig, ANumberPastADoubleIsRefused) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "huge.json: not a JSON rig (a number past the range of a double)");
   }
+}
+
+// Values of the wrong type where the reader looks inside them (a lip control point that is
+// a number, a muscle's parameter that is not a name, a protrusion that is not an object)
+// are refused by name: nlohmann's own type_error escaped the reader (the fuzzer's crash).
+TEST(Rig, AValueOfTheWrongTypeIsRefusedByName) {
+  const std::string text = rigToJson(defaultRig());
+  const auto refusal = [](const std::string& changed) {
+    try {
+      rigFromJson(changed, "typed.json");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  nlohmann::json j = nlohmann::json::parse(text);
+  j["lips"]["control"][0] = 7;
+  EXPECT_EQ(refusal(j.dump()), "typed.json: lips.control[0].position: expected [x, y, z]");
+  j = nlohmann::json::parse(text);
+  j["linear"][0]["parameter"] = 3;
+  EXPECT_EQ(refusal(j.dump()), "typed.json: linear[0].parameter: missing string");
+  j = nlohmann::json::parse(text);
+  j["protrusion"] = 1;
+  EXPECT_EQ(refusal(j.dump()), "typed.json: protrusion.gain: missing number");
+  j = nlohmann::json::parse(text);
+  j["linear"][0].erase("parameter");  // absent: the muscle's name
+  EXPECT_EQ(refusal(j.dump()), "accepted");
 }
 
 TEST(Rig, ConfluenceDoesNotDependOnMuscleOrder) {
