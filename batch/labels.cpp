@@ -2,6 +2,7 @@
 #include "batch/detail/labels.h"
 
 #include "common/frames.h"
+#include "common/text.h"
 #include "face/identity.h"
 #include "face/measurements.h"
 #include "face/mouth_model.h"
@@ -107,12 +108,11 @@ std::vector<MouthWindow> mouthWindows(const nlohmann::json& frames, const pipeli
   const face::MouthMeasures rest = face::measureMouth(view.model, {});
   face::Vec3 centre = face::Vec3::Zero();
   for (const std::string& name : mouthPointNames()) centre += rest.points.at(name) / 20.0;
+  const glm::vec4 still(float(centre.x()), float(centre.y()), float(centre.z()), 1.f);
+  const glm::vec2 seen = render::projectToImage(view.camera, glm::vec3(still));
   std::vector<glm::dvec2> head;  // the head's displacement of the rest mouth's centre, per frame
-  for (const glm::mat4& motion : view.motions) {
-    const glm::vec4 moved = motion * glm::vec4(float(centre.x()), float(centre.y()), float(centre.z()), 1.f);
-    head.push_back(glm::dvec2(render::projectToImage(view.camera, glm::vec3(moved)) -
-                              render::projectToImage(view.camera, glm::vec3(centre.x(), centre.y(), centre.z()))));
-  }
+  for (const glm::mat4& motion : view.motions)
+    head.push_back(glm::dvec2(render::projectToImage(view.camera, glm::vec3(motion * still)) - seen));
   // The boxes as seen from the head (each less its frame's displacement): their union and
   // widest box.
   glm::dvec2 lo(1e300), hi(-1e300);
@@ -153,10 +153,8 @@ void writeMouthClip(const std::string& clip, const render::ClipOptions& made_wit
         },
         options, path);
   } catch (const std::exception& e) {
-    std::string problem = e.what();
-    for (const std::string& file : {clip, path})
-      if (problem.rfind(file + ": ", 0) == 0) problem.erase(0, file.size() + 2);
-    throw std::runtime_error("the mouth clip could not be made: " + problem);
+    throw std::runtime_error("the mouth clip could not be made: " +
+                             common::withoutPath(common::withoutPath(e.what(), clip), path));
   }
 }
 

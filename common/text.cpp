@@ -48,6 +48,10 @@ bool looksLikeFileName(const std::string& text) {
   return false;
 }
 
+std::string withoutPath(const std::string& message, const std::string& path) {
+  return message.rfind(path + ": ", 0) == 0 ? message.substr(path.size() + 2) : message;
+}
+
 std::string textOrFile(const std::string& argument) {
   std::error_code error;
   if (std::filesystem::is_regular_file(argument, error)) return readTextFile(argument, "text file");

@@ -27,6 +27,10 @@ void requireReadableFile(const std::string& path, const std::string& what);
 std::string textOrFile(const std::string& argument);
 bool looksLikeFileName(const std::string& text);
 
+// `message` without the "path: " it starts with when it names `path` (a temporary file the
+// user never named, say), else as it is.
+std::string withoutPath(const std::string& message, const std::string& path);
+
 // A number parsed whole from `token` (finite); throws "where: bad number 'token'".
 double parseNumber(const std::string& token, const std::string& where);
 // A whole frame number within +-1e9; throws "where: frame 'token' is not a whole number".

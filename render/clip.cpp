@@ -5,6 +5,7 @@
 
 #include "common/frames.h"
 #include "common/subprocess.h"
+#include "common/text.h"
 
 
 #include <cmath>
@@ -21,12 +22,6 @@ namespace fs = std::filesystem;
 
 namespace phonoscope::render {
 namespace {
-
-// ffmpeg's message, without the "path: " it starts with when it names our file.
-std::string withoutPath(const std::string& message, const std::string& path) {
-  if (message.empty()) return "no message";
-  return message.rfind(path + ": ", 0) == 0 ? message.substr(path.size() + 2) : message;
-}
 
 std::string number(double x) {
   char text[32];
@@ -136,7 +131,11 @@ class FrameWriter {
     if (failure_) std::rethrow_exception(failure_);
   }
 
-  std::string ffmpegMessage() const { return withoutPath(ffmpeg_->lastErrorLine(), path_); }
+  // ffmpeg's message, without the "path: " it starts with when it names our file.
+  std::string ffmpegMessage() const {
+    const std::string line = ffmpeg_->lastErrorLine();
+    return line.empty() ? "no message" : common::withoutPath(line, path_);
+  }
 
   void loop() {
     try {
